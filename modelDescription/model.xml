@@ -1,0 +1,76 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  The one source of the FMU's interface, part 1: model attributes, units, types, log
+  categories, experiment and co-simulation flags. Written in FMI 2.0 syntax; build.rs copies
+  these sections into the packed modelDescription.xml, adds the GUID, the variables of
+  variables/*.xml (in file-name order) and the ModelStructure. See README.md beside this file.
+-->
+<model
+    modelName="MotionCueing"
+    modelIdentifier="MotionCueing"
+    description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver's central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301."
+    author="MotionCueing developers"
+    copyright="MotionCueing developers"
+    license="MIT OR Apache-2.0">
+  <CoSimulation
+      needsExecutionTool="false"
+      canHandleVariableCommunicationStepSize="true"
+      canInterpolateInputs="false"
+      maxOutputDerivativeOrder="0"
+      canRunAsynchronuously="false"
+      canBeInstantiatedOnlyOncePerProcess="false"
+      canNotUseMemoryManagementFunctions="true"
+      canGetAndSetFMUstate="false"
+      canSerializeFMUstate="false"
+      providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="m/s3"><BaseUnit m="1" s="-3"/></Unit>
+    <Unit name="s2/m"><BaseUnit m="-1" s="2"/></Unit>
+    <Unit name="1/m"><BaseUnit m="-1"/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.2957795130823"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.2957795130823"/></Unit>
+    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/><DisplayUnit name="deg/s2" factor="57.2957795130823"/></Unit>
+    <Unit name="rad.s/m"><BaseUnit rad="1" s="1" m="-1"/><DisplayUnit name="deg.s/m" factor="57.2957795130823"/></Unit>
+    <Unit name="rad/(m.s)"><BaseUnit rad="1" s="-1" m="-1"/><DisplayUnit name="deg/(m.s)" factor="57.2957795130823"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Algorithm" description="Motion-cueing algorithm">
+      <Enumeration>
+        <Item name="classical" value="1" description="Classical washout (Reid and Nahon)"/>
+        <Item name="adaptive" value="2" description="Coordinated adaptive washout (Parrish)"/>
+        <Item name="optimal" value="3" description="Optimal LQ washout (Sivan, Telban and Cardullo)"/>
+        <Item name="cnsBased" value="4" description="CNS-based motion control: the adaptive washout driven by the CNS estimates"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Frame" description="Axes of every vector input and output">
+      <Enumeration>
+        <Item name="iso8855" value="1" description="ISO 8855: x forward, y left, z up"/>
+        <Item name="aerospace" value="2" description="Aerospace: x forward, y right, z down"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AccelerationKind" description="What the vehicle acceleration input contains">
+      <Enumeration>
+        <Item name="kinematic" value="1" description="Kinematic acceleration, gravity excluded; gravity is added from the vehicle attitude"/>
+        <Item name="specificForce" value="2" description="Specific force, what an accelerometer reads (gravity included)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialisation, reconfiguration and other events"/>
+    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal"/>
+    <Category name="logAll" description="All categories"/>
+    <Category name="logFmiCalls" description="Every FMI function call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
+</model>

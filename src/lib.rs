@@ -1,0 +1,11 @@
+#![doc = include_str!("../README.md")]
+#![deny(unsafe_code)]
+
+// The pipeline, in the order a vehicle sample travels through it.
+pub mod frames;
+pub mod motion;
+pub mod params;
+pub mod filters;
+pub mod perception;
+pub mod washout;
+pub mod variables;

@@ -1,0 +1,1 @@
+//! The motion-cueing (washout) algorithms: vehicle motion in, platform demand out.
