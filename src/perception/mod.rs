@@ -1,3 +1,6 @@
-//! What the driver perceives: vestibular organs, the CNS observer and the VOR.
+//! What the driver perceives: vestibular organs, the CNS observer and the VOR, for the
+//! vehicle's motion and for the motion the platform produces.
 
+pub mod observer;
+pub mod simulator;
 pub mod vestibular;
