@@ -3,6 +3,7 @@
 
 // The pipeline, in the order a vehicle sample travels through it.
 pub mod frames;
+pub mod limits;
 pub mod motion;
 pub mod params;
 pub mod filters;
