@@ -27,7 +27,10 @@ struct Element {
 
 impl Element {
     fn attr(&self, key: &str) -> Option<&str> {
-        self.attrs.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_str())
+        self.attrs
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
     }
     fn child(&self, name: &str) -> Option<&Element> {
         self.children.iter().find(|c| c.name == name)
@@ -52,18 +55,27 @@ impl Element {
 }
 
 fn parse(path: &Path) -> Element {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+    let text =
+        std::fs::read_to_string(path).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
     let mut reader = Reader::from_str(&text);
-    let mut stack: Vec<Element> = vec![Element { name: String::new(), attrs: vec![], children: vec![] }];
+    let mut stack: Vec<Element> = vec![Element {
+        name: String::new(),
+        attrs: vec![],
+        children: vec![],
+    }];
     loop {
-        let ev = reader.read_event().unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+        let ev = reader
+            .read_event()
+            .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
         let open = |e: &quick_xml::events::BytesStart| Element {
             name: e.name().as_ref().to_string(),
             attrs: e
                 .attributes()
                 .map(|a| {
                     let a = a.unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
-                    let v = a.normalized_value(quick_xml::XmlVersion::Implicit1_0).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+                    let v = a
+                        .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                        .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
                     (a.key.as_ref().to_string(), v.into_owned())
                 })
                 .collect(),
@@ -84,7 +96,9 @@ fn parse(path: &Path) -> Element {
         }
     }
     let mut root = stack.pop().unwrap();
-    root.children.pop().unwrap_or_else(|| fail(&format!("{}: empty document", path.display())))
+    root.children
+        .pop()
+        .unwrap_or_else(|| fail(&format!("{}: empty document", path.display())))
 }
 
 fn fail(msg: &str) -> ! {
@@ -169,13 +183,21 @@ fn generation_time() -> String {
         .ok()
         .and_then(|s| s.trim().parse::<i64>().ok())
         .or_else(|| {
-            let out = std::process::Command::new("git").args(["log", "-1", "--format=%ct"]).output().ok()?;
+            let out = std::process::Command::new("git")
+                .args(["log", "-1", "--format=%ct"])
+                .output()
+                .ok()?;
             String::from_utf8(out.stdout).ok()?.trim().parse().ok()
         })
         .unwrap_or(0);
     let (y, m, d) = civil(secs.div_euclid(86_400));
     let s = secs.rem_euclid(86_400);
-    format!("{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z", s / 3600, s / 60 % 60, s % 60)
+    format!(
+        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z",
+        s / 3600,
+        s / 60 % 60,
+        s % 60
+    )
 }
 
 fn main() {
@@ -191,22 +213,38 @@ fn main() {
     files.sort();
 
     // Units, enumerations and log categories that the variables may refer to.
-    let units: Vec<&Element> = model.child("UnitDefinitions").map(|u| u.children.iter().collect()).unwrap_or_default();
+    let units: Vec<&Element> = model
+        .child("UnitDefinitions")
+        .map(|u| u.children.iter().collect())
+        .unwrap_or_default();
     let unit_names: Vec<&str> = units.iter().filter_map(|u| u.attr("name")).collect();
     let types = model.child("TypeDefinitions");
     let enum_items = |ty: &str| -> Option<Vec<(String, i64)>> {
-        let st = types?.children.iter().find(|t| t.attr("name") == Some(ty))?;
+        let st = types?
+            .children
+            .iter()
+            .find(|t| t.attr("name") == Some(ty))?;
         Some(
             st.child("Enumeration")?
                 .children
                 .iter()
-                .map(|i| (i.attr("name").unwrap_or("").to_string(), i.attr("value").unwrap_or("0").parse().unwrap_or(0)))
+                .map(|i| {
+                    (
+                        i.attr("name").unwrap_or("").to_string(),
+                        i.attr("value").unwrap_or("0").parse().unwrap_or(0),
+                    )
+                })
                 .collect(),
         )
     };
     let categories: Vec<String> = model
         .child("LogCategories")
-        .map(|c| c.children.iter().filter_map(|e| e.attr("name").map(String::from)).collect())
+        .map(|c| {
+            c.children
+                .iter()
+                .filter_map(|e| e.attr("name").map(String::from))
+                .collect()
+        })
         .unwrap_or_default();
 
     // Variables, checked.
@@ -224,7 +262,10 @@ fn main() {
                 "Enumeration" => "Enumeration",
                 other => fail(&format!("{file}: unknown element <{other}>")),
             };
-            let name = el.attr("name").unwrap_or_else(|| fail(&format!("{file}: a <{kind}> has no name"))).to_string();
+            let name = el
+                .attr("name")
+                .unwrap_or_else(|| fail(&format!("{file}: a <{kind}> has no name")))
+                .to_string();
             let ctx = |m: &str| -> String { format!("{file}: {name}: {m}") };
             if !valid_structured_name(&name) {
                 fail(&ctx("not a legal structured name"));
@@ -232,13 +273,29 @@ fn main() {
             if vars.iter().any(|v| v.name == name) {
                 fail(&ctx("declared twice"));
             }
-            let causality = el.attr("causality").unwrap_or_else(|| fail(&ctx("no causality"))).to_string();
+            let causality = el
+                .attr("causality")
+                .unwrap_or_else(|| fail(&ctx("no causality")))
+                .to_string();
             let variability = match (causality.as_str(), el.attr("variability")) {
                 ("parameter", Some(v @ ("fixed" | "tunable"))) => v.to_string(),
-                ("parameter", v) => fail(&ctx(&format!("a parameter needs variability fixed or tunable, got {v:?}"))),
-                ("input" | "output", None) => if kind == "Real" { "continuous" } else { "discrete" }.to_string(),
-                ("input" | "output", Some(v @ ("continuous" | "discrete"))) if kind == "Real" || v == "discrete" => v.to_string(),
-                (c, v) => fail(&ctx(&format!("causality {c} with variability {v:?} is not supported"))),
+                ("parameter", v) => fail(&ctx(&format!(
+                    "a parameter needs variability fixed or tunable, got {v:?}"
+                ))),
+                ("input" | "output", None) => if kind == "Real" {
+                    "continuous"
+                } else {
+                    "discrete"
+                }
+                .to_string(),
+                ("input" | "output", Some(v @ ("continuous" | "discrete")))
+                    if kind == "Real" || v == "discrete" =>
+                {
+                    v.to_string()
+                }
+                (c, v) => fail(&ctx(&format!(
+                    "causality {c} with variability {v:?} is not supported"
+                ))),
             };
             let initial = match causality.as_str() {
                 "parameter" => Some("exact"),
@@ -247,17 +304,23 @@ fn main() {
             let start = el.attr("start").map(String::from);
             match (causality.as_str(), &start) {
                 ("parameter" | "input", None) => fail(&ctx("needs a start value")),
-                ("output", Some(_)) => fail(&ctx("a calculated output must not have a start value")),
+                ("output", Some(_)) => {
+                    fail(&ctx("a calculated output must not have a start value"))
+                }
                 _ => {}
             }
             let num = |key: &str| -> Option<f64> {
-                el.attr(key).map(|s| s.parse::<f64>().unwrap_or_else(|_| fail(&ctx(&format!("{key}={s} is not a number")))))
+                el.attr(key).map(|s| {
+                    s.parse::<f64>()
+                        .unwrap_or_else(|_| fail(&ctx(&format!("{key}={s} is not a number"))))
+                })
             };
             if kind == "Boolean" {
-                if let Some(s) = &start {
-                    if s != "true" && s != "false" {
-                        fail(&ctx("Boolean start must be true or false"));
-                    }
+                if let Some(s) = &start
+                    && s != "true"
+                    && s != "false"
+                {
+                    fail(&ctx("Boolean start must be true or false"));
                 }
             } else if let Some(s) = num("start") {
                 if num("min").is_some_and(|m| s < m) || num("max").is_some_and(|m| s > m) {
@@ -268,24 +331,32 @@ fn main() {
                 }
             }
             let unit = el.attr("unit").map(String::from);
-            if let Some(u) = &unit {
-                if !unit_names.contains(&u.as_str()) {
-                    fail(&ctx(&format!("unit {u} is not in model.xml UnitDefinitions")));
-                }
+            if let Some(u) = &unit
+                && !unit_names.contains(&u.as_str())
+            {
+                fail(&ctx(&format!(
+                    "unit {u} is not in model.xml UnitDefinitions"
+                )));
             }
             if kind == "Real" && unit.is_none() {
                 fail(&ctx("a Real needs a unit (use \"1\" for dimensionless)"));
             }
             let declared_type = el.attr("declaredType").map(String::from);
             if kind == "Enumeration" {
-                let ty = declared_type.as_deref().unwrap_or_else(|| fail(&ctx("an Enumeration needs declaredType")));
-                let items = enum_items(ty).unwrap_or_else(|| fail(&ctx(&format!("type {ty} is not defined"))));
+                let ty = declared_type
+                    .as_deref()
+                    .unwrap_or_else(|| fail(&ctx("an Enumeration needs declaredType")));
+                let items = enum_items(ty)
+                    .unwrap_or_else(|| fail(&ctx(&format!("type {ty} is not defined"))));
                 let s: i64 = start.as_deref().unwrap_or("").parse().unwrap_or(i64::MIN);
                 if !items.iter().any(|(_, v)| *v == s) {
                     fail(&ctx("start is not an item of its enumeration"));
                 }
             }
-            let description = el.attr("description").unwrap_or_else(|| fail(&ctx("needs a description"))).to_string();
+            let description = el
+                .attr("description")
+                .unwrap_or_else(|| fail(&ctx("needs a description")))
+                .to_string();
             let description = match el.attr("source") {
                 Some(src) => format!("{description} [source: {src}]"),
                 None => description,
@@ -315,7 +386,8 @@ fn main() {
         }
     }
 
-    let xml_with = |guid: &str, date: &str| -> String { model_description(&model, &vars, guid, date) };
+    let xml_with =
+        |guid: &str, date: &str| -> String { model_description(&model, &vars, guid, date) };
     // The GUID hashes the description with neither GUID nor date in it.
     let body = xml_with("", "");
     let h1 = fnv1a(body.as_bytes(), 0xcbf2_9ce4_8422_2325);
@@ -331,27 +403,48 @@ fn main() {
     let xml = xml_with(&guid, &generation_time());
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap());
     std::fs::write(out.join("modelDescription.xml"), &xml).unwrap();
-    std::fs::write(out.join("variables.rs"), rust_table(&vars, &guid, &categories, &model)).unwrap();
+    std::fs::write(
+        out.join("variables.rs"),
+        rust_table(&vars, &guid, &categories, &model),
+    )
+    .unwrap();
 }
 
 fn model_description(model: &Element, vars: &[Var], guid: &str, date: &str) -> String {
-    let a = |k: &str| model.attr(k).unwrap_or_else(|| fail(&format!("model.xml: missing attribute {k}")));
+    let a = |k: &str| {
+        model
+            .attr(k)
+            .unwrap_or_else(|| fail(&format!("model.xml: missing attribute {k}")))
+    };
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str("<fmiModelDescription\n  fmiVersion=\"2.0\"\n");
     for key in ["modelName", "description", "author", "copyright", "license"] {
         let _ = writeln!(x, "  {key}=\"{}\"", escape(a(key)));
     }
-    let _ = writeln!(x, "  guid=\"{guid}\"\n  version=\"{}\"", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(
+        x,
+        "  guid=\"{guid}\"\n  version=\"{}\"",
+        env!("CARGO_PKG_VERSION")
+    );
     let _ = writeln!(x, "  generationTool=\"MotionCueing build.rs (quick-xml)\"");
     if !date.is_empty() {
         let _ = writeln!(x, "  generationDateAndTime=\"{date}\"");
     }
     x.push_str("  variableNamingConvention=\"structured\">\n");
-    let mut cs = model.child("CoSimulation").unwrap_or_else(|| fail("model.xml: no <CoSimulation>")).clone();
-    cs.attrs.insert(0, ("modelIdentifier".into(), a("modelIdentifier").into()));
+    let mut cs = model
+        .child("CoSimulation")
+        .unwrap_or_else(|| fail("model.xml: no <CoSimulation>"))
+        .clone();
+    cs.attrs
+        .insert(0, ("modelIdentifier".into(), a("modelIdentifier").into()));
     cs.write(&mut x, 2);
-    for section in ["UnitDefinitions", "TypeDefinitions", "LogCategories", "DefaultExperiment"] {
+    for section in [
+        "UnitDefinitions",
+        "TypeDefinitions",
+        "LogCategories",
+        "DefaultExperiment",
+    ] {
         if let Some(s) = model.child(section) {
             s.write(&mut x, 2);
         }
@@ -372,7 +465,15 @@ fn model_description(model: &Element, vars: &[Var], guid: &str, date: &str) -> S
             let _ = write!(x, " initial=\"{i}\"");
         }
         x.push_str(">\n");
-        let _ = write!(x, "      <{}", if v.kind == "Enumeration" { "Enumeration" } else { v.kind });
+        let _ = write!(
+            x,
+            "      <{}",
+            if v.kind == "Enumeration" {
+                "Enumeration"
+            } else {
+                v.kind
+            }
+        );
         if let Some(t) = &v.declared_type {
             let _ = write!(x, " declaredType=\"{t}\"");
         }
@@ -399,7 +500,12 @@ fn model_description(model: &Element, vars: &[Var], guid: &str, date: &str) -> S
     // Outputs are computed in fmi2DoStep only, from the inputs held over the step: no output
     // depends on an input at the same communication point (no direct feedthrough), hence
     // dependencies="" (FMI 2.0 §2.2.8; fmi2-conformance.md §1.11).
-    let outputs: Vec<usize> = vars.iter().enumerate().filter(|(_, v)| v.causality == "output").map(|(i, _)| i + 1).collect();
+    let outputs: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == "output")
+        .map(|(i, _)| i + 1)
+        .collect();
     if !outputs.is_empty() {
         x.push_str("    <Outputs>\n");
         for i in &outputs {
@@ -421,23 +527,50 @@ fn model_description(model: &Element, vars: &[Var], guid: &str, date: &str) -> S
 
 fn rust_table(vars: &[Var], guid: &str, categories: &[String], model: &Element) -> String {
     let mut r = String::new();
-    let _ = writeln!(r, "// Generated by build.rs from modelDescription/. Do not edit.\n");
-    let _ = writeln!(r, "/// The GUID of this build's modelDescription.xml (a hash of its content).");
+    let _ = writeln!(
+        r,
+        "// Generated by build.rs from modelDescription/. Do not edit.\n"
+    );
+    let _ = writeln!(
+        r,
+        "/// The GUID of this build's modelDescription.xml (a hash of its content)."
+    );
     let _ = writeln!(r, "pub const GUID: &str = \"{guid}\";");
-    let _ = writeln!(r, "/// The modelIdentifier, also the shared library's name in the FMU.");
-    let _ = writeln!(r, "pub const MODEL_IDENTIFIER: &str = \"{}\";", model.attr("modelIdentifier").unwrap());
+    let _ = writeln!(
+        r,
+        "/// The modelIdentifier, also the shared library's name in the FMU."
+    );
+    let _ = writeln!(
+        r,
+        "pub const MODEL_IDENTIFIER: &str = \"{}\";",
+        model.attr("modelIdentifier").unwrap()
+    );
     let _ = writeln!(r, "/// The packed modelDescription.xml, byte for byte.");
-    let _ = writeln!(r, "pub const MODEL_DESCRIPTION: &str = include_str!(concat!(env!(\"OUT_DIR\"), \"/modelDescription.xml\"));");
+    let _ = writeln!(
+        r,
+        "pub const MODEL_DESCRIPTION: &str = include_str!(concat!(env!(\"OUT_DIR\"), \"/modelDescription.xml\"));"
+    );
     let count = |slot: &[&str]| vars.iter().filter(|v| slot.contains(&v.kind)).count();
-    let _ = writeln!(r, "/// Number of Real variables (value references 0..N_REAL).");
+    let _ = writeln!(
+        r,
+        "/// Number of Real variables (value references 0..N_REAL)."
+    );
     let _ = writeln!(r, "pub const N_REAL: usize = {};", count(&["Real"]));
     let _ = writeln!(r, "/// Number of Integer and Enumeration variables.");
-    let _ = writeln!(r, "pub const N_INTEGER: usize = {};", count(&["Integer", "Enumeration"]));
+    let _ = writeln!(
+        r,
+        "pub const N_INTEGER: usize = {};",
+        count(&["Integer", "Enumeration"])
+    );
     let _ = writeln!(r, "/// Number of Boolean variables.");
     let _ = writeln!(r, "pub const N_BOOLEAN: usize = {};", count(&["Boolean"]));
     let _ = writeln!(r, "/// The LogCategories, in declaration order.");
     let _ = writeln!(r, "pub const LOG_CATEGORIES: &[&str] = &{categories:?};");
-    for (modname, kinds) in [("real", &["Real"][..]), ("integer", &["Integer", "Enumeration"][..]), ("boolean", &["Boolean"][..])] {
+    for (modname, kinds) in [
+        ("real", &["Real"][..]),
+        ("integer", &["Integer", "Enumeration"][..]),
+        ("boolean", &["Boolean"][..]),
+    ] {
         let _ = writeln!(r, "/// Value references of the {modname} variables.");
         let _ = writeln!(r, "pub mod {modname} {{");
         for v in vars.iter().filter(|v| kinds.contains(&v.kind)) {
@@ -446,7 +579,27 @@ fn rust_table(vars: &[Var], guid: &str, categories: &[String], model: &Element) 
         }
         let _ = writeln!(r, "}}");
     }
-    let _ = writeln!(r, "/// Every variable, in declaration (ScalarVariable index) order.");
+    for (table, kinds) in [
+        ("REAL_INDEX", &["Real"][..]),
+        ("INTEGER_INDEX", &["Integer", "Enumeration"][..]),
+        ("BOOLEAN_INDEX", &["Boolean"][..]),
+    ] {
+        let idx: Vec<usize> = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| kinds.contains(&v.kind))
+            .map(|(i, _)| i)
+            .collect();
+        let _ = writeln!(
+            r,
+            "/// `VARIABLES` index of each value reference of one base type."
+        );
+        let _ = writeln!(r, "pub static {table}: [u16; {}] = {idx:?};", idx.len());
+    }
+    let _ = writeln!(
+        r,
+        "/// Every variable, in declaration (ScalarVariable index) order."
+    );
     let _ = writeln!(r, "pub static VARIABLES: [Variable; {}] = [", vars.len());
     for v in vars {
         let f = |s: &Option<String>, default: &str| -> String {
@@ -478,5 +631,7 @@ fn rust_table(vars: &[Var], guid: &str, categories: &[String], model: &Element) 
 
 fn capital(s: &str) -> String {
     let mut c = s.chars();
-    c.next().map(|f| f.to_ascii_uppercase().to_string() + c.as_str()).unwrap_or_default()
+    c.next()
+        .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
+        .unwrap_or_default()
 }

@@ -11,7 +11,7 @@
     description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver's central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301."
     author="MotionCueing developers"
     copyright="MotionCueing developers"
-    license="MIT OR Apache-2.0">
+    license="MIT">
   <CoSimulation
       needsExecutionTool="false"
       canHandleVariableCommunicationStepSize="true"

@@ -80,17 +80,7 @@ pub fn body_rates_to_euler_rates(euler: Vector3<f64>) -> Matrix3<f64> {
     let (sf, cf) = euler.x.sin_cos();
     let ct = euler.y.cos();
     let tt = euler.y.tan();
-    Matrix3::new(
-        1.0,
-        sf * tt,
-        cf * tt,
-        0.0,
-        cf,
-        -sf,
-        0.0,
-        sf / ct,
-        cf / ct,
-    )
+    Matrix3::new(1.0, sf * tt, cf * tt, 0.0, cf, -sf, 0.0, sf / ct, cf / ct)
 }
 
 /// Euler rates → body rates, T_S⁻¹(β): `[p, q, r] = T_S⁻¹ · β̇`. Defined for every attitude.
@@ -125,8 +115,14 @@ mod tests {
     #[test]
     fn iso_conversion_is_an_involution_and_flips_y_z() {
         let v = Vector3::new(1.0, 2.0, 3.0);
-        assert_eq!(Frame::Iso8855.to_aerospace(v), Vector3::new(1.0, -2.0, -3.0));
-        assert_eq!(Frame::Iso8855.from_aerospace(Frame::Iso8855.to_aerospace(v)), v);
+        assert_eq!(
+            Frame::Iso8855.to_aerospace(v),
+            Vector3::new(1.0, -2.0, -3.0)
+        );
+        assert_eq!(
+            Frame::Iso8855.from_aerospace(Frame::Iso8855.to_aerospace(v)),
+            v
+        );
         assert_eq!(Frame::Aerospace.to_aerospace(v), v);
     }
 
@@ -186,6 +182,9 @@ mod tests {
         let want = -(m.transpose() * GRAVITY_INERTIAL);
         assert!((specific_force_at_rest(r, p) - want).norm() < EPS);
         // Level: the accelerometer reads 1 g upwards, i.e. −g along z-down.
-        assert_eq!(specific_force_at_rest(0.0, 0.0), Vector3::new(0.0, -0.0, -GRAVITY));
+        assert_eq!(
+            specific_force_at_rest(0.0, 0.0),
+            Vector3::new(0.0, -0.0, -GRAVITY)
+        );
     }
 }

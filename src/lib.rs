@@ -2,11 +2,13 @@
 #![deny(unsafe_code)]
 
 // The pipeline, in the order a vehicle sample travels through it.
+pub mod filters;
+pub mod fmi2;
 pub mod frames;
 pub mod limits;
 pub mod motion;
 pub mod params;
-pub mod filters;
 pub mod perception;
-pub mod washout;
+pub mod pipeline;
 pub mod variables;
+pub mod washout;

@@ -64,7 +64,10 @@ impl Envelope {
         }
         e.soft_zone = positive(src, "platform.softZone")?;
         if e.soft_zone >= 1.0 {
-            return Err(ParamError::new("platform.softZone", format!("must be < 1, got {}", e.soft_zone)));
+            return Err(ParamError::new(
+                "platform.softZone",
+                format!("must be < 1, got {}", e.soft_zone),
+            ));
         }
         e.bandwidth = positive(src, "platform.trackingBandwidth")?;
         Ok(e)
@@ -99,11 +102,23 @@ struct Axis {
 impl Axis {
     /// Advances one step towards demand (pd, vd); returns whether a limit shaped it.
     #[allow(clippy::too_many_arguments)]
-    fn step(&mut self, pd: f64, vd: f64, l: f64, vmax: f64, amax: f64, z: f64, w: f64, dt: f64) -> bool {
+    fn step(
+        &mut self,
+        pd: f64,
+        vd: f64,
+        l: f64,
+        vmax: f64,
+        amax: f64,
+        z: f64,
+        w: f64,
+        dt: f64,
+    ) -> bool {
         let (target, slope) = soft_clip(pd, l, z);
         let target_v = slope * vd;
         let mut limited = target != pd;
-        let bound = |room: f64| 0.5 * (-amax * dt + (amax * amax * dt * dt + 8.0 * amax * room.max(0.0)).sqrt());
+        let bound = |room: f64| {
+            0.5 * (-amax * dt + (amax * amax * dt * dt + 8.0 * amax * room.max(0.0)).sqrt())
+        };
         let hi = bound(l - self.p - 0.5 * self.v * dt);
         let lo = -bound(l + self.p + 0.5 * self.v * dt);
         // Pass-through: a demand that the envelope allows is reproduced exactly, provided the
@@ -153,7 +168,10 @@ pub struct OutputStage {
 impl OutputStage {
     /// A stage at neutral.
     pub fn new(envelope: Envelope) -> Self {
-        OutputStage { envelope, axes: [Axis::default(); 6] }
+        OutputStage {
+            envelope,
+            axes: [Axis::default(); 6],
+        }
     }
 
     /// Changes the limits (a tunable change), keeping the state. The next steps bring the
@@ -180,15 +198,30 @@ impl OutputStage {
                 (demand.attitude[i - 3], demand.attitude_rate[i - 3])
             };
             // A non-finite demand is treated as neutral: nothing non-finite reaches the platform.
-            let (pd, vd) = if pd.is_finite() && vd.is_finite() { (pd, vd) } else { (0.0, 0.0) };
-            limited |= self.axes[i].step(pd, vd, e.position[i], e.velocity[i], e.acceleration[i], e.soft_zone, w, dt);
+            let (pd, vd) = if pd.is_finite() && vd.is_finite() {
+                (pd, vd)
+            } else {
+                (0.0, 0.0)
+            };
+            limited |= self.axes[i].step(
+                pd,
+                vd,
+                e.position[i],
+                e.velocity[i],
+                e.acceleration[i],
+                e.soft_zone,
+                w,
+                dt,
+            );
         }
         (self.motion(), limited)
     }
 
     /// The commanded motion of the last step.
     pub fn motion(&self) -> PlatformMotion {
-        let g = |f: fn(&Axis) -> f64, o: usize| Vector3::new(f(&self.axes[o]), f(&self.axes[o + 1]), f(&self.axes[o + 2]));
+        let g = |f: fn(&Axis) -> f64, o: usize| {
+            Vector3::new(f(&self.axes[o]), f(&self.axes[o + 1]), f(&self.axes[o + 2]))
+        };
         PlatformMotion {
             position: g(|a| a.p, 0),
             velocity: g(|a| a.v, 0),
@@ -205,11 +238,21 @@ mod tests {
     use super::*;
 
     fn env(l: f64, v: f64, a: f64) -> Envelope {
-        Envelope { position: [l; 6], velocity: [v; 6], acceleration: [a; 6], soft_zone: 0.2, bandwidth: 5.0 }
+        Envelope {
+            position: [l; 6],
+            velocity: [v; 6],
+            acceleration: [a; 6],
+            soft_zone: 0.2,
+            bandwidth: 5.0,
+        }
     }
 
     fn demand_x(p: f64, v: f64) -> PlatformDemand {
-        PlatformDemand { position: Vector3::new(p, 0.0, 0.0), velocity: Vector3::new(v, 0.0, 0.0), ..Default::default() }
+        PlatformDemand {
+            position: Vector3::new(p, 0.0, 0.0),
+            velocity: Vector3::new(v, 0.0, 0.0),
+            ..Default::default()
+        }
     }
 
     /// A tiny deterministic PRNG (xorshift64*) for property tests without a dependency.
@@ -281,10 +324,17 @@ mod tests {
             for i in 0..3 {
                 for (x, v, a) in [
                     (m.position[i], m.velocity[i], m.acceleration[i]),
-                    (m.attitude[i], m.attitude_rate[i], m.attitude_acceleration[i]),
+                    (
+                        m.attitude[i],
+                        m.attitude_rate[i],
+                        m.attitude_acceleration[i],
+                    ),
                 ] {
                     assert!(x.abs() <= 0.5 && v.abs() <= 0.8 + 1e-12, "x={x} v={v}");
-                    assert!(a.abs() <= 5.0 * (1.0 + 1e-9) || a.abs() <= 5.0 + 1e-9, "a={a}");
+                    assert!(
+                        a.abs() <= 5.0 * (1.0 + 1e-9) || a.abs() <= 5.0 + 1e-9,
+                        "a={a}"
+                    );
                 }
                 // continuity: position moves at most V·dt per step
                 assert!((m.position[i] - prev.position[i]).abs() <= 0.8 * dt + 1e-12);
@@ -331,7 +381,11 @@ mod tests {
         let mut st = OutputStage::new(env(1.0, 1.0, 10.0));
         for _ in 0..100 {
             let (m, _) = st.step(&demand_x(f64::NAN, f64::INFINITY), 1e-3);
-            assert!(m.position.x.is_finite() && m.velocity.x.is_finite() && m.acceleration.x.is_finite());
+            assert!(
+                m.position.x.is_finite()
+                    && m.velocity.x.is_finite()
+                    && m.acceleration.x.is_finite()
+            );
         }
     }
 }

@@ -30,7 +30,10 @@ pub struct ParamError {
 
 impl ParamError {
     pub fn new(name: impl Into<String>, reason: impl Into<String>) -> Self {
-        ParamError { name: name.into(), reason: reason.into() }
+        ParamError {
+            name: name.into(),
+            reason: reason.into(),
+        }
     }
 }
 
@@ -45,19 +48,37 @@ impl std::error::Error for ParamError {}
 /// Reads a Real parameter that must be finite and strictly positive.
 pub fn positive(src: &dyn ParamSource, name: &str) -> Result<f64, ParamError> {
     let v = src.real(name);
-    if v.is_finite() && v > 0.0 { Ok(v) } else { Err(ParamError::new(name, format!("must be finite and > 0, got {v}"))) }
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::new(
+            name,
+            format!("must be finite and > 0, got {v}"),
+        ))
+    }
 }
 
 /// Reads a Real parameter that must be finite and ≥ 0.
 pub fn non_negative(src: &dyn ParamSource, name: &str) -> Result<f64, ParamError> {
     let v = src.real(name);
-    if v.is_finite() && v >= 0.0 { Ok(v) } else { Err(ParamError::new(name, format!("must be finite and >= 0, got {v}"))) }
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::new(
+            name,
+            format!("must be finite and >= 0, got {v}"),
+        ))
+    }
 }
 
 /// Reads a Real parameter that must be finite.
 pub fn finite(src: &dyn ParamSource, name: &str) -> Result<f64, ParamError> {
     let v = src.real(name);
-    if v.is_finite() { Ok(v) } else { Err(ParamError::new(name, format!("must be finite, got {v}"))) }
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ParamError::new(name, format!("must be finite, got {v}")))
+    }
 }
 
 #[cfg(test)]
@@ -72,10 +93,15 @@ pub(crate) mod test_support {
 
     impl Defaults {
         pub fn new() -> Self {
-            Defaults { overrides: HashMap::new() }
+            Defaults {
+                overrides: HashMap::new(),
+            }
         }
         pub fn with(mut self, name: &str, v: f64) -> Self {
-            assert!(crate::variables::lookup(name).is_some(), "{name} is not declared");
+            assert!(
+                crate::variables::lookup(name).is_some(),
+                "{name} is not declared"
+            );
             self.overrides.insert(name.to_string(), v);
             self
         }
@@ -83,7 +109,9 @@ pub(crate) mod test_support {
             if let Some(v) = self.overrides.get(name) {
                 return *v;
             }
-            crate::variables::lookup(name).unwrap_or_else(|| panic!("{name} is not declared in modelDescription/")).start
+            crate::variables::lookup(name)
+                .unwrap_or_else(|| panic!("{name} is not declared in modelDescription/"))
+                .start
         }
     }
 

@@ -71,9 +71,14 @@ pub fn lookup(name: &str) -> Option<&'static Variable> {
     VARIABLES.iter().find(|v| v.name == name)
 }
 
-/// The variable of a value reference in one slot, or `None`.
+/// The variable of a value reference in one slot, or `None` (constant time).
 pub fn by_vr(slot: Slot, vr: u32) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.slot() == slot && v.vr == vr)
+    let table: &[u16] = match slot {
+        Slot::Real => &REAL_INDEX,
+        Slot::Integer => &INTEGER_INDEX,
+        Slot::Boolean => &BOOLEAN_INDEX,
+    };
+    table.get(vr as usize).map(|&i| &VARIABLES[i as usize])
 }
 
 #[cfg(test)]
@@ -82,9 +87,14 @@ mod tests {
 
     #[test]
     fn value_references_are_dense_per_slot() {
-        for (slot, n) in [(Slot::Real, N_REAL), (Slot::Integer, N_INTEGER), (Slot::Boolean, N_BOOLEAN)] {
+        for (slot, n) in [
+            (Slot::Real, N_REAL),
+            (Slot::Integer, N_INTEGER),
+            (Slot::Boolean, N_BOOLEAN),
+        ] {
             for vr in 0..n as u32 {
-                assert!(by_vr(slot, vr).is_some(), "{slot:?} {vr}");
+                let v = by_vr(slot, vr).unwrap();
+                assert_eq!((v.slot(), v.vr), (slot, vr));
             }
             assert!(by_vr(slot, n as u32).is_none());
         }
@@ -92,9 +102,15 @@ mod tests {
 
     #[test]
     fn generated_constants_match_the_table() {
-        assert_eq!(lookup("vehicle.acceleration.x").unwrap().vr, real::VEHICLE_ACCELERATION_X);
+        assert_eq!(
+            lookup("vehicle.acceleration.x").unwrap().vr,
+            real::VEHICLE_ACCELERATION_X
+        );
         assert_eq!(lookup("algorithm").unwrap().vr, integer::ALGORITHM);
-        assert_eq!(lookup("status.limited").unwrap().vr, boolean::STATUS_LIMITED);
+        assert_eq!(
+            lookup("status.limited").unwrap().vr,
+            boolean::STATUS_LIMITED
+        );
     }
 
     #[test]

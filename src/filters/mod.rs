@@ -41,7 +41,13 @@ impl<const N: usize, const M: usize, const P: usize> StateSpace<N, M, P> {
     /// (integrators), where `A⁻¹(Φ − I)` would not. Then `Γ = Ψ B`.
     pub fn discretize(&self, h: f64) -> Discrete<N, M, P> {
         let (phi, psi) = exp_and_integral(&self.a, h);
-        Discrete { h, phi, gamma: psi * self.b, c: self.c, d: self.d }
+        Discrete {
+            h,
+            phi,
+            gamma: psi * self.b,
+            c: self.c,
+            d: self.d,
+        }
     }
 
     /// The DC gain `D − C A⁻¹ B`, or `None` when A is singular.
@@ -103,7 +109,10 @@ pub fn exp_and_integral<const N: usize>(
 /// (proper). Realised in controllable canonical form: `D` monic after division by its
 /// leading coefficient, `d = n_N`, `c_i = n_i − d·a_i`. Returns `None` if the leading
 /// denominator coefficient is zero or the lengths do not fit.
-pub fn from_transfer_function<const N: usize>(num: &[f64], den: &[f64]) -> Option<StateSpace<N, 1, 1>> {
+pub fn from_transfer_function<const N: usize>(
+    num: &[f64],
+    den: &[f64],
+) -> Option<StateSpace<N, 1, 1>> {
     if den.len() != N + 1 || num.len() > N + 1 || den[0] == 0.0 {
         return None;
     }
@@ -112,7 +121,11 @@ pub fn from_transfer_function<const N: usize>(num: &[f64], den: &[f64]) -> Optio
     let a = |i: usize| den[N - i] / lead;
     let n = |i: usize| {
         let off = N + 1 - num.len();
-        if N - i >= off { num[N - i - off] / lead } else { 0.0 }
+        if N - i >= off {
+            num[N - i - off] / lead
+        } else {
+            0.0
+        }
     };
     let d = n(N);
     let mut sys = StateSpace::<N, 1, 1> {
@@ -183,7 +196,10 @@ pub(crate) mod tests {
     use nalgebra::{SVector, Vector1};
 
     /// `C (jωI − A)⁻¹ B + D` of a SISO block, for frequency-response checks.
-    pub(crate) fn freq_response<const N: usize>(sys: &StateSpace<N, 1, 1>, w: f64) -> nalgebra::Complex<f64> {
+    pub(crate) fn freq_response<const N: usize>(
+        sys: &StateSpace<N, 1, 1>,
+        w: f64,
+    ) -> nalgebra::Complex<f64> {
         use nalgebra::{Complex, DMatrix};
         let c = |v: &f64| Complex::new(*v, 0.0);
         let a = DMatrix::from_iterator(N, N, sys.a.iter().map(c));
@@ -194,7 +210,12 @@ pub(crate) mod tests {
         (cm * x)[(0, 0)] + sys.d[0]
     }
 
-    fn run<const N: usize>(sys: &StateSpace<N, 1, 1>, h: f64, t_end: f64, u: f64) -> (f64, SVector<f64, N>) {
+    fn run<const N: usize>(
+        sys: &StateSpace<N, 1, 1>,
+        h: f64,
+        t_end: f64,
+        u: f64,
+    ) -> (f64, SVector<f64, N>) {
         let d = sys.discretize(h);
         let mut x = SVector::<f64, N>::zeros();
         let mut y = 0.0;
@@ -242,7 +263,8 @@ pub(crate) mod tests {
     fn transfer_function_realisation_matches_frequency_response() {
         // H(s) = (2s³ + s + 5)/(s³ + 4s² + 6s + 4) evaluated at s = jω both ways.
         use nalgebra::Complex;
-        let sys = from_transfer_function::<3>(&[2.0, 0.0, 1.0, 5.0], &[1.0, 4.0, 6.0, 4.0]).unwrap();
+        let sys =
+            from_transfer_function::<3>(&[2.0, 0.0, 1.0, 5.0], &[1.0, 4.0, 6.0, 4.0]).unwrap();
         for &w in &[0.1, 1.0, 7.0] {
             let s = Complex::new(0.0, w);
             let h_tf = (s * s * s * 2.0 + s + 5.0) / (s * s * s + s * s * 4.0 + s * 6.0 + 4.0);

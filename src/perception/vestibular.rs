@@ -29,13 +29,31 @@ pub struct Canal {
 impl Canal {
     /// Pitch and roll canals, [P] Table 4: threshold 2 °/s, τ_1 = 5.73 s (the pitch column's
     /// 5.37 is a typo, §9.5), τ_2 = 0.005 s, τ_a = 80 s, τ_L = 0.06 s.
-    pub const PITCH_ROLL: Canal = Canal { gain: 28.6479, tau_1: 5.73, tau_2: 0.005, tau_a: 80.0, tau_lead: 0.06 };
+    pub const PITCH_ROLL: Canal = Canal {
+        gain: 28.6479,
+        tau_1: 5.73,
+        tau_2: 0.005,
+        tau_a: 80.0,
+        tau_lead: 0.06,
+    };
     /// Yaw canal, [P] Table 4: threshold 1.6 °/s, τ_2 = 0.005 s (the 0.05 printed is a typo).
-    pub const YAW: Canal = Canal { gain: 35.8099, tau_1: 5.73, tau_2: 0.005, tau_a: 80.0, tau_lead: 0.06 };
+    pub const YAW: Canal = Canal {
+        gain: 35.8099,
+        tau_1: 5.73,
+        tau_2: 0.005,
+        tau_a: 80.0,
+        tau_lead: 0.06,
+    };
 
     /// The state-space realisation (3 states). `None` if a time constant is not positive.
     pub fn state_space(&self) -> Option<StateSpace<3, 1, 1>> {
-        let Canal { gain, tau_1, tau_2, tau_a, tau_lead } = *self;
+        let Canal {
+            gain,
+            tau_1,
+            tau_2,
+            tau_a,
+            tau_lead,
+        } = *self;
         if !(tau_1 > 0.0 && tau_2 > 0.0 && tau_a > 0.0 && tau_lead >= 0.0) {
             return None;
         }
@@ -69,10 +87,20 @@ pub struct Otolith {
 impl Otolith {
     /// Surge and sway, [P] Table 4: G_OTO = 4.71·B_1 (threshold 0.17 m/s²), A_0 = 0.1,
     /// B_0 = 0.2, B_1 = 62.5; K'_OTO = 0.0032 is dropped (set to 1), algorithms.md §4.1.
-    pub const SURGE_SWAY: Otolith = Otolith { gain: 4.71, a0: 0.1, b0: 0.2, b1: 62.5 };
+    pub const SURGE_SWAY: Otolith = Otolith {
+        gain: 4.71,
+        a0: 0.1,
+        b0: 0.2,
+        b1: 62.5,
+    };
     /// Heave, [P] Table 4: G_OTO = 2.8571 = 0.8/0.28 read as the mid-band gain; the table
     /// gives no B_1, so the surge value 62.5 is used (inference).
-    pub const HEAVE: Otolith = Otolith { gain: 2.8571, a0: 0.1, b0: 0.2, b1: 62.5 };
+    pub const HEAVE: Otolith = Otolith {
+        gain: 2.8571,
+        a0: 0.1,
+        b0: 0.2,
+        b1: 62.5,
+    };
 
     /// The state-space realisation (2 states). `None` if a pole is not positive.
     pub fn state_space(&self) -> Option<StateSpace<2, 1, 1>> {
@@ -100,7 +128,10 @@ mod tests {
             let one = Complex::new(1.0, 0.0);
             let h = s * s * (s * c.tau_lead + one) * (c.gain * c.tau_a * c.tau_1)
                 / ((s * c.tau_a + one) * (s * c.tau_1 + one) * (s * c.tau_2 + one));
-            assert!((freq_response(&sys, w) - h).norm() < 1e-9 * h.norm().max(1.0), "w={w}");
+            assert!(
+                (freq_response(&sys, w) - h).norm() < 1e-9 * h.norm().max(1.0),
+                "w={w}"
+            );
         }
         // Feed-through G τ_L / τ_2 = 12 G.
         assert!((sys.d[0] - 12.0 * c.gain).abs() < 1e-9);
@@ -124,7 +155,21 @@ mod tests {
 
     #[test]
     fn invalid_time_constants_are_refused() {
-        assert!(Canal { tau_2: 0.0, ..Canal::YAW }.state_space().is_none());
-        assert!(Otolith { b1: -1.0, ..Otolith::HEAVE }.state_space().is_none());
+        assert!(
+            Canal {
+                tau_2: 0.0,
+                ..Canal::YAW
+            }
+            .state_space()
+            .is_none()
+        );
+        assert!(
+            Otolith {
+                b1: -1.0,
+                ..Otolith::HEAVE
+            }
+            .state_space()
+            .is_none()
+        );
     }
 }

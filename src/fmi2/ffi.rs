@@ -1,0 +1,700 @@
+//! The 34 FMI 2.0 common and co-simulation functions, hand-written: the only `unsafe` code
+//! of the crate.
+//!
+//! Rules, once for all functions:
+//! - **Panics** never cross this boundary: every body runs under `catch_unwind`. A panic is
+//!   logged and becomes `fmi2Fatal` (the instance enters the fatal state), NULL from
+//!   `fmi2Instantiate`, or nothing for `fmi2FreeInstance`.
+//! - **NULL**: a NULL component gives `fmi2Error` (`fmi2FreeInstance(NULL)` is a no-op); a
+//!   NULL array with `n == 0` is fine, with `n > 0` it is `fmi2Error`. Slices are built only
+//!   from checked, non-NULL pointers.
+//! - **Enumerations** of the C API (`fmi2Type`, `fmi2StatusKind`) arrive as `int` and are
+//!   range-checked; they are never Rust enums at the boundary.
+//! - **Logging** calls the importer's variadic logger with the format `"%s"` and the message
+//!   as its argument, so no user text is ever a format string. The callbacks struct is
+//!   copied in `fmi2Instantiate`.
+//! - **Ownership**: the component is a `Box<Handle>` turned into a raw pointer by
+//!   `fmi2Instantiate` and back by `fmi2FreeInstance`; a magic number catches stale or
+//!   foreign pointers (best effort).
+#![allow(clippy::missing_safety_doc)]
+
+use super::instance::{Instance, LogFn, Status, StatusKind};
+use super::state::Call;
+use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+type Component = *mut c_void;
+type ValueReference = c_uint;
+type Fmi2Status = c_int;
+
+/// `fmi2CallbackLogger`: C-variadic; called only as `logger(env, name, status, category, "%s", msg)`.
+type Logger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
+
+/// `fmi2CallbackFunctions` (fmi2FunctionTypes.h), field order as in the header.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct CallbackFunctions {
+    logger: Option<Logger>,
+    allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
+    component_environment: *mut c_void,
+}
+
+const MAGIC: u64 = 0x4d6f_7469_6f6e_4375; // "MotionCu"
+
+struct Handle {
+    magic: u64,
+    inst: Instance,
+}
+
+/// The handle behind a component pointer, or `None` for NULL or a foreign pointer.
+unsafe fn handle<'a>(c: Component) -> Option<&'a mut Handle> {
+    let h = c as *mut Handle;
+    if h.is_null() || !(h as usize).is_multiple_of(std::mem::align_of::<Handle>()) {
+        return None;
+    }
+    // SAFETY: non-NULL and aligned; a pointer from fmi2Instantiate points to a live Handle
+    // until fmi2FreeInstance. Anything else is the importer's undefined behaviour; the magic
+    // number makes a stale or foreign pointer likely to be caught.
+    let h = unsafe { &mut *h };
+    (h.magic == MAGIC).then_some(h)
+}
+
+/// A slice from a C array, or `None` if it is NULL with `n > 0`.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: the importer passes an array of n elements (FMI 2.0 §2.1).
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// A mutable slice from a C array, or `None` if it is NULL with `n > 0`.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: as for `slice`, and the importer owns the array exclusively for the call.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+/// A C string as UTF-8, or `None` if NULL or not UTF-8.
+unsafe fn string<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: a non-NULL fmi2String is NUL-terminated (FMI 2.0 §2.1.2).
+    unsafe { CStr::from_ptr(p) }.to_str().ok()
+}
+
+fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "panic".into())
+}
+
+/// Runs `body` on the instance behind `c` under the panic boundary.
+unsafe fn with(
+    c: Component,
+    fname: &str,
+    body: impl FnOnce(&mut Instance) -> Status,
+) -> Fmi2Status {
+    let Some(h) = (unsafe { handle(c) }) else {
+        return Status::Error as c_int;
+    };
+    match catch_unwind(AssertUnwindSafe(|| body(&mut h.inst))) {
+        Ok(s) => s as c_int,
+        Err(p) => {
+            let msg = format!(
+                "{fname}: internal error (panic: {}); the instance is unusable",
+                panic_message(&*p)
+            );
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                h.inst.log(Status::Fatal, "logStatusFatal", &msg);
+                h.inst.finish(Status::Fatal);
+            }));
+            Status::Fatal as c_int
+        }
+    }
+}
+
+/// Logs the call when `logFmiCalls` is on (the arguments are formatted only then).
+macro_rules! log_call {
+    ($inst:expr, $($arg:tt)*) => {
+        if $inst.logs_calls() {
+            let msg = format!($($arg)*);
+            $inst.log(Status::Ok, "logFmiCalls", &msg);
+        }
+    };
+}
+
+fn null_error(inst: &mut Instance, fname: &str, what: &str) -> Status {
+    let msg = format!("{fname}: {what} is NULL");
+    let s = Status::Error;
+    inst.log(s, "logStatusError", &msg);
+    inst.finish(s)
+}
+
+// ---------------------------------------------------------------------------------------
+// Inquiry
+
+#[unsafe(export_name = "fmi2GetTypesPlatform")]
+pub extern "C" fn fmi2_get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[unsafe(export_name = "fmi2GetVersion")]
+pub extern "C" fn fmi2_get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+#[unsafe(export_name = "fmi2SetDebugLogging")]
+pub unsafe extern "C" fn fmi2_set_debug_logging(
+    c: Component,
+    on: c_int,
+    n: usize,
+    categories: *const *const c_char,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2SetDebugLogging", |inst| {
+            log_call!(inst, "fmi2SetDebugLogging(loggingOn={on}, nCategories={n})");
+            let Some(ptrs) = slice(categories, n) else {
+                return null_error(inst, "fmi2SetDebugLogging", "categories");
+            };
+            let mut names = Vec::with_capacity(n);
+            for &p in ptrs {
+                match string(p) {
+                    Some(s) => names.push(s),
+                    None => {
+                        return null_error(
+                            inst,
+                            "fmi2SetDebugLogging",
+                            "a category (or it is not UTF-8)",
+                        );
+                    }
+                }
+            }
+            inst.set_debug_logging(on != 0, &names)
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Life cycle
+
+#[unsafe(export_name = "fmi2Instantiate")]
+pub unsafe extern "C" fn fmi2_instantiate(
+    instance_name: *const c_char,
+    fmu_type: c_int,
+    guid: *const c_char,
+    resource_location: *const c_char,
+    functions: *const CallbackFunctions,
+    _visible: c_int,
+    logging_on: c_int,
+) -> Component {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-NULL; FMI 2.0.5: valid only during this call, so it is copied.
+        let cb: CallbackFunctions = unsafe { *functions };
+        let Some(logger) = cb.logger else {
+            return std::ptr::null_mut();
+        };
+        let name = unsafe { string(instance_name) }.unwrap_or("");
+        let c_name = CString::new(name).unwrap_or_default();
+        let env = cb.component_environment;
+        let log: LogFn = Box::new(move |status, category, msg| {
+            let cat = CString::new(category).unwrap_or_default();
+            let msg = CString::new(msg.replace('\0', " ")).unwrap_or_default();
+            // SAFETY: the importer's logger, called as fmi2CallbackLogger with the format
+            // "%s" and one NUL-terminated string argument.
+            unsafe {
+                logger(
+                    env,
+                    c_name.as_ptr(),
+                    status as c_int,
+                    cat.as_ptr(),
+                    c"%s".as_ptr(),
+                    msg.as_ptr(),
+                )
+            };
+        });
+        let guid = unsafe { string(guid) }.unwrap_or("");
+        let mut log = log;
+        if fmu_type != 0 && fmu_type != 1 {
+            log(
+                Status::Error,
+                "logStatusError",
+                &format!("fmi2Instantiate: fmuType = {fmu_type} is not a fmi2Type"),
+            );
+            return std::ptr::null_mut();
+        }
+        let resources = unsafe { string(resource_location) }.map(String::from);
+        let Some(mut inst) = Instance::new(name, fmu_type == 1, guid, logging_on != 0, log) else {
+            return std::ptr::null_mut();
+        };
+        // This FMU reads no resources; an unusable location is reported, not refused.
+        match resources.as_deref().map(super::instance::resource_path) {
+            Some(Some(p)) => inst.log(
+                Status::Ok,
+                "logEvents",
+                &format!("resources at {}", p.display()),
+            ),
+            Some(None) => inst.log(
+                Status::Ok,
+                "logEvents",
+                "fmuResourceLocation is not a local file URI; no resources are needed",
+            ),
+            None => {}
+        }
+        Box::into_raw(Box::new(Handle { magic: MAGIC, inst })) as Component
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+#[unsafe(export_name = "fmi2FreeInstance")]
+pub unsafe extern "C" fn fmi2_free_instance(c: Component) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        if let Some(h) = unsafe { handle(c) } {
+            log_call!(h.inst, "fmi2FreeInstance()");
+            h.magic = 0;
+            // SAFETY: the pointer came from Box::into_raw in fmi2Instantiate and is freed once.
+            drop(unsafe { Box::from_raw(h as *mut Handle) });
+        }
+    }));
+}
+
+#[unsafe(export_name = "fmi2SetupExperiment")]
+pub unsafe extern "C" fn fmi2_setup_experiment(
+    c: Component,
+    tol_defined: c_int,
+    tol: f64,
+    start: f64,
+    stop_defined: c_int,
+    stop: f64,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2SetupExperiment", |inst| {
+            log_call!(
+                inst,
+                "fmi2SetupExperiment(toleranceDefined={tol_defined}, tolerance={tol}, startTime={start}, stopTimeDefined={stop_defined}, stopTime={stop})"
+            );
+            inst.setup_experiment(
+                (tol_defined != 0).then_some(tol),
+                start,
+                (stop_defined != 0).then_some(stop),
+            )
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2EnterInitializationMode")]
+pub unsafe extern "C" fn fmi2_enter_initialization_mode(c: Component) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2EnterInitializationMode", |inst| {
+            log_call!(inst, "fmi2EnterInitializationMode()");
+            inst.enter_initialization_mode()
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2ExitInitializationMode")]
+pub unsafe extern "C" fn fmi2_exit_initialization_mode(c: Component) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2ExitInitializationMode", |inst| {
+            log_call!(inst, "fmi2ExitInitializationMode()");
+            inst.exit_initialization_mode()
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2Terminate")]
+pub unsafe extern "C" fn fmi2_terminate(c: Component) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2Terminate", |inst| {
+            log_call!(inst, "fmi2Terminate()");
+            inst.terminate()
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2Reset")]
+pub unsafe extern "C" fn fmi2_reset(c: Component) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2Reset", |inst| {
+            log_call!(inst, "fmi2Reset()");
+            inst.reset()
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Values
+
+macro_rules! getter {
+    ($export:literal, $fn:ident, $c_ty:ty, $method:ident) => {
+        #[unsafe(export_name = $export)]
+        pub unsafe extern "C" fn $fn(
+            c: Component,
+            vr: *const ValueReference,
+            n: usize,
+            value: *mut $c_ty,
+        ) -> Fmi2Status {
+            unsafe {
+                with(c, $export, |inst| {
+                    log_call!(inst, "{}(nvr={n})", $export);
+                    let (Some(vr), Some(out)) = (slice(vr, n), slice_mut(value, n)) else {
+                        return null_error(inst, $export, "vr or value");
+                    };
+                    inst.$method(vr, out)
+                })
+            }
+        }
+    };
+}
+
+macro_rules! setter {
+    ($export:literal, $fn:ident, $c_ty:ty, $method:ident) => {
+        #[unsafe(export_name = $export)]
+        pub unsafe extern "C" fn $fn(
+            c: Component,
+            vr: *const ValueReference,
+            n: usize,
+            value: *const $c_ty,
+        ) -> Fmi2Status {
+            unsafe {
+                with(c, $export, |inst| {
+                    log_call!(inst, "{}(nvr={n})", $export);
+                    let (Some(vr), Some(v)) = (slice(vr, n), slice(value, n)) else {
+                        return null_error(inst, $export, "vr or value");
+                    };
+                    inst.$method(vr, v)
+                })
+            }
+        }
+    };
+}
+
+getter!("fmi2GetReal", fmi2_get_real, f64, get_real);
+getter!("fmi2GetInteger", fmi2_get_integer, c_int, get_integer);
+getter!("fmi2GetBoolean", fmi2_get_boolean, c_int, get_boolean);
+setter!("fmi2SetReal", fmi2_set_real, f64, set_real);
+setter!("fmi2SetInteger", fmi2_set_integer, c_int, set_integer);
+setter!("fmi2SetBoolean", fmi2_set_boolean, c_int, set_boolean);
+
+#[unsafe(export_name = "fmi2GetString")]
+pub unsafe extern "C" fn fmi2_get_string(
+    c: Component,
+    vr: *const ValueReference,
+    n: usize,
+    value: *mut *const c_char,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2GetString", |inst| {
+            let (Some(vr), Some(_)) = (slice(vr, n), slice_mut(value, n)) else {
+                return null_error(inst, "fmi2GetString", "vr or value");
+            };
+            inst.get_string(vr)
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2SetString")]
+pub unsafe extern "C" fn fmi2_set_string(
+    c: Component,
+    vr: *const ValueReference,
+    n: usize,
+    value: *const *const c_char,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2SetString", |inst| {
+            let (Some(vr), Some(_)) = (slice(vr, n), slice(value, n)) else {
+                return null_error(inst, "fmi2SetString", "vr or value");
+            };
+            inst.set_string(vr)
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// FMU state (not offered yet: canGetAndSetFMUstate = canSerializeFMUstate = false)
+
+const NO_STATE: &str = "canGetAndSetFMUstate and canSerializeFMUstate are false for this FMU";
+
+#[unsafe(export_name = "fmi2GetFMUstate")]
+pub unsafe extern "C" fn fmi2_get_fmu_state(c: Component, _state: *mut *mut c_void) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2GetFMUstate", |inst| {
+            inst.unsupported(Call::GetFmuState, "fmi2GetFMUstate", NO_STATE)
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2SetFMUstate")]
+pub unsafe extern "C" fn fmi2_set_fmu_state(c: Component, _state: *mut c_void) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2SetFMUstate", |inst| {
+            inst.unsupported(Call::SetFmuState, "fmi2SetFMUstate", NO_STATE)
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2FreeFMUstate")]
+pub unsafe extern "C" fn fmi2_free_fmu_state(c: Component, _state: *mut *mut c_void) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2FreeFMUstate", |inst| {
+            inst.unsupported(Call::SetFmuState, "fmi2FreeFMUstate", NO_STATE)
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2SerializedFMUstateSize")]
+pub unsafe extern "C" fn fmi2_serialized_fmu_state_size(
+    c: Component,
+    _state: *mut c_void,
+    _size: *mut usize,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2SerializedFMUstateSize", |inst| {
+            inst.unsupported(Call::SetFmuState, "fmi2SerializedFMUstateSize", NO_STATE)
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2SerializeFMUstate")]
+pub unsafe extern "C" fn fmi2_serialize_fmu_state(
+    c: Component,
+    _state: *mut c_void,
+    _bytes: *mut c_char,
+    _size: usize,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2SerializeFMUstate", |inst| {
+            inst.unsupported(Call::SetFmuState, "fmi2SerializeFMUstate", NO_STATE)
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2DeSerializeFMUstate")]
+pub unsafe extern "C" fn fmi2_de_serialize_fmu_state(
+    c: Component,
+    _bytes: *const c_char,
+    _size: usize,
+    _state: *mut *mut c_void,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2DeSerializeFMUstate", |inst| {
+            inst.unsupported(Call::SetFmuState, "fmi2DeSerializeFMUstate", NO_STATE)
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Derivatives (not offered)
+
+#[unsafe(export_name = "fmi2GetDirectionalDerivative")]
+pub unsafe extern "C" fn fmi2_get_directional_derivative(
+    c: Component,
+    _unknown: *const ValueReference,
+    _n_unknown: usize,
+    _known: *const ValueReference,
+    _n_known: usize,
+    _dv_known: *const f64,
+    _dv_unknown: *mut f64,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2GetDirectionalDerivative", |inst| {
+            inst.unsupported(
+                Call::GetDirectionalDerivative,
+                "fmi2GetDirectionalDerivative",
+                "providesDirectionalDerivative is false",
+            )
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2SetRealInputDerivatives")]
+pub unsafe extern "C" fn fmi2_set_real_input_derivatives(
+    c: Component,
+    _vr: *const ValueReference,
+    _n: usize,
+    _order: *const c_int,
+    _value: *const f64,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2SetRealInputDerivatives", |inst| {
+            inst.unsupported(
+                Call::SetRealInputDerivatives,
+                "fmi2SetRealInputDerivatives",
+                "canInterpolateInputs is false: inputs are held over each step",
+            )
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2GetRealOutputDerivatives")]
+pub unsafe extern "C" fn fmi2_get_real_output_derivatives(
+    c: Component,
+    _vr: *const ValueReference,
+    _n: usize,
+    _order: *const c_int,
+    _value: *mut f64,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2GetRealOutputDerivatives", |inst| {
+            inst.unsupported(
+                Call::GetRealOutputDerivatives,
+                "fmi2GetRealOutputDerivatives",
+                "maxOutputDerivativeOrder is 0",
+            )
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Stepping and status
+
+#[unsafe(export_name = "fmi2DoStep")]
+pub unsafe extern "C" fn fmi2_do_step(
+    c: Component,
+    t: f64,
+    h: f64,
+    _no_prior: c_int,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2DoStep", |inst| {
+            log_call!(
+                inst,
+                "fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h})"
+            );
+            inst.do_step(t, h)
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2CancelStep")]
+pub unsafe extern "C" fn fmi2_cancel_step(c: Component) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2CancelStep", |inst| {
+            inst.unsupported(
+                Call::CancelStep,
+                "fmi2CancelStep",
+                "fmi2DoStep is synchronous",
+            )
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2GetStatus")]
+pub unsafe extern "C" fn fmi2_get_status(
+    c: Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2GetStatus", |inst| {
+            if value.is_null() {
+                return null_error(inst, "fmi2GetStatus", "value");
+            }
+            match inst.status_kind("fmi2GetStatus", kind) {
+                Ok(k) => inst.no_status("fmi2GetStatus", k),
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2GetRealStatus")]
+pub unsafe extern "C" fn fmi2_get_real_status(
+    c: Component,
+    kind: c_int,
+    value: *mut f64,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2GetRealStatus", |inst| {
+            if value.is_null() {
+                return null_error(inst, "fmi2GetRealStatus", "value");
+            }
+            match inst.status_kind("fmi2GetRealStatus", kind) {
+                Ok(StatusKind::LastSuccessfulTime) => {
+                    *value = inst.last_successful_time();
+                    Status::Ok
+                }
+                Ok(k) => inst.no_status("fmi2GetRealStatus", k),
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2GetIntegerStatus")]
+pub unsafe extern "C" fn fmi2_get_integer_status(
+    c: Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2GetIntegerStatus", |inst| {
+            if value.is_null() {
+                return null_error(inst, "fmi2GetIntegerStatus", "value");
+            }
+            match inst.status_kind("fmi2GetIntegerStatus", kind) {
+                Ok(k) => inst.no_status("fmi2GetIntegerStatus", k),
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2GetBooleanStatus")]
+pub unsafe extern "C" fn fmi2_get_boolean_status(
+    c: Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2GetBooleanStatus", |inst| {
+            if value.is_null() {
+                return null_error(inst, "fmi2GetBooleanStatus", "value");
+            }
+            match inst.status_kind("fmi2GetBooleanStatus", kind) {
+                Ok(StatusKind::Terminated) => {
+                    // The FMU never asks the master to stop.
+                    *value = 0;
+                    Status::Ok
+                }
+                Ok(k) => inst.no_status("fmi2GetBooleanStatus", k),
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+#[unsafe(export_name = "fmi2GetStringStatus")]
+pub unsafe extern "C" fn fmi2_get_string_status(
+    c: Component,
+    kind: c_int,
+    value: *mut *const c_char,
+) -> Fmi2Status {
+    unsafe {
+        with(c, "fmi2GetStringStatus", |inst| {
+            if value.is_null() {
+                return null_error(inst, "fmi2GetStringStatus", "value");
+            }
+            match inst.status_kind("fmi2GetStringStatus", kind) {
+                Ok(k) => inst.no_status("fmi2GetStringStatus", k),
+                Err(s) => s,
+            }
+        })
+    }
+}

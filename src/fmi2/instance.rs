@@ -1,0 +1,897 @@
+//! One FMU instance, in safe Rust: the FMI 2.0 semantics without a single pointer.
+//!
+//! `ffi.rs` turns each C call into one call of a method here. Every method begins with
+//! [`Instance::begin`], which checks the state machine, and ends in [`Instance::finish`],
+//! which applies the one escalation rule: a call that returns `Error` puts the instance in
+//! the error state, `Fatal` in the fatal state.
+
+use super::state::{Call, ModelState, allowed};
+use crate::frames::Frame;
+use crate::params::ParamSource;
+use crate::pipeline::{Inputs, Outputs, Pipeline};
+use crate::variables::{
+    self as vars, Causality, Kind, LOG_CATEGORIES, N_BOOLEAN, N_INTEGER, N_REAL, Slot, Variability,
+};
+use nalgebra::Vector3;
+
+/// `fmi2Status`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// `fmi2StatusKind`, read as an integer at the boundary.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+}
+
+impl StatusKind {
+    pub fn from_fmi(v: i32) -> Option<Self> {
+        Some(match v {
+            0 => StatusKind::DoStepStatus,
+            1 => StatusKind::PendingStatus,
+            2 => StatusKind::LastSuccessfulTime,
+            3 => StatusKind::Terminated,
+            _ => return None,
+        })
+    }
+}
+
+/// The logger: status, category, message. The FFI layer forwards it to the importer's
+/// callback (with the format `"%s"`); tests capture it.
+pub type LogFn = Box<dyn FnMut(Status, &str, &str)>;
+
+/// The values of every variable, one array per base type, indexed by value reference.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values {
+    pub real: [f64; N_REAL],
+    pub integer: [i32; N_INTEGER],
+    pub boolean: [bool; N_BOOLEAN],
+}
+
+impl Values {
+    /// The start values of modelDescription.xml ("burned in"); outputs start at 0.
+    pub fn defaults() -> Self {
+        let mut v = Values {
+            real: [0.0; N_REAL],
+            integer: [0; N_INTEGER],
+            boolean: [false; N_BOOLEAN],
+        };
+        for var in vars::VARIABLES.iter() {
+            let start = if var.start.is_nan() { 0.0 } else { var.start };
+            match var.slot() {
+                Slot::Real => v.real[var.vr as usize] = start,
+                Slot::Integer => v.integer[var.vr as usize] = start as i32,
+                Slot::Boolean => v.boolean[var.vr as usize] = start != 0.0,
+            }
+        }
+        v
+    }
+}
+
+impl ParamSource for Values {
+    fn real(&self, name: &str) -> f64 {
+        self.real[declared(name, Slot::Real).vr as usize]
+    }
+    fn integer(&self, name: &str) -> i32 {
+        self.integer[declared(name, Slot::Integer).vr as usize]
+    }
+    fn boolean(&self, name: &str) -> bool {
+        self.boolean[declared(name, Slot::Boolean).vr as usize]
+    }
+}
+
+fn declared(name: &str, slot: Slot) -> &'static vars::Variable {
+    match vars::lookup(name) {
+        Some(v) if v.slot() == slot => v,
+        _ => panic!("parameter {name} ({slot:?}) is not declared in modelDescription/"),
+    }
+}
+
+/// One instance of the FMU.
+pub struct Instance {
+    name: String,
+    log: LogFn,
+    /// Debug categories switched on (errors and warnings are always reported).
+    enabled: [bool; LOG_CATEGORIES.len()],
+    state: ModelState,
+    values: Values,
+    pipeline: Option<Pipeline>,
+    start_time: f64,
+    stop_time: Option<f64>,
+    time: f64,
+    retune_pending: bool,
+}
+
+const REL_TIME_TOL: f64 = 1e-8;
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= REL_TIME_TOL * a.abs().max(b.abs()).max(1.0)
+}
+
+impl Instance {
+    /// `fmi2Instantiate` after the pointer checks: checks the arguments, burns in the
+    /// start values. On failure the error has been logged and `None` is returned.
+    pub fn new(
+        name: &str,
+        co_simulation: bool,
+        guid: &str,
+        logging_on: bool,
+        mut log: LogFn,
+    ) -> Option<Self> {
+        let fail = |log: &mut LogFn, msg: &str| {
+            log(
+                Status::Error,
+                "logStatusError",
+                &format!("fmi2Instantiate: {msg}"),
+            );
+            None
+        };
+        if name.trim().is_empty() {
+            return fail(
+                &mut log,
+                "instanceName must contain a character that is not white space",
+            );
+        }
+        if !co_simulation {
+            return fail(
+                &mut log,
+                "this FMU supports Co-Simulation only (fmuType = fmi2CoSimulation)",
+            );
+        }
+        if guid != vars::GUID {
+            return fail(
+                &mut log,
+                &format!(
+                    "Wrong GUID {guid:?}: this binary is {} (is the modelDescription.xml of another build?)",
+                    vars::GUID
+                ),
+            );
+        }
+        Some(Instance {
+            name: name.to_string(),
+            log,
+            enabled: [logging_on; LOG_CATEGORIES.len()],
+            state: ModelState::Instantiated,
+            values: Values::defaults(),
+            pipeline: None,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            retune_pending: false,
+        })
+    }
+
+    /// The instance name given to `fmi2Instantiate`.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The current state.
+    pub fn state(&self) -> ModelState {
+        self.state
+    }
+
+    /// Logs `msg`. Errors, warnings and the like always reach the importer; debug
+    /// categories only while switched on.
+    pub fn log(&mut self, status: Status, category: &str, msg: &str) {
+        let cat = match status {
+            Status::Ok | Status::Pending => category,
+            Status::Warning => "logStatusWarning",
+            Status::Discard => "logStatusDiscard",
+            Status::Error => "logStatusError",
+            Status::Fatal => "logStatusFatal",
+        };
+        let on = status != Status::Ok
+            || LOG_CATEGORIES
+                .iter()
+                .position(|c| *c == cat)
+                .is_some_and(|i| self.enabled[i]);
+        if on {
+            (self.log)(status, cat, msg);
+        }
+    }
+
+    /// Whether FMI calls are being logged (`logFmiCalls`).
+    pub fn logs_calls(&self) -> bool {
+        LOG_CATEGORIES
+            .iter()
+            .position(|c| *c == "logFmiCalls")
+            .is_some_and(|i| self.enabled[i])
+    }
+
+    /// Logs `msg` as an error and applies the escalation rule: the instance enters the error state.
+    fn fail(&mut self, msg: &str) -> Status {
+        self.log(Status::Error, "logStatusError", msg);
+        self.finish(Status::Error)
+    }
+
+    /// Checks that `call` is allowed in the current state.
+    fn begin(&mut self, call: Call, fname: &str) -> Result<(), Status> {
+        if allowed(call).contains(&self.state) {
+            Ok(())
+        } else {
+            let msg = format!(
+                "{fname}: Illegal call sequence (the instance is in state {:?})",
+                self.state
+            );
+            Err(self.fail(&msg))
+        }
+    }
+
+    /// The escalation rule: Error → error state, Fatal → fatal state.
+    pub fn finish(&mut self, status: Status) -> Status {
+        match status {
+            Status::Error => self.state = ModelState::Error,
+            Status::Fatal => self.state = ModelState::Fatal,
+            _ => {}
+        }
+        status
+    }
+
+    /// `fmi2SetDebugLogging`. An empty `categories` means all categories.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        if let Err(s) = self.begin(Call::SetDebugLogging, "fmi2SetDebugLogging") {
+            return s;
+        }
+        if let Some(bad) = categories.iter().find(|c| !LOG_CATEGORIES.contains(c)) {
+            let msg = format!(
+                "fmi2SetDebugLogging: unknown log category {bad:?}; known are {LOG_CATEGORIES:?}"
+            );
+            return self.fail(&msg);
+        }
+        let all = categories.is_empty() || categories.contains(&"logAll");
+        for (i, c) in LOG_CATEGORIES.iter().enumerate() {
+            if all || categories.contains(c) {
+                self.enabled[i] = on;
+            }
+        }
+        Status::Ok
+    }
+
+    /// `fmi2SetupExperiment`. The tolerance is not used (the algorithms are discretised
+    /// exactly or at a fixed internal step).
+    pub fn setup_experiment(
+        &mut self,
+        _tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
+        if let Err(s) = self.begin(Call::SetupExperiment, "fmi2SetupExperiment") {
+            return s;
+        }
+        if !start.is_finite() || stop.is_some_and(|s| !(s.is_finite() && s >= start)) {
+            let msg = format!(
+                "fmi2SetupExperiment: startTime {start} and stopTime {stop:?} must be finite with stopTime >= startTime"
+            );
+            return self.fail(&msg);
+        }
+        self.start_time = start;
+        self.stop_time = stop;
+        self.time = start;
+        Status::Ok
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.begin(Call::EnterInitializationMode, "fmi2EnterInitializationMode") {
+            return s;
+        }
+        self.state = ModelState::InitializationMode;
+        Status::Ok
+    }
+
+    /// `fmi2ExitInitializationMode`: checks every parameter and designs the algorithm.
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.begin(Call::ExitInitializationMode, "fmi2ExitInitializationMode") {
+            return s;
+        }
+        match Pipeline::new(&self.values) {
+            Ok(p) => {
+                self.pipeline = Some(p);
+                self.publish();
+                self.retune_pending = false;
+                self.state = ModelState::StepComplete;
+                let msg = format!(
+                    "initialised: algorithm {}, frame {}",
+                    self.values.integer[vars::integer::ALGORITHM as usize],
+                    self.values.integer[vars::integer::FRAME as usize]
+                );
+                self.log(Status::Ok, "logEvents", &msg);
+                Status::Ok
+            }
+            Err(e) => {
+                let msg = format!("fmi2ExitInitializationMode: {e}");
+                self.fail(&msg)
+            }
+        }
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> Status {
+        if let Err(s) = self.begin(Call::Terminate, "fmi2Terminate") {
+            return s;
+        }
+        self.state = ModelState::Terminated;
+        Status::Ok
+    }
+
+    /// `fmi2Reset`: back to the state after `fmi2Instantiate`, every variable at its start.
+    pub fn reset(&mut self) -> Status {
+        if let Err(s) = self.begin(Call::Reset, "fmi2Reset") {
+            return s;
+        }
+        self.values = Values::defaults();
+        self.pipeline = None;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.time = 0.0;
+        self.retune_pending = false;
+        self.state = ModelState::Instantiated;
+        Status::Ok
+    }
+
+    fn check_vr(
+        &mut self,
+        fname: &str,
+        slot: Slot,
+        vr: u32,
+    ) -> Result<&'static vars::Variable, Status> {
+        vars::by_vr(slot, vr).ok_or_else(|| {
+            let msg = format!("{fname}: unknown value reference {vr} ({slot:?})");
+            self.fail(&msg)
+        })
+    }
+
+    /// `fmi2GetReal` (and the other getters through [`Instance::get`]).
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        self.get(vrs, out, Slot::Real, "fmi2GetReal", |v, vr| v.real[vr])
+    }
+
+    /// `fmi2GetInteger`.
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.get(vrs, out, Slot::Integer, "fmi2GetInteger", |v, vr| {
+            v.integer[vr]
+        })
+    }
+
+    /// `fmi2GetBoolean`.
+    /// Booleans are `fmi2Boolean` integers: 1 for true, 0 for false.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.get(vrs, out, Slot::Boolean, "fmi2GetBoolean", |v, vr| {
+            i32::from(v.boolean[vr])
+        })
+    }
+
+    /// `fmi2GetString`: this FMU has no String variables, so any value reference is unknown.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Status {
+        if let Err(s) = self.begin(Call::Get, "fmi2GetString") {
+            return s;
+        }
+        match vrs.first() {
+            None => Status::Ok,
+            Some(vr) => {
+                let msg = format!(
+                    "fmi2GetString: unknown value reference {vr}: this FMU has no String variables"
+                );
+                self.fail(&msg)
+            }
+        }
+    }
+
+    fn get<T: Copy>(
+        &mut self,
+        vrs: &[u32],
+        out: &mut [T],
+        slot: Slot,
+        fname: &str,
+        read: fn(&Values, usize) -> T,
+    ) -> Status {
+        if let Err(s) = self.begin(Call::Get, fname) {
+            return s;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.check_vr(fname, slot, *vr) {
+                return s;
+            }
+            *o = read(&self.values, *vr as usize);
+        }
+        Status::Ok
+    }
+
+    /// Whether `var` may be set now (FMI 2.0.4 §4.2.4, conditions 1, 3 and 6).
+    fn settable(&self, var: &vars::Variable) -> Result<(), String> {
+        match (var.causality, self.state) {
+            (Causality::Output, _) => Err("it is an output".into()),
+            (Causality::Parameter, ModelState::StepComplete)
+                if var.variability == Variability::Fixed =>
+            {
+                Err(
+                    "it is a fixed parameter and can only be set before fmi2ExitInitializationMode"
+                        .into(),
+                )
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// `fmi2SetReal`. A non-finite value, or one outside the variable's [min, max], is
+    /// refused: for an input the last good value is kept and `fmi2Warning` returned; for a
+    /// parameter it is `fmi2Error`.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        if let Err(s) = self.begin(Call::Set, "fmi2SetReal") {
+            return s;
+        }
+        let mut status = Status::Ok;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = match self.check_vr("fmi2SetReal", Slot::Real, vr) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(why) = self.settable(var) {
+                let msg = format!("fmi2SetReal: {} cannot be set now: {why}", var.name);
+                return self.fail(&msg);
+            }
+            if !(x.is_finite() && x >= var.min && x <= var.max) {
+                let msg = format!(
+                    "fmi2SetReal: {} = {x} refused: it must be finite and within [{}, {}] {}",
+                    var.name, var.min, var.max, var.unit
+                );
+                if var.causality == Causality::Input {
+                    let msg = format!(
+                        "{msg}; the last good value {} is kept",
+                        self.values.real[vr as usize]
+                    );
+                    self.log(Status::Warning, "logStatusWarning", &msg);
+                    status = status.max(Status::Warning);
+                    continue;
+                }
+                return self.fail(&msg);
+            }
+            self.values.real[vr as usize] = x;
+            self.note_parameter_change(var);
+        }
+        status
+    }
+
+    /// `fmi2SetInteger` (Integer and Enumeration variables).
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        if let Err(s) = self.begin(Call::Set, "fmi2SetInteger") {
+            return s;
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = match self.check_vr("fmi2SetInteger", Slot::Integer, vr) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(why) = self.settable(var) {
+                let msg = format!("fmi2SetInteger: {} cannot be set now: {why}", var.name);
+                return self.fail(&msg);
+            }
+            let xf = f64::from(x);
+            if var.kind == Kind::Integer && !(xf >= var.min && xf <= var.max) {
+                let msg = format!(
+                    "fmi2SetInteger: {} = {x} refused: it must be within [{}, {}]",
+                    var.name, var.min, var.max
+                );
+                return self.fail(&msg);
+            }
+            self.values.integer[vr as usize] = x;
+            self.note_parameter_change(var);
+        }
+        Status::Ok
+    }
+
+    /// `fmi2SetBoolean`: any non-zero `fmi2Boolean` is true.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        if let Err(s) = self.begin(Call::Set, "fmi2SetBoolean") {
+            return s;
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = match self.check_vr("fmi2SetBoolean", Slot::Boolean, vr) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(why) = self.settable(var) {
+                let msg = format!("fmi2SetBoolean: {} cannot be set now: {why}", var.name);
+                return self.fail(&msg);
+            }
+            self.values.boolean[vr as usize] = x != 0;
+            self.note_parameter_change(var);
+        }
+        Status::Ok
+    }
+
+    /// `fmi2SetString`: no String variables.
+    pub fn set_string(&mut self, vrs: &[u32]) -> Status {
+        if let Err(s) = self.begin(Call::Set, "fmi2SetString") {
+            return s;
+        }
+        match vrs.first() {
+            None => Status::Ok,
+            Some(vr) => {
+                let msg = format!(
+                    "fmi2SetString: unknown value reference {vr}: this FMU has no String variables"
+                );
+                self.fail(&msg)
+            }
+        }
+    }
+
+    fn note_parameter_change(&mut self, var: &vars::Variable) {
+        if var.causality == Causality::Parameter && self.state == ModelState::StepComplete {
+            self.retune_pending = true;
+        }
+    }
+
+    /// `fmi2DoStep`.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        if let Err(s) = self.begin(Call::DoStep, "fmi2DoStep") {
+            return s;
+        }
+        if !(h.is_finite() && h > 0.0) {
+            let msg = format!("fmi2DoStep: communicationStepSize = {h} must be finite and > 0");
+            return self.fail(&msg);
+        }
+        if !t.is_finite() || !close(t, self.time) {
+            let msg = format!(
+                "fmi2DoStep: currentCommunicationPoint = {t:.17} but the FMU is at {:.17}",
+                self.time
+            );
+            return self.fail(&msg);
+        }
+        if let Some(stop) = self.stop_time
+            && t + h > stop
+            && !close(t + h, stop)
+        {
+            let msg = format!(
+                "fmi2DoStep: the step to {} would pass stopTime = {stop}",
+                t + h
+            );
+            return self.fail(&msg);
+        }
+        let Some(pipeline) = self.pipeline.as_mut() else {
+            return self.fail("fmi2DoStep: internal error: no pipeline after initialisation");
+        };
+        if self.retune_pending {
+            self.retune_pending = false;
+            if let Err(e) = pipeline.retune(&self.values) {
+                let msg = format!("fmi2DoStep: retuning failed: {e}");
+                return self.fail(&msg);
+            }
+        }
+        let r = &self.values.real;
+        let g = |vr: u32| r[vr as usize];
+        use vars::real as R;
+        let inputs = Inputs {
+            acceleration: Vector3::new(
+                g(R::VEHICLE_ACCELERATION_X),
+                g(R::VEHICLE_ACCELERATION_Y),
+                g(R::VEHICLE_ACCELERATION_Z),
+            ),
+            angular_velocity: Vector3::new(
+                g(R::VEHICLE_ANGULAR_VELOCITY_X),
+                g(R::VEHICLE_ANGULAR_VELOCITY_Y),
+                g(R::VEHICLE_ANGULAR_VELOCITY_Z),
+            ),
+            roll: g(R::VEHICLE_ATTITUDE_ROLL),
+            pitch: g(R::VEHICLE_ATTITUDE_PITCH),
+        };
+        pipeline.step(&inputs, h);
+        self.publish();
+        self.time = t + h;
+        Status::Ok
+    }
+
+    /// Writes the pipeline's outputs, converted to the user's frame, into the values.
+    fn publish(&mut self) {
+        let Some(p) = self.pipeline.as_ref() else {
+            return;
+        };
+        let f = p.frame();
+        let o: &Outputs = p.outputs();
+        let r = &mut self.values.real;
+        use vars::real as R;
+        put3(
+            r,
+            f,
+            [R::PLATFORM_SURGE, R::PLATFORM_SWAY, R::PLATFORM_HEAVE],
+            o.platform.position,
+        );
+        put3(
+            r,
+            f,
+            [R::PLATFORM_ROLL, R::PLATFORM_PITCH, R::PLATFORM_YAW],
+            o.platform.attitude,
+        );
+        put3(
+            r,
+            f,
+            [
+                R::PLATFORM_VELOCITY_SURGE,
+                R::PLATFORM_VELOCITY_SWAY,
+                R::PLATFORM_VELOCITY_HEAVE,
+            ],
+            o.platform.velocity,
+        );
+        put3(
+            r,
+            f,
+            [
+                R::PLATFORM_VELOCITY_ROLL,
+                R::PLATFORM_VELOCITY_PITCH,
+                R::PLATFORM_VELOCITY_YAW,
+            ],
+            o.platform.attitude_rate,
+        );
+        let streams = [
+            (
+                &o.vehicle,
+                [
+                    R::PERCEPTION_VEHICLE_ANGULAR_VELOCITY_X,
+                    R::PERCEPTION_VEHICLE_ANGULAR_VELOCITY_Y,
+                    R::PERCEPTION_VEHICLE_ANGULAR_VELOCITY_Z,
+                ],
+                [
+                    R::PERCEPTION_VEHICLE_SPECIFIC_FORCE_X,
+                    R::PERCEPTION_VEHICLE_SPECIFIC_FORCE_Y,
+                    R::PERCEPTION_VEHICLE_SPECIFIC_FORCE_Z,
+                ],
+                [
+                    R::PERCEPTION_VEHICLE_VOR_X,
+                    R::PERCEPTION_VEHICLE_VOR_Y,
+                    R::PERCEPTION_VEHICLE_VOR_Z,
+                ],
+                [
+                    R::PERCEPTION_VEHICLE_TILT_ROLL,
+                    R::PERCEPTION_VEHICLE_TILT_PITCH,
+                ],
+            ),
+            (
+                &o.simulator,
+                [
+                    R::PERCEPTION_SIMULATOR_ANGULAR_VELOCITY_X,
+                    R::PERCEPTION_SIMULATOR_ANGULAR_VELOCITY_Y,
+                    R::PERCEPTION_SIMULATOR_ANGULAR_VELOCITY_Z,
+                ],
+                [
+                    R::PERCEPTION_SIMULATOR_SPECIFIC_FORCE_X,
+                    R::PERCEPTION_SIMULATOR_SPECIFIC_FORCE_Y,
+                    R::PERCEPTION_SIMULATOR_SPECIFIC_FORCE_Z,
+                ],
+                [
+                    R::PERCEPTION_SIMULATOR_VOR_X,
+                    R::PERCEPTION_SIMULATOR_VOR_Y,
+                    R::PERCEPTION_SIMULATOR_VOR_Z,
+                ],
+                [
+                    R::PERCEPTION_SIMULATOR_TILT_ROLL,
+                    R::PERCEPTION_SIMULATOR_TILT_PITCH,
+                ],
+            ),
+        ];
+        for (p, w, sf, vor, tilt) in streams {
+            put3(r, f, w, p.angular_velocity);
+            put3(r, f, sf, p.specific_force);
+            put3(r, f, vor, p.vor);
+            // Roll and pitch convert like the first two Euler angles.
+            let t = f.from_aerospace(Vector3::new(p.tilt_roll, p.tilt_pitch, 0.0));
+            r[tilt[0] as usize] = t.x;
+            r[tilt[1] as usize] = t.y;
+        }
+        r[R::PERCEPTION_ERROR_SPECIFIC_FORCE as usize] = o.error_specific_force;
+        r[R::PERCEPTION_ERROR_ANGULAR_VELOCITY as usize] = o.error_angular_velocity;
+        r[R::PERCEPTION_ERROR_VOR as usize] = o.error_vor;
+        self.values.boolean[vars::boolean::STATUS_LIMITED as usize] = o.limited;
+    }
+
+    /// `fmi2GetStatus` and its typed variants, by kind.
+    pub fn status_kind(&mut self, fname: &str, kind: i32) -> Result<StatusKind, Status> {
+        self.begin(Call::GetStatus, fname)?;
+        StatusKind::from_fmi(kind).ok_or_else(|| {
+            let msg = format!("{fname}: unknown fmi2StatusKind {kind}");
+            self.fail(&msg)
+        })
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    pub fn last_successful_time(&self) -> f64 {
+        self.time
+    }
+
+    /// Logs why a status kind cannot be given, and returns `fmi2Discard`.
+    pub fn no_status(&mut self, fname: &str, kind: StatusKind) -> Status {
+        let msg = format!(
+            "{fname}: {kind:?} is not available: fmi2DoStep is synchronous and never pending"
+        );
+        self.log(Status::Discard, "logStatusDiscard", &msg);
+        Status::Discard
+    }
+
+    /// A function this FMU does not offer: logs why and returns `fmi2Error`, after the
+    /// state-machine check (so an out-of-sequence call is reported as such).
+    pub fn unsupported(&mut self, call: Call, fname: &str, why: &str) -> Status {
+        if let Err(s) = self.begin(call, fname) {
+            return s;
+        }
+        let msg = format!("{fname}: not supported: {why}");
+        self.fail(&msg)
+    }
+}
+
+/// Writes an internal (aerospace) vector to three Real values in the user's frame.
+fn put3(r: &mut [f64], frame: Frame, vrs: [u32; 3], v: Vector3<f64>) {
+    let v = frame.from_aerospace(v);
+    for (vr, x) in vrs.iter().zip(v.iter()) {
+        r[*vr as usize] = *x;
+    }
+}
+
+/// The local folder of an `fmuResourceLocation` URI (FMI 2.0.4 §2.1.5; fmi2-conformance.md
+/// §1.8): `file:///abs`, `file:/abs` and `file://localhost/abs`, percent-decoded exactly once.
+/// `None` for other schemes or hosts, or a malformed escape.
+pub fn resource_path(uri: &str) -> Option<std::path::PathBuf> {
+    let rest = uri.strip_prefix("file:")?;
+    let path = if let Some(r) = rest.strip_prefix("//") {
+        // authority: empty or localhost
+        let (host, p) = r.split_at(r.find('/')?);
+        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+            return None;
+        }
+        p
+    } else {
+        rest
+    };
+    if !path.starts_with('/') {
+        return None;
+    }
+    let bytes = path.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = std::str::from_utf8(bytes.get(i + 1..i + 3)?).ok()?;
+            out.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    Some(std::path::PathBuf::from(String::from_utf8(out).ok()?))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::PathBuf;
+
+    #[test]
+    fn resource_uris_in_every_form() {
+        let want = Some(PathBuf::from("/a b/résumé/resources"));
+        assert_eq!(
+            resource_path("file:///a%20b/r%C3%A9sum%C3%A9/resources"),
+            want
+        );
+        assert_eq!(resource_path("file:/a b/résumé/resources"), want);
+        assert_eq!(
+            resource_path("file://localhost/a%20b/résumé/resources"),
+            want
+        );
+        // decoded once only: %2520 is a literal %20
+        assert_eq!(
+            resource_path("file:///x%2520y"),
+            Some(PathBuf::from("/x%20y"))
+        );
+        assert_eq!(resource_path("file:///r/"), Some(PathBuf::from("/r/")));
+        assert_eq!(resource_path("http://host/r"), None);
+        assert_eq!(resource_path("file://otherhost/r"), None);
+        assert_eq!(resource_path("file:///bad%zz"), None);
+        assert_eq!(resource_path("file://C:/r"), None);
+    }
+
+    fn logged() -> (std::rc::Rc<std::cell::RefCell<Vec<String>>>, LogFn) {
+        let log = std::rc::Rc::new(std::cell::RefCell::new(Vec::new()));
+        let l2 = log.clone();
+        (
+            log,
+            Box::new(move |s, c, m| l2.borrow_mut().push(format!("{s:?} {c} {m}"))),
+        )
+    }
+
+    #[test]
+    fn wrong_guid_and_model_exchange_are_refused() {
+        let (log, f) = logged();
+        assert!(Instance::new("a", true, "{nope}", false, f).is_none());
+        assert!(log.borrow()[0].contains("Wrong GUID"));
+        let (_, f) = logged();
+        assert!(Instance::new("a", false, vars::GUID, false, f).is_none());
+        let (_, f) = logged();
+        assert!(Instance::new("  ", true, vars::GUID, false, f).is_none());
+    }
+
+    #[test]
+    fn illegal_call_sequence_is_an_error() {
+        let (log, f) = logged();
+        let mut i = Instance::new("a", true, vars::GUID, false, f).unwrap();
+        assert_eq!(i.do_step(0.0, 1e-3), Status::Error);
+        assert!(
+            log.borrow()
+                .last()
+                .unwrap()
+                .contains("Illegal call sequence")
+        );
+        assert_eq!(i.state(), ModelState::Error);
+        assert_eq!(i.terminate(), Status::Error);
+        assert_eq!(i.reset(), Status::Ok);
+        assert_eq!(i.state(), ModelState::Instantiated);
+    }
+
+    #[test]
+    fn fixed_parameters_cannot_change_after_initialisation_and_inputs_are_checked() {
+        let (log, f) = logged();
+        let mut i = Instance::new("a", true, vars::GUID, false, f).unwrap();
+        assert_eq!(i.setup_experiment(None, 0.0, None), Status::Ok);
+        assert_eq!(i.enter_initialization_mode(), Status::Ok);
+        assert_eq!(
+            i.exit_initialization_mode(),
+            Status::Ok,
+            "{:?}",
+            log.borrow()
+        );
+        let ax = vars::real::VEHICLE_ACCELERATION_X;
+        assert_eq!(i.set_real(&[ax], &[2.0]), Status::Ok);
+        assert_eq!(i.set_real(&[ax], &[f64::NAN]), Status::Warning);
+        assert!(
+            log.borrow()
+                .last()
+                .unwrap()
+                .contains("vehicle.acceleration.x")
+        );
+        let mut out = [0.0];
+        assert_eq!(i.do_step(0.0, 1e-3), Status::Ok);
+        assert_eq!(i.get_real(&[ax], &mut out), Status::Ok);
+        assert_eq!(out[0], 2.0);
+        assert_eq!(
+            i.set_real(&[vars::real::SOLVER_MAX_STEP], &[1e-3]),
+            Status::Error
+        );
+        assert!(log.borrow().last().unwrap().contains("fixed parameter"));
+    }
+
+    #[test]
+    fn do_step_checks_time_and_step() {
+        let (_, f) = logged();
+        let mut i = Instance::new("a", true, vars::GUID, false, f).unwrap();
+        i.setup_experiment(None, 0.0, Some(0.002));
+        i.enter_initialization_mode();
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        assert_eq!(i.do_step(1e-12, 1e-3), Status::Ok);
+        assert_eq!(i.do_step(1e-3 + 1e-13, 1e-3), Status::Ok);
+        assert_eq!(i.do_step(2e-3, 1e-3), Status::Error, "past stopTime");
+        i.reset();
+        i.setup_experiment(None, 0.0, None);
+        i.enter_initialization_mode();
+        i.exit_initialization_mode();
+        assert_eq!(
+            i.do_step(1e-3, 1e-3),
+            Status::Error,
+            "wrong communication point"
+        );
+        i.reset();
+        i.setup_experiment(None, 0.0, None);
+        i.enter_initialization_mode();
+        i.exit_initialization_mode();
+        assert_eq!(i.do_step(0.0, -1.0), Status::Error);
+    }
+}

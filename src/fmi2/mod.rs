@@ -1,0 +1,10 @@
+//! The FMI 2.0 co-simulation boundary.
+//!
+//! - `ffi` — the 34 exported C functions; the only module with `unsafe`;
+//! - [`instance`] — one instance in safe Rust: values, the pipeline, logging, the checks;
+//! - [`state`] — the state machine of the standard, as one table.
+
+#[allow(unsafe_code)]
+mod ffi;
+pub mod instance;
+pub mod state;

@@ -1,0 +1,199 @@
+//! The whole data flow of one communication step, in one place:
+//!
+//! ```text
+//! vehicle inputs (user frame) ──► to aerospace axes, specific force f = a − g(attitude)
+//!   ──► CNS observer (vehicle stream) ──► perception.vehicle.*
+//!   ──► washout algorithm (fed with f, ω; or, for cnsBased, with the CNS estimates)
+//!   ──► output stage (envelope) ──► platform.*
+//!   ──► motion at the driver's head ──► CNS observer (simulator stream) ──► perception.simulator.*
+//! ```
+//!
+//! A communication step of h seconds is split into n = ⌈h / solver.maxStep⌉ equal internal
+//! steps with the inputs held (the FMI co-simulation convention), so results do not depend
+//! on the communication step beyond that split.
+
+use crate::frames::{Frame, specific_force_at_rest};
+use crate::limits::{Envelope, OutputStage};
+use crate::motion::{PlatformMotion, VehicleMotion};
+use crate::params::{ParamError, ParamSource, positive};
+use crate::washout::classical::Classical;
+use nalgebra::Vector3;
+
+/// The vehicle inputs of one communication step, in the user's frame (interface.md).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// `vehicle.acceleration.*`, m/s².
+    pub acceleration: Vector3<f64>,
+    /// `vehicle.angularVelocity.*`, rad/s.
+    pub angular_velocity: Vector3<f64>,
+    /// `vehicle.attitude.roll`, rad.
+    pub roll: f64,
+    /// `vehicle.attitude.pitch`, rad.
+    pub pitch: f64,
+}
+
+/// What `vehicle.acceleration` contains (enumeration `AccelerationKind`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AccelerationKind {
+    /// Kinematic acceleration; gravity is added from the vehicle attitude.
+    Kinematic,
+    /// Specific force, as an accelerometer reads it.
+    SpecificForce,
+}
+
+/// The algorithm selected by the parameter `algorithm`.
+#[derive(Clone, Debug)]
+enum Algorithm {
+    Classical(Box<Classical>),
+}
+
+/// The CNS perception of one stream, in body aerospace axes. Until the CNS observer lands
+/// it holds neutral values (ω̂ = 0, specific force of rest, no tilt, no VOR).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Perception {
+    pub angular_velocity: Vector3<f64>,
+    pub specific_force: Vector3<f64>,
+    pub tilt_roll: f64,
+    pub tilt_pitch: f64,
+    pub vor: Vector3<f64>,
+}
+
+impl Default for Perception {
+    fn default() -> Self {
+        Perception {
+            angular_velocity: Vector3::zeros(),
+            specific_force: specific_force_at_rest(0.0, 0.0),
+            tilt_roll: 0.0,
+            tilt_pitch: 0.0,
+            vor: Vector3::zeros(),
+        }
+    }
+}
+
+/// Everything the FMU reports after a step, in the internal frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    pub platform: PlatformMotion,
+    /// The output stage limited an axis during the last communication step.
+    pub limited: bool,
+    pub vehicle: Perception,
+    pub simulator: Perception,
+    /// Norms of simulator minus vehicle: specific force (m/s²), angular velocity, VOR (rad/s).
+    pub error_specific_force: f64,
+    pub error_angular_velocity: f64,
+    pub error_vor: f64,
+}
+
+/// The configured pipeline and its state.
+#[derive(Clone, Debug)]
+pub struct Pipeline {
+    frame: Frame,
+    kind: AccelerationKind,
+    max_step: f64,
+    algorithm: Algorithm,
+    stage: OutputStage,
+    outputs: Outputs,
+}
+
+impl Pipeline {
+    /// Reads every parameter, checks it, and designs the selected algorithm (for `optimal`,
+    /// this solves its Riccati equations).
+    pub fn new(src: &dyn ParamSource) -> Result<Self, ParamError> {
+        let frame = Frame::from_fmi(src.integer("frame")).ok_or_else(|| {
+            ParamError::new("frame", format!("unknown value {}", src.integer("frame")))
+        })?;
+        let kind = match src.integer("vehicle.accelerationKind") {
+            1 => AccelerationKind::Kinematic,
+            2 => AccelerationKind::SpecificForce,
+            v => {
+                return Err(ParamError::new(
+                    "vehicle.accelerationKind",
+                    format!("unknown value {v}"),
+                ));
+            }
+        };
+        let algorithm = match src.integer("algorithm") {
+            1 => Algorithm::Classical(Box::new(Classical::new(src)?)),
+            v @ 2..=4 => {
+                let name = ["adaptive", "optimal", "cnsBased"][v as usize - 2];
+                return Err(ParamError::new(
+                    "algorithm",
+                    format!("{name} ({v}) is not available in this version yet; use classical (1)"),
+                ));
+            }
+            v => return Err(ParamError::new("algorithm", format!("unknown value {v}"))),
+        };
+        Ok(Pipeline {
+            frame,
+            kind,
+            max_step: positive(src, "solver.maxStep")?,
+            algorithm,
+            stage: OutputStage::new(Envelope::from_source(src)?),
+            outputs: Outputs::default(),
+        })
+    }
+
+    /// Applies changed tunable parameters at a communication point, keeping all state.
+    pub fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
+        match &mut self.algorithm {
+            Algorithm::Classical(a) => a.retune(src)?,
+        }
+        self.stage.set_envelope(Envelope::from_source(src)?);
+        Ok(())
+    }
+
+    /// The user's frame.
+    pub fn frame(&self) -> Frame {
+        self.frame
+    }
+
+    /// The outputs of the last step (neutral before the first).
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    /// The vehicle motion of the inputs in the internal frame: aerospace axes, specific force.
+    ///
+    /// With `kinematic` acceleration, gravity's direction in the vehicle body comes from
+    /// `vehicle.attitude` (roll φ, pitch θ): `f = a − L_ISᵀ g_I = a + [g sinθ, −g sinφ cosθ,
+    /// −g cosφ cosθ]`. With `specificForce`, the input already contains it. The washout and
+    /// the vehicle-side CNS observer both take this one specific force, so they agree.
+    pub fn vehicle_motion(&self, u: &Inputs) -> VehicleMotion {
+        let a = self.frame.to_aerospace(u.acceleration);
+        let attitude = self.frame.to_aerospace(Vector3::new(u.roll, u.pitch, 0.0));
+        let specific_force = match self.kind {
+            AccelerationKind::Kinematic => a + specific_force_at_rest(attitude.x, attitude.y),
+            AccelerationKind::SpecificForce => a,
+        };
+        VehicleMotion {
+            specific_force,
+            angular_velocity: self.frame.to_aerospace(u.angular_velocity),
+        }
+    }
+
+    /// Advances one communication step of `h` seconds (h > 0, finite) with the inputs held.
+    pub fn step(&mut self, u: &Inputs, h: f64) -> &Outputs {
+        let vehicle = self.vehicle_motion(u);
+        let n = (h / self.max_step - 1e-9).ceil().max(1.0);
+        let dt = h / n;
+        let mut limited = false;
+        for _ in 0..n as u64 {
+            let demand = match &mut self.algorithm {
+                Algorithm::Classical(a) => a.step(&vehicle, dt),
+            };
+            let (_motion, lim) = self.stage.step(&demand, dt);
+            limited |= lim;
+        }
+        let (v, s) = (Perception::default(), Perception::default());
+        self.outputs = Outputs {
+            platform: self.stage.motion(),
+            limited,
+            vehicle: v,
+            simulator: s,
+            error_specific_force: (s.specific_force - v.specific_force).norm(),
+            error_angular_velocity: (s.angular_velocity - v.angular_velocity).norm(),
+            error_vor: (s.vor - v.vor).norm(),
+        };
+        &self.outputs
+    }
+}

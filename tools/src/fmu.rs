@@ -1,0 +1,347 @@
+//! `cargo xtask fmu`: the release build, its checks, and the `.fmu` archive.
+
+use crate::{cargo, root};
+use motion_cueing::variables::{self as vars, Causality, Kind, VARIABLES};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+/// The 34 common and co-simulation functions of FMI 2.0: exactly what the library exports.
+pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
+    "fmi2CancelStep",
+    "fmi2DeSerializeFMUstate",
+    "fmi2DoStep",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2FreeFMUstate",
+    "fmi2FreeInstance",
+    "fmi2GetBoolean",
+    "fmi2GetBooleanStatus",
+    "fmi2GetDirectionalDerivative",
+    "fmi2GetFMUstate",
+    "fmi2GetInteger",
+    "fmi2GetIntegerStatus",
+    "fmi2GetReal",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2GetRealStatus",
+    "fmi2GetStatus",
+    "fmi2GetString",
+    "fmi2GetStringStatus",
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2Instantiate",
+    "fmi2Reset",
+    "fmi2SerializeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SetBoolean",
+    "fmi2SetDebugLogging",
+    "fmi2SetFMUstate",
+    "fmi2SetInteger",
+    "fmi2SetReal",
+    "fmi2SetRealInputDerivatives",
+    "fmi2SetString",
+    "fmi2SetupExperiment",
+    "fmi2Terminate",
+];
+
+/// The commit time of HEAD (for reproducible dates), or None outside git.
+fn source_date_epoch() -> Option<String> {
+    if let Ok(s) = std::env::var("SOURCE_DATE_EPOCH") {
+        return Some(s);
+    }
+    let out = Command::new("git")
+        .args(["log", "-1", "--format=%ct"])
+        .current_dir(root())
+        .output()
+        .ok()?;
+    let s = String::from_utf8(out.stdout).ok()?.trim().to_string();
+    (!s.is_empty()).then_some(s)
+}
+
+/// Builds the release library and returns (library path, build-script OUT_DIR).
+fn release_build() -> Result<(PathBuf, PathBuf), String> {
+    let mut cmd = cargo();
+    cmd.args([
+        "build",
+        "--release",
+        "--package",
+        "motion_cueing",
+        "--lib",
+        "--message-format=json",
+    ])
+    .current_dir(root());
+    if let Some(epoch) = source_date_epoch() {
+        cmd.env("SOURCE_DATE_EPOCH", epoch);
+    }
+    eprintln!("xtask: running cargo build --release --package motion_cueing --lib");
+    let out = cmd
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .map_err(|e| e.to_string())?;
+    if !out.status.success() {
+        return Err("cargo build --release failed".into());
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    let field = |line: &str, key: &str| -> Option<String> {
+        let start = line.find(&format!("\"{key}\":\""))? + key.len() + 4;
+        Some(line[start..start + line[start..].find('"')?].to_string())
+    };
+    let out_dir = text
+        .lines()
+        .filter(|l| {
+            l.contains("\"reason\":\"build-script-executed\"") && l.contains("motion_cueing")
+        })
+        .find_map(|l| field(l, "out_dir"))
+        .ok_or("no build-script output directory in cargo's messages")?;
+    let lib = root().join("target/release/libmotion_cueing.so");
+    Ok((lib, PathBuf::from(out_dir)))
+}
+
+/// The dynamic symbols a shared library defines (`nm -D --defined-only`).
+pub fn exported_symbols(lib: &Path) -> Result<Vec<String>, String> {
+    let out = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(lib)
+        .output()
+        .map_err(|e| format!("nm: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("nm failed on {}", lib.display()));
+    }
+    let mut syms: Vec<String> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2).map(String::from))
+        .collect();
+    syms.sort();
+    Ok(syms)
+}
+
+pub fn build() -> Result<PathBuf, String> {
+    let (lib, out_dir) = release_build()?;
+    let syms = exported_symbols(&lib)?;
+    if syms != FMI2_CS_FUNCTIONS {
+        let extra: Vec<_> = syms
+            .iter()
+            .filter(|s| !FMI2_CS_FUNCTIONS.contains(&s.as_str()))
+            .collect();
+        let missing: Vec<_> = FMI2_CS_FUNCTIONS
+            .iter()
+            .filter(|s| !syms.contains(&s.to_string()))
+            .collect();
+        return Err(format!(
+            "exported symbols differ from the 34 FMI 2.0 CS functions: extra {extra:?}, missing {missing:?}"
+        ));
+    }
+    let xml =
+        std::fs::read_to_string(out_dir.join("modelDescription.xml")).map_err(|e| e.to_string())?;
+    let binary = std::fs::read(&lib).map_err(|e| e.to_string())?;
+    let guid_in_xml = xml
+        .split("guid=\"")
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .ok_or("no guid in modelDescription.xml")?;
+    if !binary
+        .windows(guid_in_xml.len())
+        .any(|w| w == guid_in_xml.as_bytes())
+    {
+        return Err(format!(
+            "the library does not contain the GUID {guid_in_xml} of its modelDescription.xml"
+        ));
+    }
+    if guid_in_xml != vars::GUID {
+        return Err(format!(
+            "xtask was built from another interface ({}) than the library ({guid_in_xml}); rebuild",
+            vars::GUID
+        ));
+    }
+    let dir = root().join("target/fmu");
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let path = dir.join(format!("{}.fmu", vars::MODEL_IDENTIFIER));
+    let file = std::fs::File::create(&path).map_err(|e| e.to_string())?;
+    let mut zip = ZipWriter::new(file);
+    let opts = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::default())
+        .unix_permissions(0o644);
+    let mut add = |name: &str, data: &[u8], mode: u32| -> Result<(), String> {
+        zip.start_file(name, opts.unix_permissions(mode))
+            .map_err(|e| e.to_string())?;
+        zip.write_all(data).map_err(|e| e.to_string())
+    };
+    add("modelDescription.xml", xml.as_bytes(), 0o644)?;
+    add("model.png", &crate::png::icon(), 0o644)?;
+    add(
+        &format!("binaries/linux64/{}.so", vars::MODEL_IDENTIFIER),
+        &binary,
+        0o755,
+    )?;
+    add(
+        "documentation/index.html",
+        documentation(&xml).as_bytes(),
+        0o644,
+    )?;
+    for (name, text) in licenses()? {
+        add(
+            &format!("documentation/licenses/{name}"),
+            text.as_bytes(),
+            0o644,
+        )?;
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(path)
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// `documentation/index.html`, generated from the variable table of the same build.
+fn documentation(xml: &str) -> String {
+    let attr = |k: &str| {
+        xml.split(&format!("{k}=\""))
+            .nth(1)
+            .and_then(|s| s.split('"').next())
+            .unwrap_or("")
+            .to_string()
+    };
+    let mut h = String::new();
+    h.push_str("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>MotionCueing FMU</title>\n");
+    h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;font-size:90%;vertical-align:top}th{background:#eee}</style></head><body>\n");
+    h.push_str("<h1>MotionCueing</h1>\n");
+    h.push_str(&format!("<p>{}</p>\n", html_escape(&attr("description"))));
+    h.push_str(&format!(
+        "<p>FMI 2.0 Co-Simulation, version {}, GUID <code>{}</code>, generated {}.</p>\n",
+        html_escape(&attr("version")),
+        html_escape(&attr("guid")),
+        html_escape(&attr("generationDateAndTime"))
+    ));
+    h.push_str(
+        "<h2>What it does</h2>\n<p>Each communication step takes the vehicle's acceleration and angular velocity at the driver's head, \
+         runs the selected motion-cueing algorithm (parameter <code>algorithm</code>) and returns platform positions and attitudes \
+         that stay inside the platform envelope (<code>platform.limit.*</code>). A model of the driver's central nervous system \
+         (vestibular organs and a Merfeld-type observer) runs on the vehicle's motion and on the motion the platform produces, so \
+         every algorithm can be judged by what the driver would perceive (<code>perception.*</code>, including the \
+         vestibulo-ocular reflex). Vectors are in the axes chosen by <code>frame</code>; angles are in radians on the wire and \
+         displayed in degrees.</p>\n",
+    );
+    h.push_str("<h2>Variables</h2>\n<table><tr><th>name</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
+    for v in VARIABLES.iter() {
+        let num = |x: f64| {
+            if x.is_finite() {
+                format!("{x}")
+            } else {
+                String::new()
+            }
+        };
+        let start = match (v.kind, v.causality) {
+            (_, Causality::Output) => String::new(),
+            (Kind::Boolean, _) => (v.start != 0.0).to_string(),
+            _ => num(v.start),
+        };
+        h.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{:?}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            html_escape(v.name),
+            v.causality,
+            v.variability,
+            v.kind,
+            html_escape(v.unit),
+            start,
+            num(v.min),
+            num(v.max),
+            html_escape(v.description)
+        ));
+    }
+    h.push_str("</table>\n<h2>Licenses</h2><p>See <code>licenses/</code>: the FMU's own license and those of the Rust crates compiled into the binary.</p>\n</body></html>\n");
+    h
+}
+
+/// Our license and the license files of every crate linked into the library.
+fn licenses() -> Result<Vec<(String, String)>, String> {
+    let mut out = vec![(
+        "license.txt".to_string(),
+        std::fs::read_to_string(root().join("LICENSE")).map_err(|e| e.to_string())?,
+    )];
+    let tree = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+        .args([
+            "tree",
+            "--package",
+            "motion_cueing",
+            "--edges",
+            "normal",
+            "--prefix",
+            "none",
+            "--format",
+            "{p}|{l}",
+            "--offline",
+        ])
+        .current_dir(root())
+        .output()
+        .map_err(|e| e.to_string())?;
+    let text = String::from_utf8_lossy(&tree.stdout);
+    let registry = dirs_registry();
+    let mut seen = std::collections::BTreeSet::new();
+    let mut summary = String::from(
+        "Rust crates compiled into binaries/linux64/MotionCueing.so, with their licenses:\n\n",
+    );
+    for line in text.lines() {
+        let (pkg, license) = line.split_once('|').unwrap_or((line, ""));
+        let mut parts = pkg.split_whitespace();
+        let (Some(name), Some(ver)) = (parts.next(), parts.next()) else {
+            continue;
+        };
+        if name == "motion_cueing"
+            || !seen.insert(format!("{name}-{}", ver.trim_start_matches('v')))
+        {
+            continue;
+        }
+        let crate_dir = format!("{name}-{}", ver.trim_start_matches('v'));
+        summary.push_str(&format!("{crate_dir}: {license}\n"));
+        for reg in &registry {
+            let d = reg.join(&crate_dir);
+            if let Ok(entries) = std::fs::read_dir(&d) {
+                let mut files: Vec<_> = entries.filter_map(|e| e.ok()).map(|e| e.path()).collect();
+                files.sort();
+                for f in files {
+                    let fname = f.file_name().unwrap().to_string_lossy().to_string();
+                    let upper = fname.to_ascii_uppercase();
+                    if (upper.starts_with("LICENSE") || upper.starts_with("COPYING"))
+                        && let Ok(t) = std::fs::read_to_string(&f)
+                    {
+                        out.push((format!("{crate_dir}/{fname}"), t));
+                    }
+                }
+                break;
+            }
+        }
+    }
+    out.push(("dependencies.txt".into(), summary));
+    Ok(out)
+}
+
+/// The folders of the local crates.io source cache.
+fn dirs_registry() -> Vec<PathBuf> {
+    let home = std::env::var("CARGO_HOME")
+        .map(PathBuf::from)
+        .unwrap_or_else(|_| {
+            PathBuf::from(std::env::var("HOME").unwrap_or_default()).join(".cargo")
+        });
+    std::fs::read_dir(home.join("registry/src"))
+        .map(|r| r.filter_map(|e| e.ok()).map(|e| e.path()).collect())
+        .unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_function_list_has_34_unique_sorted_names() {
+        let mut v = super::FMI2_CS_FUNCTIONS.to_vec();
+        v.sort();
+        v.dedup();
+        assert_eq!(v.len(), 34);
+        assert_eq!(v, super::FMI2_CS_FUNCTIONS.to_vec());
+    }
+}
