@@ -1,0 +1,104 @@
+"""Shared helpers for the fmpy suite: every test drives the packed MotionCueing.fmu."""
+
+import ctypes
+import os
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tools"))
+
+import scenarios  # noqa: E402
+
+import fmpy  # noqa: E402
+from fmpy import extract, read_model_description  # noqa: E402
+from fmpy.fmi2 import (  # noqa: E402
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy.logging import addLoggerProxy  # noqa: E402
+
+FMU = pathlib.Path(os.environ.get("MOTION_CUEING_FMU", ROOT / "target" / "fmu" / "MotionCueing.fmu"))
+
+PLATFORM = [f"platform.{a}" for a in scenarios.AXES]
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    if not FMU.exists():
+        pytest.fail(f"{FMU} does not exist: run `cargo xtask fmu` (cargo xtask test does)")
+    return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def model_description(fmu_path):
+    return read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu_path, tmp_path_factory):
+    return extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("fmu")))
+
+
+def simulate(fmu_path, algorithm, scenario, step=0.001, start_values=None, outputs=None, reproduction=True):
+    """Runs a named scenario through fmpy's co-simulation loop and returns the result."""
+    values = scenarios.reproduction_settings() if reproduction else {}
+    values["algorithm"] = scenarios.ALGORITHMS[algorithm]
+    values.update(start_values or {})
+    return fmpy.simulate_fmu(
+        fmu_path,
+        fmi_type="CoSimulation",
+        start_values=values,
+        input=scenarios.scenario_input(scenario),
+        stop_time=scenarios.stop_time(scenario),
+        step_size=step,
+        output_interval=step,
+        output=outputs or PLATFORM,
+    )
+
+
+class Logged:
+    """fmi2CallbackFunctions whose logger records (status, category, message)."""
+
+    def __init__(self):
+        self.messages = []
+
+        def log(env, name, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        self._logger = fmi2CallbackLoggerTYPE(log)
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = self._logger
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(lambda n, s: None)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(lambda p: None)
+        addLoggerProxy(ctypes.byref(self.callbacks))
+
+    def text(self):
+        return "\n".join(m for _, _, m in self.messages)
+
+
+def slave(unzipdir, model_description, guid=None, name="test"):
+    """A low-level FMU2Slave of the packed FMU, for call-level tests."""
+    return FMU2Slave(
+        guid=guid or model_description.guid,
+        unzipDirectory=unzipdir,
+        modelIdentifier=model_description.coSimulation.modelIdentifier,
+        instanceName=name,
+    )
+
+
+def vr(model_description, name):
+    for v in model_description.modelVariables:
+        if v.name == name:
+            return v.valueReference
+    raise KeyError(name)
+
+
+def peak(x):
+    return float(np.max(np.abs(x)))

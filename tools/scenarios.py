@@ -1,0 +1,48 @@
+"""The named scenarios of interface.md and the reproduction settings, in one place.
+
+Used by the fmpy test suite (tests/python) and by the demo (tools/demo.py), so that both
+drive the packed FMU with exactly the same inputs.
+"""
+
+import math
+
+import numpy as np
+
+AXES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+
+ALGORITHMS = {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4}
+FRAMES = {"iso8855": 1, "aerospace": 2}
+
+#: name -> (breakpoints of vehicle.acceleration.x as (time s, value m/s2), stop time s).
+#: A repeated time is a step (fmpy applies the later value from that time on).
+SCENARIOS = {
+    # 4 m/s2 on [1 s, 21 s), 0 elsewhere; 40 s.
+    "step4": ([(0.0, 0.0), (1.0, 0.0), (1.0, 4.0), (21.0, 4.0), (21.0, 0.0), (40.0, 0.0)], 40.0),
+    # 0 until 1 s, linear to 2 m/s2 at 2 s, held to 6 s, linear to 0 at 7 s; 20 s.
+    "rampStepRamp2": ([(0.0, 0.0), (1.0, 0.0), (2.0, 2.0), (6.0, 2.0), (7.0, 0.0), (20.0, 0.0)], 20.0),
+}
+
+
+def scenario_input(name):
+    """The fmpy input table of a scenario (all other inputs keep their start value 0)."""
+    points, _ = SCENARIOS[name]
+    return np.array(points, dtype=[("time", np.float64), ("vehicle.acceleration.x", np.float64)])
+
+
+def stop_time(name):
+    return SCENARIOS[name][1]
+
+
+def reproduction_settings():
+    """interface.md: reproducing Table 5 measures the workspace an algorithm needs, so every
+    platform.limit.* is 100 (m, rad, and their rates) and tilt.rateLimit is 100 rad/s."""
+    values = {"frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0}
+    for axis in AXES:
+        values[f"platform.limit.{axis}"] = 100.0
+        values[f"platform.limit.velocity.{axis}"] = 100.0
+        values[f"platform.limit.acceleration.{axis}"] = 100.0
+    return values
+
+
+def deg(x):
+    return np.asarray(x) * 180.0 / math.pi
