@@ -192,7 +192,8 @@ struct Params {
 }
 
 /// The coordinated adaptive washout: parameters and its 32 states (see the module docs).
-#[derive(Clone, Debug)]
+/// Plain data: cloning it saves the complete state (FMU state get/set).
+#[derive(Clone, Copy, Debug)]
 pub struct Adaptive {
     p: Params,
     x: State,
@@ -1166,7 +1167,7 @@ mod tests {
         for _ in 0..300 {
             a.step(&u, 1e-3);
         }
-        let before = a.clone();
+        let before = a;
         assert!(a.gains().gamma[0] > 0.5);
         // Tighter γ bound, and an attempt to change a fixed coefficient (d is kept).
         a.retune(
@@ -1183,7 +1184,7 @@ mod tests {
             assert!(a.gains().gamma[0] <= 0.5);
         }
         // A bad value is refused with its name, and nothing changes.
-        let keep = a.clone();
+        let keep = a;
         let e = a.retune(&open().with("adaptive.x.w3", -1.0)).unwrap_err();
         assert_eq!(e.name, "adaptive.x.w3");
         assert_eq!(a.x, keep.x);
