@@ -32,6 +32,7 @@
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="m/s3"><BaseUnit m="1" s="-3"/></Unit>
+    <Unit name="1/s3"><BaseUnit s="-3"/></Unit>
     <Unit name="s2/m"><BaseUnit m="-1" s="2"/></Unit>
     <Unit name="1/m"><BaseUnit m="-1"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>

@@ -16,6 +16,7 @@ use crate::frames::{Frame, specific_force_at_rest};
 use crate::limits::{Envelope, OutputStage};
 use crate::motion::{PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, positive};
+use crate::washout::adaptive::Adaptive;
 use crate::washout::classical::Classical;
 use nalgebra::Vector3;
 
@@ -45,6 +46,7 @@ pub enum AccelerationKind {
 #[derive(Clone, Debug)]
 enum Algorithm {
     Classical(Box<Classical>),
+    Adaptive(Box<Adaptive>),
 }
 
 /// The CNS perception of one stream, in body aerospace axes. Until the CNS observer lands
@@ -114,11 +116,14 @@ impl Pipeline {
         };
         let algorithm = match src.integer("algorithm") {
             1 => Algorithm::Classical(Box::new(Classical::new(src)?)),
-            v @ 2..=4 => {
-                let name = ["adaptive", "optimal", "cnsBased"][v as usize - 2];
+            2 => Algorithm::Adaptive(Box::new(Adaptive::new(src)?)),
+            v @ 3..=4 => {
+                let name = ["optimal", "cnsBased"][v as usize - 3];
                 return Err(ParamError::new(
                     "algorithm",
-                    format!("{name} ({v}) is not available in this version yet; use classical (1)"),
+                    format!(
+                        "{name} ({v}) is not available in this version yet; use classical (1) or adaptive (2)"
+                    ),
                 ));
             }
             v => return Err(ParamError::new("algorithm", format!("unknown value {v}"))),
@@ -137,6 +142,7 @@ impl Pipeline {
     pub fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
         match &mut self.algorithm {
             Algorithm::Classical(a) => a.retune(src)?,
+            Algorithm::Adaptive(a) => a.retune(src)?,
         }
         self.stage.set_envelope(Envelope::from_source(src)?);
         Ok(())
@@ -180,6 +186,7 @@ impl Pipeline {
         for _ in 0..n as u64 {
             let demand = match &mut self.algorithm {
                 Algorithm::Classical(a) => a.step(&vehicle, dt),
+                Algorithm::Adaptive(a) => a.step(&vehicle, dt),
             };
             let (_motion, lim) = self.stage.step(&demand, dt);
             limited |= lim;

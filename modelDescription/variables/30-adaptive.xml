@@ -134,8 +134,8 @@
         description="P_psi: initial value of delta_psi and its reference in J_psi, [P] Eq. 14"
         source="algorithms.md §3.3 (inference)"/>
   <!-- Heave mode, [P] Eqs 16-18 with the errata of algorithms.md 9.5 (a_I^z in Eq. 16, lambda_z in Eq. 17). -->
-  <Real name="adaptive.z.k1" causality="parameter" variability="fixed" unit="1" start="0.0" min="0"
-        description="k_z1: feedback of the heave-position integral, S''_z = lambda_z a_I^z - k_z1 int(S_z) - k_z2 S_z - k_z3 S'_z, [P] Eq. 16; unit 1/s3 (SI value; the unit list has no 1/s3)"
+  <Real name="adaptive.z.k1" causality="parameter" variability="fixed" unit="1/s3" start="0.0" min="0"
+        description="k_z1: feedback of the heave-position integral, S''_z = lambda_z a_I^z - k_z1 int(S_z) - k_z2 S_z - k_z3 S'_z, [P] Eq. 16"
         source="algorithms.md §3.3 and §9.2, reproduces [P] Table 5 heave (inference)"/>
   <Real name="adaptive.z.k2" causality="parameter" variability="fixed" unit="1/s2" start="1.0" min="0"
         description="k_z2: feedback of the heave position, [P] Eq. 16"
