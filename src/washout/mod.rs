@@ -13,3 +13,4 @@
 pub mod adaptive;
 pub mod classical;
 pub mod optimal;
+pub mod riccati;
