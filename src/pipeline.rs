@@ -18,6 +18,7 @@ use crate::motion::{PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, positive};
 use crate::washout::adaptive::Adaptive;
 use crate::washout::classical::Classical;
+use crate::washout::optimal::Optimal;
 use nalgebra::Vector3;
 
 /// The vehicle inputs of one communication step, in the user's frame (interface.md).
@@ -47,6 +48,7 @@ pub enum AccelerationKind {
 enum Algorithm {
     Classical(Box<Classical>),
     Adaptive(Box<Adaptive>),
+    Optimal(Box<Optimal>),
 }
 
 /// The CNS perception of one stream, in body aerospace axes. Until the CNS observer lands
@@ -117,13 +119,11 @@ impl Pipeline {
         let algorithm = match src.integer("algorithm") {
             1 => Algorithm::Classical(Box::new(Classical::new(src)?)),
             2 => Algorithm::Adaptive(Box::new(Adaptive::new(src)?)),
-            v @ 3..=4 => {
-                let name = ["optimal", "cnsBased"][v as usize - 3];
+            3 => Algorithm::Optimal(Box::new(Optimal::new(src)?)),
+            4 => {
                 return Err(ParamError::new(
                     "algorithm",
-                    format!(
-                        "{name} ({v}) is not available in this version yet; use classical (1) or adaptive (2)"
-                    ),
+                    "cnsBased (4) is not available in this version yet; use classical (1), adaptive (2) or optimal (3)",
                 ));
             }
             v => return Err(ParamError::new("algorithm", format!("unknown value {v}"))),
@@ -143,6 +143,7 @@ impl Pipeline {
         match &mut self.algorithm {
             Algorithm::Classical(a) => a.retune(src)?,
             Algorithm::Adaptive(a) => a.retune(src)?,
+            Algorithm::Optimal(a) => a.retune(src)?,
         }
         self.stage.set_envelope(Envelope::from_source(src)?);
         Ok(())
@@ -187,6 +188,7 @@ impl Pipeline {
             let demand = match &mut self.algorithm {
                 Algorithm::Classical(a) => a.step(&vehicle, dt),
                 Algorithm::Adaptive(a) => a.step(&vehicle, dt),
+                Algorithm::Optimal(a) => a.step(&vehicle, dt),
             };
             let (_motion, lim) = self.stage.step(&demand, dt);
             limited |= lim;

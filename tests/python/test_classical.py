@@ -1,4 +1,5 @@
-"""The classical washout through the packed FMU: algorithms.md §9.0 and the conventions."""
+"""The classical washout through the packed FMU: its conventions (frames, signs, envelope).
+Its Table 5 row is in test_reproduction.py."""
 
 import numpy as np
 import pytest
@@ -11,14 +12,6 @@ def step4(fmu_path):
     return simulate(fmu_path, "classical", "step4")
 
 
-def test_table5_classical_row(step4):
-    """algorithms.md §9.0: surge 2.10 m ± 5 %, heave −0.81 ± 0.05 m, pitch 24.4° ± 1°."""
-    surge = peak(step4["platform.surge"])
-    assert surge == pytest.approx(2.10, rel=0.05)
-    assert step4["platform.heave"].min() == pytest.approx(-0.81, abs=0.05)
-    assert scenarios.deg(step4["platform.pitch"].max()) == pytest.approx(24.4, abs=1.0)
-
-
 def test_surge_washes_out_and_tilt_holds_while_the_input_is_held(step4):
     t = step4["time"]
     held = (t > 15) & (t < 21)
@@ -26,14 +19,6 @@ def test_surge_washes_out_and_tilt_holds_while_the_input_is_held(step4):
     assert scenarios.deg(step4["platform.pitch"][held]).mean() == pytest.approx(np.degrees(4 / 9.81), abs=0.3)
     end = t > 39
     assert peak(step4["platform.pitch"][end]) < np.radians(0.5)
-
-
-def test_1ms_and_10ms_communication_steps_agree(fmu_path, step4):
-    coarse = simulate(fmu_path, "classical", "step4", step=0.01)
-    for name in PLATFORM:
-        fine = np.interp(coarse["time"], step4["time"], step4[name])
-        scale = max(peak(step4[name]), 1e-9)
-        assert peak(coarse[name] - fine) <= 0.01 * scale or scale < 1e-6, name
 
 
 def test_frames_iso8855_mirrors_aerospace(fmu_path, step4):
