@@ -3,8 +3,11 @@
 //!
 //! - `fmu`  — release build, exported-symbol and GUID checks, then `target/fmu/MotionCueing.fmu`;
 //! - `test` — fmt, clippy, the Rust tests, the FMU, then the fmpy suite in `target/venv`;
-//! - `demo` — the FMU, then the paper's scenarios through fmpy into `target/demo/`.
+//! - `demo` — the FMU, then the paper's scenarios through fmpy into `target/demo/`;
+//! - `bench` — the FMU through its C API: time per step of every algorithm, the Python peer,
+//!   the Riccati design time and the allocation count, into `target/bench/report.md`.
 
+mod bench;
 mod fmu;
 mod png;
 
@@ -20,8 +23,9 @@ fn main() -> ExitCode {
         Some("fmu") => fmu::build().map(|p| println!("wrote {}", p.display())),
         Some("test") => test(&args[1..]),
         Some("demo") => demo(),
+        Some("bench") => bench::bench(&args[1..]),
         _ => {
-            eprintln!("usage: cargo xtask <fmu | test [pytest args] | demo>");
+            eprintln!("usage: cargo xtask <fmu | test [pytest args] | demo | bench [--steps N]>");
             return ExitCode::from(2);
         }
     };

@@ -1,0 +1,753 @@
+//! `cargo xtask bench [--steps N]`: the speed of every algorithm through the FMI C API, the
+//! Python peer in the same run, the Riccati design time and the allocation count of a step.
+//!
+//! It builds and packs the FMU (`fmu::build`), unpacks `binaries/linux64/MotionCueing.so`,
+//! compiles the C host `tools/bench/host.c` with the system C compiler and drives the library
+//! through `dlopen` exactly as an importer does — nothing goes around the boundary. Host and
+//! peer are pinned to one CPU. The report goes to stdout and to `target/bench/report.md`.
+//! Benchmarks report; they never fail on a missed target (tests check behaviour, not time).
+
+use crate::{root, run};
+use motion_cueing::variables::{self as vars, Slot};
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The 8 inputs, in the order the host's `in=` expects them.
+const INPUTS: [&str; 8] = [
+    "vehicle.acceleration.x",
+    "vehicle.acceleration.y",
+    "vehicle.acceleration.z",
+    "vehicle.angularVelocity.x",
+    "vehicle.angularVelocity.y",
+    "vehicle.angularVelocity.z",
+    "vehicle.attitude.roll",
+    "vehicle.attitude.pitch",
+];
+
+/// What a platform reads every step: the 12 platform positions and velocities.
+const OUTPUTS: [&str; 12] = [
+    "platform.surge",
+    "platform.sway",
+    "platform.heave",
+    "platform.roll",
+    "platform.pitch",
+    "platform.yaw",
+    "platform.velocity.surge",
+    "platform.velocity.sway",
+    "platform.velocity.heave",
+    "platform.velocity.roll",
+    "platform.velocity.pitch",
+    "platform.velocity.yaw",
+];
+
+/// The FD301 port's commands, read in addition when the port is enabled.
+const FD301_OUTPUTS: [&str; 3] = ["fd301.heave", "fd301.roll", "fd301.pitch"];
+
+/// The values of the `algorithm` enumeration.
+const ALGORITHMS: [(i32, &str); 4] = [
+    (1, "classical"),
+    (2, "adaptive"),
+    (3, "optimal"),
+    (4, "cnsBased"),
+];
+
+/// Targets of issue 8.
+const CLASSICAL_TARGET_NS: f64 = 100.0;
+const CNS_TARGET_NS: f64 = 1000.0;
+const PEER_RATIO_TARGET: f64 = 100.0;
+const RICCATI_TARGET_MS: f64 = 50.0;
+const WARMUP: u64 = 10_000;
+
+/// One line of the host's output: `key=value` fields, `msg=` (if any) to the end.
+#[derive(Debug, Default)]
+pub struct HostLine(BTreeMap<String, String>);
+
+impl HostLine {
+    pub fn parse(line: &str) -> Self {
+        let (fields, msg) = match line.find(" msg=") {
+            Some(i) => (&line[..i], Some(line[i + 5..].to_string())),
+            None => (line, None),
+        };
+        let mut map: BTreeMap<String, String> = fields
+            .split_whitespace()
+            .filter_map(|f| f.split_once('='))
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect();
+        if let Some(m) = msg {
+            map.insert("msg".into(), m);
+        }
+        HostLine(map)
+    }
+    fn str(&self, key: &str) -> &str {
+        self.0.get(key).map(String::as_str).unwrap_or("")
+    }
+    fn num(&self, key: &str) -> f64 {
+        self.str(key).parse().unwrap_or(f64::NAN)
+    }
+    fn available(&self) -> bool {
+        self.str("available") == "1"
+    }
+    fn list(&self, key: &str) -> Vec<f64> {
+        self.str(key)
+            .split(',')
+            .filter_map(|s| s.parse().ok())
+            .collect()
+    }
+}
+
+fn vr(name: &str, slot: Slot) -> Result<u32, String> {
+    match vars::lookup(name) {
+        Some(v) if v.slot() == slot => Ok(v.vr),
+        _ => Err(format!("{name} is not a declared {slot:?} variable")),
+    }
+}
+
+fn vr_list(names: &[&str]) -> Result<String, String> {
+    let v: Result<Vec<String>, String> = names
+        .iter()
+        .map(|n| vr(n, Slot::Real).map(|v| v.to_string()))
+        .collect();
+    Ok(v?.join(","))
+}
+
+/// Unpacks the files the host needs from the packed FMU into `dir`.
+fn unpack(fmu: &Path, dir: &Path) -> Result<PathBuf, String> {
+    let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| e.to_string())?;
+    let so = format!("binaries/linux64/{}.so", vars::MODEL_IDENTIFIER);
+    for name in ["modelDescription.xml", so.as_str()] {
+        let mut entry = zip.by_name(name).map_err(|e| format!("{name}: {e}"))?;
+        let out = dir.join(name);
+        std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
+        let mut f = std::fs::File::create(&out).map_err(|e| e.to_string())?;
+        std::io::copy(&mut entry, &mut f).map_err(|e| e.to_string())?;
+    }
+    std::fs::create_dir_all(dir.join("resources")).map_err(|e| e.to_string())?;
+    Ok(dir.join(so))
+}
+
+/// Compiles the C host with the system compiler (`$CC` or `cc`).
+pub fn compile_host(out: &Path) -> Result<(), String> {
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
+    run(Command::new(cc)
+        .args(["-O2", "-std=gnu11", "-Wall", "-Wextra", "-rdynamic", "-o"])
+        .arg(out)
+        .arg(root().join("tools/bench/host.c"))
+        .args(["-ldl", "-lm"]))
+}
+
+/// The last CPU this process may run on (`Cpus_allowed_list` of /proc/self/status).
+fn last_allowed_cpu() -> Option<u32> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let list = status
+        .lines()
+        .find_map(|l| l.strip_prefix("Cpus_allowed_list:"))?;
+    let last = list.trim().rsplit([',', '-']).next()?;
+    last.trim().parse().ok()
+}
+
+fn cpu_model() -> String {
+    let text = Command::new("lscpu")
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).to_string())
+        .unwrap_or_default();
+    let field = |k: &str| {
+        text.lines()
+            .find_map(|l| l.strip_prefix(k))
+            .map(|v| v.trim().to_string())
+            .unwrap_or_else(|| "?".into())
+    };
+    format!(
+        "{}, {} CPU(s), {} thread(s) per core, hypervisor {}",
+        field("Model name:"),
+        field("CPU(s):"),
+        field("Thread(s) per core:"),
+        field("Hypervisor vendor:")
+    )
+}
+
+fn git_commit() -> String {
+    let out = |args: &[&str]| {
+        Command::new("git")
+            .args(args)
+            .current_dir(root())
+            .output()
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+            .unwrap_or_default()
+    };
+    let hash = out(&["rev-parse", "--short=12", "HEAD"]);
+    let dirty = !out(&["status", "--porcelain", "--untracked-files=no"]).is_empty();
+    format!(
+        "{hash}{}",
+        if dirty {
+            " (with uncommitted changes)"
+        } else {
+            ""
+        }
+    )
+}
+
+struct Host {
+    exe: PathBuf,
+    common: Vec<String>,
+}
+
+impl Host {
+    fn run(&self, args: &[String]) -> Result<HostLine, String> {
+        let out = Command::new(&self.exe)
+            .args(&self.common)
+            .args(args)
+            .output()
+            .map_err(|e| format!("{}: {e}", self.exe.display()))?;
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        let line = HostLine::parse(stdout.lines().last().unwrap_or(""));
+        if !out.status.success() || line.str("error") == "1" {
+            return Err(format!(
+                "host {args:?} failed ({}): {}{}",
+                out.status,
+                stdout.trim(),
+                String::from_utf8_lossy(&out.stderr).trim()
+            ));
+        }
+        Ok(line)
+    }
+}
+
+fn fmt_ns(x: f64) -> String {
+    if x.is_nan() {
+        "–".into()
+    } else if x >= 100.0 {
+        format!("{x:.0}")
+    } else {
+        format!("{x:.1}")
+    }
+}
+
+fn verdict(ok: bool) -> &'static str {
+    if ok { "met" } else { "MISSED" }
+}
+
+pub fn bench(args: &[String]) -> Result<(), String> {
+    let mut steps: u64 = 200_000;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--steps" => {
+                steps = it
+                    .next()
+                    .and_then(|s| s.parse().ok())
+                    .filter(|&n| n >= 1000)
+                    .ok_or("--steps needs a number >= 1000")?
+            }
+            other => return Err(format!("bench: unknown argument {other:?} (use --steps N)")),
+        }
+    }
+    let fmu = crate::fmu::build()?;
+    let dir = root().join("target/bench");
+    let unpacked = dir.join("fmu");
+    let so = unpack(&fmu, &unpacked)?;
+    let exe = dir.join("host");
+    compile_host(&exe)?;
+    let cpu = last_allowed_cpu();
+    let cpu_arg = cpu.map(|c| c as i64).unwrap_or(-1);
+    let alg_vr = vr("algorithm", Slot::Integer)?;
+    let fd_vr = vr("fd301.enabled", Slot::Boolean)?;
+    let host = Host {
+        exe: exe.clone(),
+        common: vec![
+            format!("so={}", so.display()),
+            format!("guid={}", vars::GUID),
+            format!("uri=file://{}", unpacked.join("resources").display()),
+            format!("in={}", vr_list(&INPUTS)?),
+            format!("out={}", vr_list(&OUTPUTS)?),
+            format!("cpu={cpu_arg}"),
+        ],
+    };
+    let input = dir.join("input.bin");
+    host.run(&["mode=input".into(), format!("file={}", input.display())])?;
+
+    // 1. The Python peer, same input, as many steps as the classical run makes; run just
+    //    before the classical row so that both see the same load on the machine.
+    let peer_steps = WARMUP + 2 * steps;
+    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    eprintln!("xtask: running the Python peer for {peer_steps} steps");
+    let peer_out = Command::new(&python)
+        .arg(root().join("tools/bench/classical_peer.py"))
+        .arg("--input")
+        .arg(&input)
+        .args([
+            "--steps",
+            &peer_steps.to_string(),
+            "--cpu",
+            &cpu_arg.to_string(),
+        ])
+        .output()
+        .map_err(|e| format!("{python}: {e}"))?;
+    if !peer_out.status.success() {
+        return Err(format!(
+            "the Python peer failed: {}",
+            String::from_utf8_lossy(&peer_out.stderr)
+        ));
+    }
+    let peer_json = String::from_utf8_lossy(&peer_out.stdout).to_string();
+    let peer_num = |key: &str| -> f64 {
+        peer_json
+            .split(&format!("\"{key}\": "))
+            .nth(1)
+            .and_then(|s| s.split([',', '}']).next())
+            .and_then(|s| s.trim().parse().ok())
+            .unwrap_or(f64::NAN)
+    };
+    let peer_final: Vec<f64> = peer_json
+        .split("\"final\": [")
+        .nth(1)
+        .and_then(|s| s.split(']').next())
+        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect())
+        .unwrap_or_default();
+
+    // 2. Per-step time of every algorithm, with and without the FD301 port.
+    eprintln!("xtask: timing {steps} steps per configuration on CPU {cpu_arg}");
+    let mut timed = Vec::new();
+    for (alg, name) in ALGORITHMS {
+        for fd in [false, true] {
+            let mut a = vec![
+                "mode=time".to_string(),
+                format!("alg={alg_vr}:{alg}"),
+                format!("fd={fd_vr}:{}", i32::from(fd)),
+                format!("steps={steps}"),
+                format!("warmup={WARMUP}"),
+                "batch=100".into(),
+            ];
+            if fd {
+                a.push(format!("fdout={}", vr_list(&FD301_OUTPUTS)?));
+            }
+            let line = host.run(&a)?;
+            if line.available() && line.num("status") > 1.0 {
+                return Err(format!(
+                    "{name}: an FMI call failed during the timed steps: {line:?}"
+                ));
+            }
+            timed.push((alg, name, fd, line));
+        }
+    }
+
+    // 3. fmi2ExitInitializationMode (the optimal algorithm solves its Riccati equations there).
+    let mut init = Vec::new();
+    for (alg, name) in ALGORITHMS {
+        let line = host.run(&[
+            "mode=init".into(),
+            format!("alg={alg_vr}:{alg}"),
+            "reps=21".into(),
+        ])?;
+        init.push((name, line));
+    }
+
+    // 4. Heap allocations in the step, and the control that the counter sees the library's.
+    let mut allocs = Vec::new();
+    for (alg, name) in ALGORITHMS {
+        for fd in [false, true] {
+            let line = host.run(&[
+                "mode=alloc".into(),
+                format!("alg={alg_vr}:{alg}"),
+                format!("fd={fd_vr}:{}", i32::from(fd)),
+                "steps=2000".into(),
+            ])?;
+            allocs.push((name, fd, false, line));
+        }
+    }
+    let control = host.run(&[
+        "mode=alloc".into(),
+        format!("alg={alg_vr}:1"),
+        "steps=2000".into(),
+        "logging=1".into(),
+    ])?;
+    allocs.push(("classical", false, true, control));
+
+    // 5. The in-crate kernels without the FMI layer, and a callgrind profile of each algorithm.
+    let kernels = kernels(cpu)?;
+    let profiles = profiles(&host, alg_vr)?;
+
+    let mut report = render(
+        steps,
+        cpu,
+        &timed,
+        (
+            peer_num("median_ns"),
+            peer_num("p10_ns"),
+            peer_num("p90_ns"),
+        ),
+        &peer_final,
+        &init,
+        &allocs,
+    );
+    report.push_str(&kernels);
+    report.push_str(&profiles);
+    let _ = writeln!(
+        report,
+        "\nReproduce: `cargo xtask bench --steps {steps}` (writes target/bench/report.md)."
+    );
+    print!("{report}");
+    std::fs::write(dir.join("report.md"), &report).map_err(|e| e.to_string())?;
+    eprintln!("xtask: wrote {}", dir.join("report.md").display());
+    Ok(())
+}
+
+type Timed<'a> = (i32, &'a str, bool, HostLine);
+
+fn render(
+    steps: u64,
+    cpu: Option<u32>,
+    timed: &[Timed],
+    peer: (f64, f64, f64),
+    peer_final: &[f64],
+    init: &[(&str, HostLine)],
+    allocs: &[(&str, bool, bool, HostLine)],
+) -> String {
+    let mut r = String::new();
+    let pinned = timed
+        .iter()
+        .find(|t| t.3.available())
+        .map(|t| t.3.str("cpu"));
+    let _ = writeln!(r, "## MotionCueing benchmark\n");
+    let _ = writeln!(r, "- machine: {}", cpu_model());
+    let _ = writeln!(
+        r,
+        "- pinned to CPU {} (sched_setaffinity in the host, os.sched_setaffinity in the peer; host reports {})",
+        cpu.map(|c| c.to_string()).unwrap_or("none".into()),
+        pinned.unwrap_or("?")
+    );
+    let _ = writeln!(r, "- commit: {}", git_commit());
+    let _ = writeln!(
+        r,
+        "- one step = fmi2SetReal (8 moving inputs) + fmi2DoStep (1 ms) + fmi2GetReal (12 platform.* outputs; +3 fd301.* with the port), through dlopen of the packed .so"
+    );
+    let _ = writeln!(
+        r,
+        "- {steps} timed steps per row after {WARMUP} warm-up steps, timed in batches of 100: median, p10, p90 of the batch means; then each step timed alone (p99, max; includes one clock read)\n"
+    );
+    let _ = writeln!(
+        r,
+        "| algorithm | fd301 | median ns/step | p10 | p90 | steps/s | real-time factor at 1 kHz | single-step p99 / max ns | target |"
+    );
+    let _ = writeln!(r, "|---|---|---|---|---|---|---|---|---|");
+    let mut refusals: Vec<String> = Vec::new();
+    for (alg, name, fd, l) in timed {
+        let port = if *fd { "on" } else { "off" };
+        if !l.available() {
+            let _ = writeln!(
+                r,
+                "| {name} | {port} | not available (refused by fmi2ExitInitializationMode) | | | | | | |"
+            );
+            if !refusals.iter().any(|m| m == l.str("msg")) {
+                refusals.push(l.str("msg").to_string());
+            }
+            continue;
+        }
+        let med = l.num("median_ns");
+        let target = match (*alg, *fd) {
+            (1, false) => format!(
+                "≤ {CLASSICAL_TARGET_NS} ns: {}",
+                verdict(med <= CLASSICAL_TARGET_NS)
+            ),
+            (4, _) => format!("≤ {CNS_TARGET_NS} ns: {}", verdict(med <= CNS_TARGET_NS)),
+            _ => String::new(),
+        };
+        let fd_note = if *fd && l.num("fd_abs_sum") == 0.0 {
+            " (fd301.* stayed 0: the port has no effect yet)"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            r,
+            "| {name} | {port}{fd_note} | {} | {} | {} | {:.3e} | {:.0}× | {} / {} | {target} |",
+            fmt_ns(med),
+            fmt_ns(l.num("p10_ns")),
+            fmt_ns(l.num("p90_ns")),
+            1e9 / med,
+            1e6 / med,
+            fmt_ns(l.num("single_p99_ns")),
+            fmt_ns(l.num("single_max_ns")),
+        );
+    }
+    let clock = timed
+        .iter()
+        .find(|t| t.3.available())
+        .map(|t| t.3.num("clock_ns"))
+        .unwrap_or(f64::NAN);
+    for m in &refusals {
+        let _ = writeln!(r, "\nRefused: \"{m}\"");
+    }
+    let _ = writeln!(
+        r,
+        "\nOne clock read (clock_gettime) costs {clock:.0} ns here.\n"
+    );
+
+    let classical = timed.iter().find(|t| t.0 == 1 && !t.2 && t.3.available());
+    let _ = writeln!(r, "### Python peer (tools/bench/classical_peer.py)\n");
+    if let Some((_, _, _, c)) = classical {
+        let ours = c.num("median_ns");
+        let ratio = peer.0 / ours;
+        let _ = writeln!(
+            r,
+            "| | median ns/step | p10 | p90 | ratio peer / ours |\n|---|---|---|---|---|\n| Python per-sample loop (no FMI, no output stage) | {} | {} | {} | |\n| classical through the FMI C API | {} | {} | {} | {ratio:.0}× (target ≥ {PEER_RATIO_TARGET}×: {}) |\n",
+            fmt_ns(peer.0),
+            fmt_ns(peer.1),
+            fmt_ns(peer.2),
+            fmt_ns(ours),
+            fmt_ns(c.num("p10_ns")),
+            fmt_ns(c.num("p90_ns")),
+            verdict(ratio >= PEER_RATIO_TARGET)
+        );
+        let ours_final = c.list("final");
+        if ours_final.len() >= 12 && peer_final.len() == 12 {
+            let (mut diff, mut scale) = (0.0f64, 0.0f64);
+            for i in 0..12 {
+                diff = diff.max((ours_final[i] - peer_final[i]).abs());
+                scale = scale.max(ours_final[i].abs());
+            }
+            let _ = writeln!(
+                r,
+                "Same computation: after {} steps of the same input the peer's 12 platform outputs differ from the FMU's by at most {diff:.2e} (largest output magnitude {scale:.3}); the peer integrates with per-sample Euler updates, the FMU with exact ZOH.\n",
+                WARMUP + 2 * steps
+            );
+        }
+    }
+
+    let _ = writeln!(
+        r,
+        "### fmi2ExitInitializationMode (21 fresh instances each)\n\n| algorithm | median ms | min | max | target |\n|---|---|---|---|---|"
+    );
+    for (name, l) in init {
+        if !l.available() {
+            let _ = writeln!(r, "| {name} | not available | | | |");
+            continue;
+        }
+        let med = l.num("median_ms");
+        let target = if *name == "optimal" {
+            format!(
+                "Riccati design < {RICCATI_TARGET_MS} ms: {}",
+                verdict(med < RICCATI_TARGET_MS)
+            )
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            r,
+            "| {name} | {med:.3} | {:.3} | {:.3} | {target} |",
+            l.num("min_ms"),
+            l.num("max_ms")
+        );
+    }
+
+    let _ = writeln!(
+        r,
+        "\n### Heap allocations (counting malloc/calloc/realloc/memalign wrappers in the host, 2000 steps)\n\n| algorithm | fd301 | logging | fmi2Instantiate | initialisation | fmi2SetReal | fmi2DoStep | fmi2GetReal |\n|---|---|---|---|---|---|---|---|"
+    );
+    for (name, fd, logging, l) in allocs {
+        let port = if *fd { "on" } else { "off" };
+        let log = if *logging {
+            "all categories (control)"
+        } else {
+            "off"
+        };
+        if !l.available() {
+            let _ = writeln!(r, "| {name} | {port} | {log} | not available | | | | |");
+            continue;
+        }
+        let _ = writeln!(
+            r,
+            "| {name} | {port} | {log} | {} | {} | {} | {} | {} |",
+            l.str("instantiate"),
+            l.str("init"),
+            l.str("setreal"),
+            l.str("dostep"),
+            l.str("getreal")
+        );
+    }
+    r
+}
+
+/// Builds `benches/kernels.rs` (bench profile = release) and runs it pinned with `taskset`.
+fn kernels(cpu: Option<u32>) -> Result<String, String> {
+    let out = crate::cargo()
+        .args([
+            "bench",
+            "--package",
+            "motion_cueing",
+            "--bench",
+            "kernels",
+            "--no-run",
+            "--message-format=json",
+        ])
+        .current_dir(root())
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .map_err(|e| e.to_string())?;
+    if !out.status.success() {
+        return Err("cargo bench --bench kernels --no-run failed".into());
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    let exe = text
+        .lines()
+        .filter(|l| l.contains("\"name\":\"kernels\""))
+        .find_map(|l| {
+            let start = l.find("\"executable\":\"")? + 14;
+            Some(l[start..start + l[start..].find('"')?].to_string())
+        })
+        .ok_or("no kernels executable in cargo's messages")?;
+    let pinned = cpu.is_some() && Command::new("taskset").arg("--version").output().is_ok();
+    let mut cmd = if pinned {
+        let mut c = Command::new("taskset");
+        c.args(["-c", &cpu.unwrap().to_string(), &exe]);
+        c
+    } else {
+        Command::new(&exe)
+    };
+    eprintln!("xtask: running the kernels ({exe})");
+    let out = cmd.output().map_err(|e| format!("{exe}: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "the kernels benchmark failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(format!(
+        "\n### In-crate kernels, no FMI layer (benches/kernels.rs{})\n\n{}",
+        if pinned {
+            format!(", taskset -c {}", cpu.unwrap())
+        } else {
+            String::new()
+        },
+        String::from_utf8_lossy(&out.stdout)
+    ))
+}
+
+/// One function of a callgrind profile: self and inclusive instructions.
+#[derive(Debug, Default, Clone)]
+struct Cost {
+    self_ir: f64,
+    incl_ir: f64,
+}
+
+/// `callgrind_annotate` lines `1,234 (5.6%)  file:function [object]` → (function, object, Ir).
+fn annotate(out_file: &Path, inclusive: bool) -> Result<Vec<(String, String, f64)>, String> {
+    let out = Command::new("callgrind_annotate")
+        .arg(format!(
+            "--inclusive={}",
+            if inclusive { "yes" } else { "no" }
+        ))
+        .arg("--threshold=100")
+        .arg(out_file)
+        .output()
+        .map_err(|e| format!("callgrind_annotate: {e}"))?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    Ok(text
+        .lines()
+        .filter_map(|l| {
+            let l = l.trim();
+            let (num, rest) = l.split_once(' ')?;
+            let ir: f64 = num.replace(',', "").parse().ok()?;
+            let rest = rest.trim_start();
+            let rest = rest.strip_prefix('(')?.split_once(")")?.1.trim();
+            let (func, object) = match rest.rfind(" [") {
+                Some(i) => (&rest[..i], rest[i + 2..].trim_end_matches(']')),
+                None => (rest, ""),
+            };
+            let func = func.split_once(':').map(|(_, f)| f).unwrap_or(func);
+            if func == "PROGRAM TOTALS" {
+                return None;
+            }
+            Some((func.to_string(), object.to_string(), ir))
+        })
+        .collect())
+}
+
+/// Instructions per step by function (callgrind), for each available algorithm.
+fn profiles(host: &Host, alg_vr: u32) -> Result<String, String> {
+    if Command::new("valgrind").arg("--version").output().is_err() {
+        return Ok("\n(valgrind is not installed: no instruction profile)\n".into());
+    }
+    const STEPS: u64 = 10_000;
+    let mut r = format!(
+        "\n### Where the time goes: instructions per step (valgrind --tool=callgrind, {} steps)\n",
+        2 * STEPS
+    );
+    let dir = root().join("target/bench");
+    for (alg, name) in ALGORITHMS {
+        let out_file = dir.join(format!("callgrind.{name}.out"));
+        let status = Command::new("valgrind")
+            .args([
+                "--tool=callgrind",
+                "--quiet",
+                // count only inside the three calls of a step
+                "--toggle-collect=fmi2SetReal",
+                "--toggle-collect=fmi2DoStep",
+                "--toggle-collect=fmi2GetReal",
+            ])
+            .arg(format!("--callgrind-out-file={}", out_file.display()))
+            .arg(&host.exe)
+            .args(&host.common)
+            .args([
+                "mode=time".to_string(),
+                format!("alg={alg_vr}:{alg}"),
+                format!("steps={STEPS}"),
+                "warmup=0".into(),
+            ])
+            .output()
+            .map_err(|e| e.to_string())?;
+        if !String::from_utf8_lossy(&status.stdout).contains("available=1") {
+            let _ = writeln!(r, "\n{name}: not available");
+            continue;
+        }
+        let mut costs: BTreeMap<String, Cost> = BTreeMap::new();
+        for (func, _, ir) in annotate(&out_file, false)? {
+            costs.entry(func).or_default().self_ir += ir;
+        }
+        for (func, _, ir) in annotate(&out_file, true)? {
+            if let Some(c) = costs.get_mut(&func) {
+                c.incl_ir = c.incl_ir.max(ir);
+            }
+        }
+        let n = (2 * STEPS) as f64;
+        let mut rows: Vec<_> = costs.into_iter().collect();
+        rows.sort_by(|a, b| b.1.self_ir.total_cmp(&a.1.self_ir));
+        let total: f64 = rows.iter().map(|(_, c)| c.self_ir).sum();
+        let _ = writeln!(
+            r,
+            "\n{name}: {:.0} instructions per step (fmi2SetReal + fmi2DoStep + fmi2GetReal and all they call)\n\n| function | self / step | inclusive / step |\n|---|---|---|",
+            total / n
+        );
+        for (func, c) in rows.iter().take(14) {
+            let _ = writeln!(
+                r,
+                "| `{func}` | {:.0} | {:.0} |",
+                c.self_ir / n,
+                c.incl_ir / n
+            );
+        }
+    }
+    let _ = writeln!(
+        r,
+        "\nThe full profiles are target/bench/callgrind.<algorithm>.out (callgrind_annotate)."
+    );
+    Ok(r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::HostLine;
+
+    #[test]
+    fn host_lines_parse_with_a_trailing_message() {
+        let l = HostLine::parse("available=0 status=3 msg=parameter algorithm: a=b c");
+        assert!(!l.available());
+        assert_eq!(l.num("status"), 3.0);
+        assert_eq!(l.str("msg"), "parameter algorithm: a=b c");
+        let l = HostLine::parse("available=1 median_ns=12.5 final=1,-2.5,3");
+        assert!(l.available());
+        assert_eq!(l.list("final"), vec![1.0, -2.5, 3.0]);
+        assert!(l.num("missing").is_nan());
+    }
+}
