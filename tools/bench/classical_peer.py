@@ -14,7 +14,8 @@ no FMI layer and no output stage, so the comparison favours the peer.
     python3 classical_peer.py --input FILE --steps N [--chunk 10000] [--cpu C]
 
 FILE holds float64 rows of the 8 inputs (written by `host mode=input`, cycled); prints one JSON
-object: ns per step (median, p10, p90 over chunks) and the 12 platform outputs after N steps.
+object: ns per step (median, p10, p90 over chunks; every chunk) and the 12 platform outputs
+after N steps.
 """
 
 import argparse
@@ -146,7 +147,7 @@ def main():
     q = lambda p: chunks[min(len(chunks) - 1, round(p * (len(chunks) - 1)))]  # noqa: E731
     print(json.dumps({
         "steps": a.steps, "chunk": a.chunk, "cpu": sorted(os.sched_getaffinity(0)),
-        "median_ns": q(0.5), "p10_ns": q(0.1), "p90_ns": q(0.9), "final": list(y),
+        "median_ns": q(0.5), "p10_ns": q(0.1), "p90_ns": q(0.9), "final": list(y), "chunks_ns": chunks,
     }))
 
 

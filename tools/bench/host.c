@@ -8,7 +8,8 @@
  * Arguments are key=value pairs; every mode prints exactly one line of space-separated
  * key=value fields on stdout (a message, if any, is the last field: msg=... to the end).
  *
- *   mode=time   times fmi2SetReal (the inputs) + fmi2DoStep + fmi2GetReal (the outputs) per step
+ *   mode=time   times fmi2SetReal (the inputs) + fmi2DoStep + fmi2GetReal (the outputs) per step,
+ *               then each of the three calls alone
  *   mode=init   times fmi2ExitInitializationMode over fresh instances
  *   mode=alloc  counts heap allocations per phase (instantiate, initialise, set, step, get)
  *   mode=input  writes the moving input signal (steps x 8 doubles, native order) to file=
@@ -17,7 +18,7 @@
  * order of INPUT_NAMES), out=vr,... (Real outputs read each step), alg=VR:VALUE
  * (fmi2SetInteger), fd=VR:VALUE (fmi2SetBoolean), cpu=N (pin to CPU N; -1: do not pin),
  * steps=, warmup=, batch=, reps=, logging=0|1 (alloc: fmi2SetDebugLogging on for all
- * categories, the positive control).
+ * categories, the positive control), raw=FILE (time: the per-batch ns per step, one a line).
  *
  * Allocation counting: this executable defines malloc, calloc, realloc, free and the aligned
  * allocators, forwarding to glibc's __libc_* entry points. An executable's definitions come
@@ -210,8 +211,8 @@ static int vr_value(const char *key, fmi2ValueReference *vr, int *value) {
  * seamlessly; amplitudes are road-vehicle-like and keep the platform inside its envelope. */
 #define N_IN 8
 #define PERIOD_STEPS 8192 /* 8.192 s at 1 ms */
-static const double AMP[N_IN][2] = {{1.2, 0.5}, {1.0, 0.4}, {0.5, 0.2}, {0.08, 0.03},
-                                    {0.06, 0.02}, {0.15, 0.05}, {0.02, 0.01}, {0.03, 0.01}};
+static const double AMP[N_IN][2] = {{0.6, 0.3}, {1.0, 0.4}, {0.5, 0.2}, {0.08, 0.03},
+                                    {0.06, 0.02}, {0.15, 0.05}, {0.02, 0.01}, {0.012, 0.005}};
 static const int CYC[N_IN][2] = {{2, 13}, {3, 17}, {5, 29}, {4, 11}, {3, 19}, {1, 7}, {1, 5}, {1, 3}};
 
 static double *input_table(void) {
@@ -366,6 +367,28 @@ static int mode_time(void) {
     }
     double final_y[MAX_OUT];
     memcpy(final_y, y, sizeof y);
+    /* Pass 3: each call alone, batches of `batch` calls (where the time of a step goes). The
+     * inputs are set without stepping, then stepped while held: same code paths, other data. */
+    double part[3];
+    double *tmp = malloc(sizeof(double) * (size_t)n_batch);
+    if (!tmp) die("out of memory");
+    for (int which = 0; which < 3; which++) {
+        for (long b = 0; b < n_batch; b++) {
+            double t0 = now_ns();
+            for (long i = 0; i < batch; i++, k++) {
+                if (which == 0) WORST(fmi.SetReal(c, in, N_IN, u + (k % PERIOD_STEPS) * N_IN));
+                if (which == 1) {
+                    WORST(fmi.DoStep(c, t, H, 1));
+                    t += H;
+                }
+                if (which == 2) WORST(fmi.GetReal(c, out, n_out, y));
+            }
+            tmp[b] = (now_ns() - t0) / (double)batch;
+        }
+        qsort(tmp, (size_t)n_batch, sizeof(double), cmp_double);
+        part[which] = quantile(tmp, n_batch, 0.5);
+    }
+    free(tmp);
     /* The cost of one clock read, to judge pass 2. */
     double t0 = now_ns();
     for (int i = 0; i < 100000; i++) (void)now_ns();
@@ -373,6 +396,13 @@ static int mode_time(void) {
 
     fmi.Terminate(c);
     fmi.FreeInstance(c);
+    const char *raw = arg("raw", NULL);
+    if (raw) {
+        FILE *fp = fopen(raw, "w");
+        if (!fp) die("cannot write raw=");
+        for (long b = 0; b < n_batch; b++) fprintf(fp, "%.3f\n", per_batch[b]);
+        fclose(fp);
+    }
     qsort(per_batch, (size_t)n_batch, sizeof(double), cmp_double);
     qsort(single, (size_t)steps, sizeof(double), cmp_double);
     printf("available=1 cpu=%d steps=%ld batch=%ld warmup=%ld status=%d outputs=%zu", cpu, steps,
@@ -383,6 +413,7 @@ static int mode_time(void) {
     printf(" single_p50_ns=%.0f single_p99_ns=%.0f single_p999_ns=%.0f single_max_ns=%.0f clock_ns=%.1f",
            quantile(single, steps, 0.5), quantile(single, steps, 0.99),
            quantile(single, steps, 0.999), single[steps - 1], clock_ns);
+    printf(" setreal_ns=%.2f dostep_ns=%.2f getreal_ns=%.2f", part[0], part[1], part[2]);
     printf(" fd_abs_sum=%.17g final=", fd_abs);
     for (size_t i = 0; i < n_out; i++) printf("%s%.17g", i ? "," : "", final_y[i]);
     printf(" time_s=%.3f\n", t);

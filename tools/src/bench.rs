@@ -229,19 +229,115 @@ fn verdict(ok: bool) -> &'static str {
     if ok { "met" } else { "MISSED" }
 }
 
+/// The q-quantile (nearest rank) of sorted values; NaN when empty.
+fn quantile(sorted: &[f64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    sorted[((sorted.len() - 1) as f64 * q).round() as usize]
+}
+
+/// Median, p10 and p90 of the pooled values.
+fn spread(values: &[f64]) -> (f64, f64, f64) {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    (quantile(&v, 0.5), quantile(&v, 0.1), quantile(&v, 0.9))
+}
+
+/// The time a CPU spent stolen by the hypervisor and in total (jiffies of /proc/stat).
+fn cpu_times(cpu: Option<u32>) -> Option<(f64, f64)> {
+    let stat = std::fs::read_to_string("/proc/stat").ok()?;
+    let key = cpu.map(|c| format!("cpu{c} ")).unwrap_or("cpu ".into());
+    let line = stat.lines().find(|l| l.starts_with(&key))?;
+    let v: Vec<f64> = line
+        .split_whitespace()
+        .skip(1)
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    Some((*v.get(7)?, v.iter().take(8).sum()))
+}
+
+fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "?".into())
+}
+
+/// One configuration (algorithm, port) pooled over the rounds.
+struct Row {
+    alg: i32,
+    name: &'static str,
+    fd: bool,
+    /// The refusal, if `fmi2ExitInitializationMode` refused the configuration.
+    refused: Option<String>,
+    /// ns per step of every batch of every round.
+    batches: Vec<f64>,
+    /// Per round: the p99 of the steps timed alone; the largest single step over all rounds.
+    single_p99: Vec<f64>,
+    single_max: f64,
+    fd_abs_sum: f64,
+    final_y: Vec<f64>,
+    clock_ns: f64,
+    /// Per round: fmi2SetReal, fmi2DoStep, fmi2GetReal each timed alone, ns per call.
+    calls: [Vec<f64>; 3],
+}
+
+/// The Python peer pooled over the rounds.
+#[derive(Default)]
+struct Peer {
+    chunks: Vec<f64>,
+    final_y: Vec<f64>,
+}
+
+fn json_numbers(json: &str, key: &str) -> Vec<f64> {
+    json.split(&format!("\"{key}\": ["))
+        .nth(1)
+        .and_then(|s| s.split(']').next())
+        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect())
+        .unwrap_or_default()
+}
+
+fn run_peer(input: &Path, steps: u64, cpu: i64) -> Result<Peer, String> {
+    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    eprintln!("xtask: running the Python peer for {steps} steps");
+    let out = Command::new(&python)
+        .arg(root().join("tools/bench/classical_peer.py"))
+        .arg("--input")
+        .arg(input)
+        .args(["--steps", &steps.to_string(), "--cpu", &cpu.to_string()])
+        .output()
+        .map_err(|e| format!("{python}: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "the Python peer failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    let json = String::from_utf8_lossy(&out.stdout);
+    Ok(Peer {
+        chunks: json_numbers(&json, "chunks_ns"),
+        final_y: json_numbers(&json, "final"),
+    })
+}
+
 pub fn bench(args: &[String]) -> Result<(), String> {
-    let mut steps: u64 = 200_000;
+    let (mut steps, mut rounds): (u64, u64) = (200_000, 3);
     let mut it = args.iter();
     while let Some(a) = it.next() {
+        let mut number = |min: u64| {
+            it.next()
+                .and_then(|s| s.parse().ok())
+                .filter(|&n| n >= min)
+                .ok_or(format!("{a} needs a number >= {min}"))
+        };
         match a.as_str() {
-            "--steps" => {
-                steps = it
-                    .next()
-                    .and_then(|s| s.parse().ok())
-                    .filter(|&n| n >= 1000)
-                    .ok_or("--steps needs a number >= 1000")?
+            "--steps" => steps = number(1000)?,
+            "--rounds" => rounds = number(1)?,
+            other => {
+                return Err(format!(
+                    "bench: unknown argument {other:?} (use --steps N, --rounds R)"
+                ));
             }
-            other => return Err(format!("bench: unknown argument {other:?} (use --steps N)")),
         }
     }
     let fmu = crate::fmu::build()?;
@@ -267,73 +363,87 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     };
     let input = dir.join("input.bin");
     host.run(&["mode=input".into(), format!("file={}", input.display())])?;
+    let raw = dir.join("raw.txt");
+    let load_before = load_average();
+    let times_before = cpu_times(cpu);
 
-    // 1. The Python peer, same input, as many steps as the classical run makes; run just
-    //    before the classical row so that both see the same load on the machine.
-    let peer_steps = WARMUP + 2 * steps;
-    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
-    eprintln!("xtask: running the Python peer for {peer_steps} steps");
-    let peer_out = Command::new(&python)
-        .arg(root().join("tools/bench/classical_peer.py"))
-        .arg("--input")
-        .arg(&input)
-        .args([
-            "--steps",
-            &peer_steps.to_string(),
-            "--cpu",
-            &cpu_arg.to_string(),
-        ])
-        .output()
-        .map_err(|e| format!("{python}: {e}"))?;
-    if !peer_out.status.success() {
-        return Err(format!(
-            "the Python peer failed: {}",
-            String::from_utf8_lossy(&peer_out.stderr)
-        ));
-    }
-    let peer_json = String::from_utf8_lossy(&peer_out.stdout).to_string();
-    let peer_num = |key: &str| -> f64 {
-        peer_json
-            .split(&format!("\"{key}\": "))
-            .nth(1)
-            .and_then(|s| s.split([',', '}']).next())
-            .and_then(|s| s.trim().parse().ok())
-            .unwrap_or(f64::NAN)
-    };
-    let peer_final: Vec<f64> = peer_json
-        .split("\"final\": [")
-        .nth(1)
-        .and_then(|s| s.split(']').next())
-        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect())
-        .unwrap_or_default();
-
-    // 2. Per-step time of every algorithm, with and without the FD301 port.
-    eprintln!("xtask: timing {steps} steps per configuration on CPU {cpu_arg}");
-    let mut timed = Vec::new();
+    // 1. Rounds: the Python peer, then every configuration once, so that a burst of load on
+    //    this shared machine hits one round and not one configuration.
+    let mut rows: Vec<Row> = Vec::new();
     for (alg, name) in ALGORITHMS {
         for fd in [false, true] {
+            rows.push(Row {
+                alg,
+                name,
+                fd,
+                refused: None,
+                batches: Vec::new(),
+                single_p99: Vec::new(),
+                single_max: 0.0,
+                fd_abs_sum: 0.0,
+                final_y: Vec::new(),
+                clock_ns: f64::NAN,
+                calls: Default::default(),
+            });
+        }
+    }
+    let mut peer = Peer::default();
+    for round in 0..rounds {
+        eprintln!(
+            "xtask: round {}/{rounds}: {steps} timed steps per configuration on CPU {cpu_arg}",
+            round + 1
+        );
+        let p = run_peer(&input, WARMUP + 2 * steps, cpu_arg)?;
+        peer.chunks.extend(p.chunks);
+        peer.final_y = p.final_y;
+        for row in rows.iter_mut() {
             let mut a = vec![
                 "mode=time".to_string(),
-                format!("alg={alg_vr}:{alg}"),
-                format!("fd={fd_vr}:{}", i32::from(fd)),
+                format!("alg={alg_vr}:{}", row.alg),
+                format!("fd={fd_vr}:{}", i32::from(row.fd)),
                 format!("steps={steps}"),
                 format!("warmup={WARMUP}"),
                 "batch=100".into(),
+                format!("raw={}", raw.display()),
             ];
-            if fd {
+            if row.fd {
                 a.push(format!("fdout={}", vr_list(&FD301_OUTPUTS)?));
             }
             let line = host.run(&a)?;
-            if line.available() && line.num("status") > 1.0 {
+            if !line.available() {
+                row.refused = Some(line.str("msg").to_string());
+                continue;
+            }
+            if line.num("status") > 1.0 {
                 return Err(format!(
-                    "{name}: an FMI call failed during the timed steps: {line:?}"
+                    "{}: an FMI call failed during the timed steps: {line:?}",
+                    row.name
                 ));
             }
-            timed.push((alg, name, fd, line));
+            let text = std::fs::read_to_string(&raw).map_err(|e| e.to_string())?;
+            row.batches
+                .extend(text.lines().filter_map(|l| l.trim().parse::<f64>().ok()));
+            row.single_p99.push(line.num("single_p99_ns"));
+            row.single_max = row.single_max.max(line.num("single_max_ns"));
+            row.fd_abs_sum += line.num("fd_abs_sum");
+            row.final_y = line.list("final");
+            row.clock_ns = line.num("clock_ns");
+            for (v, key) in row
+                .calls
+                .iter_mut()
+                .zip(["setreal_ns", "dostep_ns", "getreal_ns"])
+            {
+                v.push(line.num(key));
+            }
         }
     }
+    let steal = match (times_before, cpu_times(cpu)) {
+        (Some((s0, t0)), Some((s1, t1))) if t1 > t0 => Some(100.0 * (s1 - s0) / (t1 - t0)),
+        _ => None,
+    };
+    let load_after = load_average();
 
-    // 3. fmi2ExitInitializationMode (the optimal algorithm solves its Riccati equations there).
+    // 2. fmi2ExitInitializationMode (the optimal algorithm solves its Riccati equations there).
     let mut init = Vec::new();
     for (alg, name) in ALGORITHMS {
         let line = host.run(&[
@@ -344,7 +454,7 @@ pub fn bench(args: &[String]) -> Result<(), String> {
         init.push((name, line));
     }
 
-    // 4. Heap allocations in the step, and the control that the counter sees the library's.
+    // 3. Heap allocations in the step, and the control that the counter sees the library's.
     let mut allocs = Vec::new();
     for (alg, name) in ALGORITHMS {
         for fd in [false, true] {
@@ -365,88 +475,68 @@ pub fn bench(args: &[String]) -> Result<(), String> {
     ])?;
     allocs.push(("classical", false, true, control));
 
-    // 5. The in-crate kernels without the FMI layer, and a callgrind profile of each algorithm.
+    // 4. The in-crate kernels without the FMI layer, and a callgrind profile of each algorithm.
     let kernels = kernels(cpu)?;
     let profiles = profiles(&host, alg_vr)?;
 
-    let mut report = render(
-        steps,
-        cpu,
-        &timed,
-        (
-            peer_num("median_ns"),
-            peer_num("p10_ns"),
-            peer_num("p90_ns"),
-        ),
-        &peer_final,
-        &init,
-        &allocs,
-    );
-    report.push_str(&kernels);
-    report.push_str(&profiles);
-    let _ = writeln!(
-        report,
-        "\nReproduce: `cargo xtask bench --steps {steps}` (writes target/bench/report.md)."
-    );
-    print!("{report}");
-    std::fs::write(dir.join("report.md"), &report).map_err(|e| e.to_string())?;
-    eprintln!("xtask: wrote {}", dir.join("report.md").display());
-    Ok(())
-}
-
-type Timed<'a> = (i32, &'a str, bool, HostLine);
-
-fn render(
-    steps: u64,
-    cpu: Option<u32>,
-    timed: &[Timed],
-    peer: (f64, f64, f64),
-    peer_final: &[f64],
-    init: &[(&str, HostLine)],
-    allocs: &[(&str, bool, bool, HostLine)],
-) -> String {
     let mut r = String::new();
-    let pinned = timed
-        .iter()
-        .find(|t| t.3.available())
-        .map(|t| t.3.str("cpu"));
     let _ = writeln!(r, "## MotionCueing benchmark\n");
     let _ = writeln!(r, "- machine: {}", cpu_model());
     let _ = writeln!(
         r,
-        "- pinned to CPU {} (sched_setaffinity in the host, os.sched_setaffinity in the peer; host reports {})",
+        "- pinned to CPU {} (sched_setaffinity in the host, os.sched_setaffinity in the peer, taskset for the kernels)",
         cpu.map(|c| c.to_string()).unwrap_or("none".into()),
-        pinned.unwrap_or("?")
+    );
+    let _ = writeln!(
+        r,
+        "- load average {load_before} before, {load_after} after the timed rounds; CPU time stolen by the hypervisor on that CPU during them: {}",
+        steal.map(|s| format!("{s:.1} %")).unwrap_or("?".into())
     );
     let _ = writeln!(r, "- commit: {}", git_commit());
+    render(&mut r, steps, rounds, &rows, &peer);
+    render_init_allocs(&mut r, &init, &allocs);
+    r.push_str(&kernels);
+    r.push_str(&profiles);
+    let _ = writeln!(
+        r,
+        "\nReproduce: `cargo xtask bench --steps {steps} --rounds {rounds}` (writes target/bench/report.md)."
+    );
+    print!("{r}");
+    std::fs::write(dir.join("report.md"), &r).map_err(|e| e.to_string())?;
+    eprintln!("xtask: wrote {}", dir.join("report.md").display());
+    Ok(())
+}
+
+fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
     let _ = writeln!(
         r,
         "- one step = fmi2SetReal (8 moving inputs) + fmi2DoStep (1 ms) + fmi2GetReal (12 platform.* outputs; +3 fd301.* with the port), through dlopen of the packed .so"
     );
     let _ = writeln!(
         r,
-        "- {steps} timed steps per row after {WARMUP} warm-up steps, timed in batches of 100: median, p10, p90 of the batch means; then each step timed alone (p99, max; includes one clock read)\n"
+        "- {rounds} rounds × {steps} timed steps per row, each after {WARMUP} warm-up steps, timed in batches of 100 steps: median, p10, p90 of the pooled batch means; then each step timed alone (p99: median over rounds; max over all; both include one clock read)\n"
     );
     let _ = writeln!(
         r,
         "| algorithm | fd301 | median ns/step | p10 | p90 | steps/s | real-time factor at 1 kHz | single-step p99 / max ns | target |"
     );
     let _ = writeln!(r, "|---|---|---|---|---|---|---|---|---|");
-    let mut refusals: Vec<String> = Vec::new();
-    for (alg, name, fd, l) in timed {
-        let port = if *fd { "on" } else { "off" };
-        if !l.available() {
+    let mut refusals: Vec<&str> = Vec::new();
+    for row in rows {
+        let port = if row.fd { "on" } else { "off" };
+        let name = row.name;
+        if let Some(m) = &row.refused {
             let _ = writeln!(
                 r,
                 "| {name} | {port} | not available (refused by fmi2ExitInitializationMode) | | | | | | |"
             );
-            if !refusals.iter().any(|m| m == l.str("msg")) {
-                refusals.push(l.str("msg").to_string());
+            if !refusals.contains(&m.as_str()) {
+                refusals.push(m);
             }
             continue;
         }
-        let med = l.num("median_ns");
-        let target = match (*alg, *fd) {
+        let (med, p10, p90) = spread(&row.batches);
+        let target = match (row.alg, row.fd) {
             (1, false) => format!(
                 "≤ {CLASSICAL_TARGET_NS} ns: {}",
                 verdict(med <= CLASSICAL_TARGET_NS)
@@ -454,67 +544,92 @@ fn render(
             (4, _) => format!("≤ {CNS_TARGET_NS} ns: {}", verdict(med <= CNS_TARGET_NS)),
             _ => String::new(),
         };
-        let fd_note = if *fd && l.num("fd_abs_sum") == 0.0 {
-            " (fd301.* stayed 0: the port has no effect yet)"
+        let fd_note = if row.fd && row.fd_abs_sum == 0.0 {
+            " (fd301.* stayed 0: no effect yet)"
         } else {
             ""
         };
+        let (p99, _, _) = spread(&row.single_p99);
         let _ = writeln!(
             r,
             "| {name} | {port}{fd_note} | {} | {} | {} | {:.3e} | {:.0}× | {} / {} | {target} |",
             fmt_ns(med),
-            fmt_ns(l.num("p10_ns")),
-            fmt_ns(l.num("p90_ns")),
+            fmt_ns(p10),
+            fmt_ns(p90),
             1e9 / med,
             1e6 / med,
-            fmt_ns(l.num("single_p99_ns")),
-            fmt_ns(l.num("single_max_ns")),
+            fmt_ns(p99),
+            fmt_ns(row.single_max),
         );
     }
-    let clock = timed
-        .iter()
-        .find(|t| t.3.available())
-        .map(|t| t.3.num("clock_ns"))
-        .unwrap_or(f64::NAN);
     for m in &refusals {
         let _ = writeln!(r, "\nRefused: \"{m}\"");
     }
     let _ = writeln!(
         r,
-        "\nOne clock read (clock_gettime) costs {clock:.0} ns here.\n"
+        "\nEach call alone (batches of 100 calls of one kind; median over rounds, ns per call). They overlap in the CPU when called together, so the step costs less than their sum:\n\n| algorithm | fd301 | fmi2SetReal (8) | fmi2DoStep | fmi2GetReal (12 or 15) |\n|---|---|---|---|---|"
     );
-
-    let classical = timed.iter().find(|t| t.0 == 1 && !t.2 && t.3.available());
-    let _ = writeln!(r, "### Python peer (tools/bench/classical_peer.py)\n");
-    if let Some((_, _, _, c)) = classical {
-        let ours = c.num("median_ns");
-        let ratio = peer.0 / ours;
+    for row in rows.iter().filter(|r| r.refused.is_none()) {
+        let m = |i: usize| fmt_ns(spread(&row.calls[i]).0);
         let _ = writeln!(
             r,
-            "| | median ns/step | p10 | p90 | ratio peer / ours |\n|---|---|---|---|---|\n| Python per-sample loop (no FMI, no output stage) | {} | {} | {} | |\n| classical through the FMI C API | {} | {} | {} | {ratio:.0}× (target ≥ {PEER_RATIO_TARGET}×: {}) |\n",
-            fmt_ns(peer.0),
-            fmt_ns(peer.1),
-            fmt_ns(peer.2),
-            fmt_ns(ours),
-            fmt_ns(c.num("p10_ns")),
-            fmt_ns(c.num("p90_ns")),
-            verdict(ratio >= PEER_RATIO_TARGET)
+            "| {} | {} | {} | {} | {} |",
+            row.name,
+            if row.fd { "on" } else { "off" },
+            m(0),
+            m(1),
+            m(2)
         );
-        let ours_final = c.list("final");
-        if ours_final.len() >= 12 && peer_final.len() == 12 {
-            let (mut diff, mut scale) = (0.0f64, 0.0f64);
-            for i in 0..12 {
-                diff = diff.max((ours_final[i] - peer_final[i]).abs());
-                scale = scale.max(ours_final[i].abs());
-            }
-            let _ = writeln!(
-                r,
-                "Same computation: after {} steps of the same input the peer's 12 platform outputs differ from the FMU's by at most {diff:.2e} (largest output magnitude {scale:.3}); the peer integrates with per-sample Euler updates, the FMU with exact ZOH.\n",
-                WARMUP + 2 * steps
-            );
-        }
+    }
+    if let Some(row) = rows.iter().find(|r| r.refused.is_none()) {
+        let _ = writeln!(
+            r,
+            "\nOne clock read (clock_gettime) costs {:.0} ns here.\n",
+            row.clock_ns
+        );
     }
 
+    let _ = writeln!(r, "### Python peer (tools/bench/classical_peer.py)\n");
+    let Some(classical) = rows
+        .iter()
+        .find(|r| r.alg == 1 && !r.fd && r.refused.is_none())
+    else {
+        return;
+    };
+    let (ours, o10, o90) = spread(&classical.batches);
+    let (theirs, t10, t90) = spread(&peer.chunks);
+    let ratio = theirs / ours;
+    let _ = writeln!(
+        r,
+        "| | median ns/step | p10 | p90 | ratio peer / ours |\n|---|---|---|---|---|\n| Python per-sample loop, chunks of 10000 steps (no FMI, no output stage) | {} | {} | {} | |\n| classical through the FMI C API | {} | {} | {} | {ratio:.0}× (target ≥ {PEER_RATIO_TARGET}×: {}) |\n",
+        fmt_ns(theirs),
+        fmt_ns(t10),
+        fmt_ns(t90),
+        fmt_ns(ours),
+        fmt_ns(o10),
+        fmt_ns(o90),
+        verdict(ratio >= PEER_RATIO_TARGET)
+    );
+    let (a, b) = (&classical.final_y, &peer.final_y);
+    if a.len() >= 12 && b.len() == 12 {
+        let (mut diff, mut scale) = (0.0f64, 0.0f64);
+        for i in 0..12 {
+            diff = diff.max((a[i] - b[i]).abs());
+            scale = scale.max(a[i].abs());
+        }
+        let _ = writeln!(
+            r,
+            "Same computation: after {} steps of the same input the peer's 12 platform outputs differ from the FMU's by at most {diff:.2e} (largest output magnitude {scale:.3}); the peer integrates with per-sample Euler updates, the FMU with exact ZOH.\n",
+            WARMUP + 2 * steps
+        );
+    }
+}
+
+fn render_init_allocs(
+    r: &mut String,
+    init: &[(&str, HostLine)],
+    allocs: &[(&str, bool, bool, HostLine)],
+) {
     let _ = writeln!(
         r,
         "### fmi2ExitInitializationMode (21 fresh instances each)\n\n| algorithm | median ms | min | max | target |\n|---|---|---|---|---|"
@@ -540,7 +655,6 @@ fn render(
             l.num("max_ms")
         );
     }
-
     let _ = writeln!(
         r,
         "\n### Heap allocations (counting malloc/calloc/realloc/memalign wrappers in the host, 2000 steps)\n\n| algorithm | fd301 | logging | fmi2Instantiate | initialisation | fmi2SetReal | fmi2DoStep | fmi2GetReal |\n|---|---|---|---|---|---|---|---|"
@@ -566,10 +680,8 @@ fn render(
             l.str("getreal")
         );
     }
-    r
 }
 
-/// Builds `benches/kernels.rs` (bench profile = release) and runs it pinned with `taskset`.
 fn kernels(cpu: Option<u32>) -> Result<String, String> {
     let out = crate::cargo()
         .args([
