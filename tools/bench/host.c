@@ -18,7 +18,8 @@
  * order of INPUT_NAMES), out=vr,... (Real outputs read each step), alg=VR:VALUE
  * (fmi2SetInteger), fd=VR:VALUE (fmi2SetBoolean), cpu=N (pin to CPU N; -1: do not pin),
  * steps=, warmup=, batch=, reps=, logging=0|1 (alloc: fmi2SetDebugLogging on for all
- * categories, the positive control), raw=FILE (time: the per-batch ns per step, one a line).
+ * categories, the positive control), raw=FILE (time: the per-batch ns per step, one a line),
+ * parts=0 (time: skip timing each call alone).
  *
  * Allocation counting: this executable defines malloc, calloc, realloc, free and the aligned
  * allocators, forwarding to glibc's __libc_* entry points. An executable's definitions come
@@ -369,10 +370,10 @@ static int mode_time(void) {
     memcpy(final_y, y, sizeof y);
     /* Pass 3: each call alone, batches of `batch` calls (where the time of a step goes). The
      * inputs are set without stepping, then stepped while held: same code paths, other data. */
-    double part[3];
+    double part[3] = {NAN, NAN, NAN};
     double *tmp = malloc(sizeof(double) * (size_t)n_batch);
     if (!tmp) die("out of memory");
-    for (int which = 0; which < 3; which++) {
+    for (int which = 0; which < 3 * (arg_long("parts", 1) != 0); which++) {
         for (long b = 0; b < n_batch; b++) {
             double t0 = now_ns();
             for (long i = 0; i < batch; i++, k++) {

@@ -806,6 +806,7 @@ fn profiles(host: &Host, alg_vr: u32) -> Result<String, String> {
                 format!("alg={alg_vr}:{alg}"),
                 format!("steps={STEPS}"),
                 "warmup=0".into(),
+                "parts=0".into(),
             ])
             .output()
             .map_err(|e| e.to_string())?;
