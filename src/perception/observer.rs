@@ -93,8 +93,9 @@
 //! 2. the internal states (x̂, ĝ, v̂ and the internal otolith low-pass) advance by the
 //!    explicit midpoint rule (second order), with the sensor signals at the midpoint taken
 //!    as the mean of their start and end values; ĝ is advanced on the sphere, by the exact
-//!    rotation `ĝ ← exp(−h [Ω×]) ĝ` (Rodrigues) with the spin `Ω = ω̂ + K_f e_f` of the
-//!    stage, then renormalised to |ĝ| = 9.81 against rounding.
+//!    rotation `ĝ ← exp(−h [Ω×]) ĝ` (Rodrigues) with the midpoint spin `Ω = ω̂ + K_f e_f`,
+//!    then renormalised to |ĝ| = 9.81 against rounding (the midpoint stage itself only needs
+//!    first order and uses `ĝ + (h/2) ĝ × Ω`).
 //!
 //! The step never allocates and never panics. Cost: for the small angles of every realistic
 //! step the rotation and the conflict angle e_f use short series instead of sin/cos and
@@ -409,10 +410,25 @@ impl Design {
     #[inline]
     fn advance(&self, s: &Internal, r: &Rates, h: f64) -> Internal {
         Internal {
-            x_hat: s.x_hat + r.dx_hat * h,
             g_hat: rotate(&s.g_hat, &(r.spin * -h)),
+            ..self.predict(s, r, h)
+        }
+    }
+
+    /// The midpoint stage: `s` advanced by `h` to first order (ĝ + h ĝ × Ω, off the sphere
+    /// by O(h²), which the second-order rule tolerates), the rotation being spent only on
+    /// the final update.
+    #[inline]
+    fn predict(&self, s: &Internal, r: &Rates, h: f64) -> Internal {
+        Internal {
+            x_hat: s.x_hat + r.dx_hat * h,
+            g_hat: s.g_hat + s.g_hat.cross(&r.spin) * h,
             v_hat: s.v_hat + r.dv_hat * h,
-            oto: s.oto + r.doto * h,
+            oto: if self.w_oto > 0.0 {
+                s.oto + r.doto * h
+            } else {
+                s.oto
+            },
         }
     }
 
@@ -552,13 +568,26 @@ impl Observer {
         // Midpoint rule.
         let s = &self.internal;
         let k1 = d.rates(&a0, &o0, s);
-        let mid = d.advance(s, &k1, 0.5 * h);
+        let mid = d.predict(s, &k1, 0.5 * h);
         let k2 = d.rates(&((a0 + a1) * 0.5), &((o0 + o1) * 0.5), &mid);
         let mut next = d.advance(s, &k2, h);
         next.g_hat = renormalise(next.g_hat);
         self.internal = next;
         self.alpha_scc = a1;
         self.alpha_oto = o1;
+    }
+
+    /// The CNS estimate of the motion as the washout algorithms take it, aerospace axes:
+    /// specific force â − ĝ and angular velocity ω̂ (the wiring of the CNS-based washout,
+    /// algorithms.md §5.4). The same values as [`Observer::perception`], without the tilt
+    /// and the VOR (so without trig), for use in every sub-step.
+    pub fn estimate(&self) -> VehicleMotion {
+        let s = &self.internal;
+        let r = self.design.rates(&self.alpha_scc, &self.alpha_oto, s);
+        VehicleMotion {
+            specific_force: aerospace_to_head(r.a_hat - s.g_hat),
+            angular_velocity: aerospace_to_head(r.omega_hat),
+        }
     }
 
     /// The perception for the current state (the end of the last step), aerospace axes.
@@ -769,6 +798,18 @@ mod tests {
         assert!((gain0 - 0.75).abs() <= 0.03, "{gain0}");
         assert!((t_e - 12.0).abs() <= 2.0, "{t_e}");
         assert!(vor_ok);
+    }
+
+    #[test]
+    fn estimate_is_the_perceived_specific_force_and_rate() {
+        let mut obs = observer(&Defaults::new());
+        let input = motion([2.0, -1.0, -9.0], [0.2, -0.1, 0.4]);
+        run(&mut obs, 1e-3, 0.3, |_| input, |_, _| {});
+        let (e, p) = (obs.estimate(), obs.perception());
+        assert_eq!(e.specific_force, p.specific_force);
+        assert_eq!(e.angular_velocity, p.angular_velocity);
+        assert_eq!(p.specific_force, p.acceleration - p.gravity);
+        assert!(e.angular_velocity.norm() > 0.1 && e.specific_force.norm() > 9.0);
     }
 
     #[test]
@@ -1143,6 +1184,9 @@ mod tests {
         let per = time_ns(|_| {
             black_box(black_box(&obs).perception());
         });
+        let est = time_ns(|_| {
+            black_box(black_box(&obs).estimate());
+        });
         let (a, b) = (
             Vector3::new(-4.0, 0.1, -9.81),
             Vector3::new(-3.0, 0.0, -9.81),
@@ -1167,8 +1211,8 @@ mod tests {
         });
         eprintln!("canal {canal:.1} rates {rates:.1}");
         eprintln!(
-            "ns per call: step {step:.0}, advance {adv:.0}, perception {per:.0}, e_f {ef:.1}, \
-             rotate {rot:.1}; libm atan2 on this machine {atan2:.1}"
+            "ns per call: step {step:.0}, advance {adv:.0}, perception {per:.0}, \
+             estimate {est:.0}, e_f {ef:.1}, rotate {rot:.1}; libm atan2 here {atan2:.1}"
         );
     }
 }
