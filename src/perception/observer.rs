@@ -1,7 +1,7 @@
 //! The CNS observer: a Merfeld-type sensory-conflict model of how the central nervous system
 //! estimates angular velocity, linear acceleration and gravity from the vestibular organs,
 //! and the vestibulo-ocular reflex (VOR) it drives (algorithms.md §5.1–§5.3; Merfeld et al.
-//! 1993, Merfeld & Zupan 2002; [P] §3, Fig. 11, Eqs 39–40).
+//! 1993, Merfeld & Zupan 2002; \[P\] §3, Fig. 11, Eqs 39–40).
 //!
 //! # Frames and the input
 //!
@@ -26,14 +26,14 @@
 //! # The model (head axes)
 //!
 //! Physical side (the sensors), driven by the input only:
-//! - canals, per axis, [P] Eq. 39: `α_scc = s²/((s + 1/τ_d)(s + 1/τ_a)) · ω`, optionally in
+//! - canals, per axis, \[P\] Eq. 39: `α_scc = s²/((s + 1/τ_d)(s + 1/τ_a)) · ω`, optionally in
 //!   series with a first-order low-pass `2πf_c/(s + 2πf_c)` (`cns.canal.lowPassFrequency`,
-//!   default 0 = off as in [P]; the MIT Observer uses 2 Hz). Exact ZOH (src/filters), the
+//!   default 0 = off as in \[P\]; the MIT Observer uses 2 Hz). Exact ZOH (src/filters), the
 //!   input being held over the step.
-//! - otoliths: `α_oto = f` (unity, [P] and Merfeld), optionally through a first-order
+//! - otoliths: `α_oto = f` (unity, \[P\] and Merfeld), optionally through a first-order
 //!   low-pass `2πf_o/(s + 2πf_o)` (`cns.otolith.lowPassFrequency`, default off; Observer 2 Hz).
 //!
-//! Internal model and conflict signals ([P] Eq. 40; algorithms.md §5.1):
+//! Internal model and conflict signals (\[P\] Eq. 40; algorithms.md §5.1):
 //! - internal canal `α̂_scc = s/(s + 1/τ̂) · ω̂`, realised as `x̂̇ = ω̂ − x̂/τ̂`,
 //!   `α̂_scc = ω̂ − x̂/τ̂` (x̂ is the low-passed ω̂);
 //! - estimated GIF `f̂ = ĝ − â`, internal otolith `α̂_oto = f̂` (through the same low-pass as
@@ -56,11 +56,11 @@
 //! reports `(K_ω + 1)/K_ω · ω̂_int`; we do not, so the initial response to an angular-velocity
 //! step is `K_ω/(1 + K_ω)` of it (0.75 with the default gains, algorithms.md §9.0).
 //!
-//! # VOR (algorithms.md §5.3, [P] §3)
+//! # VOR (algorithms.md §5.3, \[P\] §3)
 //!
 //! `VOR = −ω̂ + G_t · v̂ × p̂`, with `v̂̇ = â − v̂/τ_v` (τ_v = `cns.vor.velocityTimeConstant`,
-//! 0.1 s [P]), `p̂ = (1/d, 0, 0)` (d = `cns.targetDistance`, target straight ahead) and the
-//! translational gain `G_t` = `cns.vor.translationalGain` (1 as in [P]; ≈ 0.6 for humans,
+//! 0.1 s \[P\]), `p̂ = (1/d, 0, 0)` (d = `cns.targetDistance`, target straight ahead) and the
+//! translational gain `G_t` = `cns.vor.translationalGain` (1 as in \[P\]; ≈ 0.6 for humans,
 //! Liao et al. 2009). It is the eye's angular velocity in head axes: a leftward head yaw
 //! gives a rightward eye rotation, a head moving up or left gives a downward or rightward
 //! one. `diag(1, −1, −1)` is a proper rotation, so the same formula holds in aerospace axes,
@@ -80,7 +80,7 @@
 //! | `cns.canal.lowPassFrequency`, `cns.otolith.lowPassFrequency` | f_c, f_o | 0 (off) | 2 Hz, 2 Hz |
 //!
 //! Merfeld lab: Rader, Oman & Merfeld 2009, J Neurophysiol 102, Table 4. Observer: Newman 2009
-//! and the public Observer scripts (aaronallred/Motion-Sickness-Dynamics). Which set [P] used
+//! and the public Observer scripts (aaronallred/Motion-Sickness-Dynamics). Which set \[P\] used
 //! is unknown (its Table 2 is missing); both give the 22.5° somatogravic tilt.
 //!
 //! # Integration
@@ -88,7 +88,8 @@
 //! Each step of dt is split into n equal sub-steps h ≤ h_max, where h_max = 0.1/λ_max and
 //! λ_max is the fastest rate of the observer's own (internal) dynamics:
 //! `max(1/τ_v, 1/τ̂, K_f + K_fω/(1 + K_ω), 2πf_o(1 − K_a))`. With the default parameters
-//! h_max = 10 ms, so the pipeline's dt ≤ 5 ms is never split. Per sub-step:
+//! h_max = 10 ms, so the pipeline's dt ≤ 5 ms is never split (at most 256 sub-steps, for
+//! robustness against a nonsensical dt). Per sub-step:
 //! 1. the physical sensors advance exactly (ZOH, coefficients cached per h);
 //! 2. the internal states (x̂, ĝ, v̂ and the internal otolith low-pass) advance by the
 //!    explicit midpoint rule (second order), with the sensor signals at the midpoint taken
@@ -97,10 +98,13 @@
 //!    then renormalised to |ĝ| = 9.81 against rounding (the midpoint stage itself only needs
 //!    first order and uses `ĝ + (h/2) ĝ × Ω`).
 //!
+//! The tests hold 1 ms and 5 ms steps to 1 % of each signal's peak; they agree to ≈ 1e-4.
+//!
 //! The step never allocates and never panics. Cost: for the small angles of every realistic
 //! step the rotation and the conflict angle e_f use short series instead of sin/cos and
 //! atan2, so [`Observer::advance`] has no trig at all; [`Observer::perception`] spends two
-//! atan2 on the tilt.
+//! atan2 on the tilt, and [`Observer::estimate`] (â − ĝ and ω̂ only, what the CNS-based
+//! washout needs every sub-step) none.
 //!
 //! # Initial state
 //!
