@@ -16,6 +16,8 @@ use crate::frames::{Frame, specific_force_at_rest};
 use crate::limits::{Envelope, OutputStage};
 use crate::motion::{PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, positive};
+use crate::perception::observer::{Observer, Perception};
+use crate::perception::simulator::{head_motion, head_offset};
 use crate::washout::adaptive::Adaptive;
 use crate::washout::classical::Classical;
 use crate::washout::optimal::Optimal;
@@ -49,29 +51,8 @@ enum Algorithm {
     Classical(Box<Classical>),
     Adaptive(Box<Adaptive>),
     Optimal(Box<Optimal>),
-}
-
-/// The CNS perception of one stream, in body aerospace axes. Until the CNS observer lands
-/// it holds neutral values (ω̂ = 0, specific force of rest, no tilt, no VOR).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Perception {
-    pub angular_velocity: Vector3<f64>,
-    pub specific_force: Vector3<f64>,
-    pub tilt_roll: f64,
-    pub tilt_pitch: f64,
-    pub vor: Vector3<f64>,
-}
-
-impl Default for Perception {
-    fn default() -> Self {
-        Perception {
-            angular_velocity: Vector3::zeros(),
-            specific_force: specific_force_at_rest(0.0, 0.0),
-            tilt_roll: 0.0,
-            tilt_pitch: 0.0,
-            vor: Vector3::zeros(),
-        }
-    }
+    /// [P] §4: the adaptive washout fed with the CNS estimate of the vehicle motion.
+    CnsBased(Box<Adaptive>),
 }
 
 /// Everything the FMU reports after a step, in the internal frame.
@@ -94,7 +75,12 @@ pub struct Pipeline {
     frame: Frame,
     kind: AccelerationKind,
     max_step: f64,
+    /// Offset of the driver's head from the platform's motion reference point, body
+    /// aerospace axes, m (`cns.headOffset.*`).
+    head_offset: Vector3<f64>,
     algorithm: Algorithm,
+    vehicle_observer: Observer,
+    simulator_observer: Observer,
     stage: OutputStage,
     outputs: Outputs,
 }
@@ -120,31 +106,46 @@ impl Pipeline {
             1 => Algorithm::Classical(Box::new(Classical::new(src)?)),
             2 => Algorithm::Adaptive(Box::new(Adaptive::new(src)?)),
             3 => Algorithm::Optimal(Box::new(Optimal::new(src)?)),
-            4 => {
-                return Err(ParamError::new(
-                    "algorithm",
-                    "cnsBased (4) is not available in this version yet; use classical (1), adaptive (2) or optimal (3)",
-                ));
-            }
+            4 => Algorithm::CnsBased(Box::new(Adaptive::new(src)?)),
             v => return Err(ParamError::new("algorithm", format!("unknown value {v}"))),
         };
-        Ok(Pipeline {
+        let observer = Observer::new(src)?;
+        let mut p = Pipeline {
             frame,
             kind,
             max_step: positive(src, "solver.maxStep")?,
+            head_offset: head_offset(src)?,
             algorithm,
+            vehicle_observer: observer.clone(),
+            simulator_observer: observer,
             stage: OutputStage::new(Envelope::from_source(src)?),
             outputs: Outputs::default(),
-        })
+        };
+        p.publish(false);
+        Ok(p)
+    }
+
+    /// Starts both CNS observers in the steady state of the initial motion — the vehicle's
+    /// inputs at initialisation and the platform at neutral — so that a vehicle that starts
+    /// on a slope does not feel a transient (Observer::reset_to).
+    pub fn initialise(&mut self, u: &Inputs) {
+        let vehicle = self.vehicle_motion(u);
+        self.vehicle_observer.reset_to(&vehicle);
+        let neutral = head_motion(&self.stage.motion(), self.head_offset);
+        self.simulator_observer.reset_to(&neutral);
+        self.publish(false);
     }
 
     /// Applies changed tunable parameters at a communication point, keeping all state.
     pub fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
         match &mut self.algorithm {
             Algorithm::Classical(a) => a.retune(src)?,
-            Algorithm::Adaptive(a) => a.retune(src)?,
+            Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.retune(src)?,
             Algorithm::Optimal(a) => a.retune(src)?,
         }
+        self.vehicle_observer.retune(src)?;
+        self.simulator_observer.retune(src)?;
+        self.head_offset = head_offset(src)?;
         self.stage.set_envelope(Envelope::from_source(src)?);
         Ok(())
     }
@@ -185,15 +186,30 @@ impl Pipeline {
         let dt = h / n;
         let mut limited = false;
         for _ in 0..n as u64 {
+            self.vehicle_observer.advance(&vehicle, dt);
             let demand = match &mut self.algorithm {
                 Algorithm::Classical(a) => a.step(&vehicle, dt),
                 Algorithm::Adaptive(a) => a.step(&vehicle, dt),
                 Algorithm::Optimal(a) => a.step(&vehicle, dt),
+                // [P] §4, algorithms.md §5.4: the CNS estimates (f̂ = â − ĝ, ω̂, already in
+                // body aerospace axes) replace the vehicle inputs of the adaptive washout.
+                Algorithm::CnsBased(a) => a.step(&self.vehicle_observer.estimate(), dt),
             };
-            let (_motion, lim) = self.stage.step(&demand, dt);
+            let (motion, lim) = self.stage.step(&demand, dt);
             limited |= lim;
+            self.simulator_observer
+                .advance(&head_motion(&motion, self.head_offset), dt);
         }
-        let (v, s) = (Perception::default(), Perception::default());
+        self.publish(limited);
+        &self.outputs
+    }
+
+    /// Collects the outputs of the current state.
+    fn publish(&mut self, limited: bool) {
+        let (v, s) = (
+            self.vehicle_observer.perception(),
+            self.simulator_observer.perception(),
+        );
         self.outputs = Outputs {
             platform: self.stage.motion(),
             limited,
@@ -203,6 +219,5 @@ impl Pipeline {
             error_angular_velocity: (s.angular_velocity - v.angular_velocity).norm(),
             error_vor: (s.vor - v.vor).norm(),
         };
-        &self.outputs
     }
 }

@@ -297,7 +297,8 @@ impl Instance {
             return s;
         }
         match Pipeline::new(&self.values) {
-            Ok(p) => {
+            Ok(mut p) => {
+                p.initialise(&self.inputs());
                 self.pipeline = Some(p);
                 self.publish();
                 self.retune_pending = false;
@@ -560,6 +561,7 @@ impl Instance {
             );
             return self.fail(&msg);
         }
+        let inputs = self.inputs();
         let Some(pipeline) = self.pipeline.as_mut() else {
             return self.fail("fmi2DoStep: internal error: no pipeline after initialisation");
         };
@@ -570,10 +572,18 @@ impl Instance {
                 return self.fail(&msg);
             }
         }
+        pipeline.step(&inputs, h);
+        self.publish();
+        self.time = t + h;
+        Status::Ok
+    }
+
+    /// The vehicle inputs as they stand in the values.
+    fn inputs(&self) -> Inputs {
         let r = &self.values.real;
         let g = |vr: u32| r[vr as usize];
         use vars::real as R;
-        let inputs = Inputs {
+        Inputs {
             acceleration: Vector3::new(
                 g(R::VEHICLE_ACCELERATION_X),
                 g(R::VEHICLE_ACCELERATION_Y),
@@ -586,11 +596,7 @@ impl Instance {
             ),
             roll: g(R::VEHICLE_ATTITUDE_ROLL),
             pitch: g(R::VEHICLE_ATTITUDE_PITCH),
-        };
-        pipeline.step(&inputs, h);
-        self.publish();
-        self.time = t + h;
-        Status::Ok
+        }
     }
 
     /// Writes the pipeline's outputs, converted to the user's frame, into the values.

@@ -14,7 +14,7 @@ ROWS = {
     "cnsBased": {"surge": (0.12, "max", None), "heave": ((-0.60, -0.30), "range", None), "pitch": (22.5, "abs", 1.0)},
 }
 
-AVAILABLE = ["classical", "adaptive", "optimal"]
+AVAILABLE = list(ROWS)
 
 
 @pytest.fixture(scope="module")
@@ -46,16 +46,18 @@ def test_table5_row(runs, algorithm):
 
 
 def test_surge_workspace_ordering(runs):
-    """[P] §5: the surge workspace orders adaptive < optimal < classical (cnsBased joins
-    below adaptive when it lands)."""
+    """[P] §5 and Table 5: cnsBased < adaptive < optimal < classical."""
     s = {a: measured(r)["surge"] for a, r in runs.items()}
-    assert s["adaptive"] < s["optimal"] < s["classical"], s
+    assert s["cnsBased"] < s["adaptive"] < s["optimal"] < s["classical"], s
 
 
-def test_adaptive_pitch_settles_at_the_gravity_tilt(runs):
-    r = runs["adaptive"]
-    at = np.searchsorted(r["time"], 20.0)
-    assert scenarios.deg(r["platform.pitch"][at]) == pytest.approx(np.degrees(np.arctan(4 / 9.81)), abs=0.5)
+@pytest.mark.parametrize("algorithm", ["adaptive", "cnsBased"])
+def test_pitch_settles_at_the_gravity_tilt_while_the_input_is_held(runs, algorithm):
+    """algorithms.md §9.0: atan(4/9.81) = 22.2° ± 0.5° while the 4 m/s2 is held."""
+    r = runs[algorithm]
+    held = (r["time"] >= 18.0) & (r["time"] < 21.0)
+    pitch = scenarios.deg(r["platform.pitch"][held])
+    assert np.all(np.abs(pitch - np.degrees(np.arctan(4 / 9.81))) <= 0.5), (pitch.min(), pitch.max())
 
 
 @pytest.mark.parametrize("algorithm", AVAILABLE)
