@@ -55,23 +55,68 @@ impl Frame {
     }
 }
 
+/// The sines and cosines of a 3-2-1 Euler triple, computed once and shared by the matrices
+/// built from them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerTrig {
+    pub sin_roll: f64,
+    pub cos_roll: f64,
+    pub sin_pitch: f64,
+    pub cos_pitch: f64,
+    pub sin_yaw: f64,
+    pub cos_yaw: f64,
+}
+
+impl EulerTrig {
+    /// For Euler angles β = (φ, θ, ψ), rad.
+    pub fn new(euler: Vector3<f64>) -> Self {
+        let (sin_roll, cos_roll) = euler.x.sin_cos();
+        let (sin_pitch, cos_pitch) = euler.y.sin_cos();
+        let (sin_yaw, cos_yaw) = euler.z.sin_cos();
+        EulerTrig {
+            sin_roll,
+            cos_roll,
+            sin_pitch,
+            cos_pitch,
+            sin_yaw,
+            cos_yaw,
+        }
+    }
+
+    /// L_IS, see [`body_to_inertial`].
+    pub fn body_to_inertial(&self) -> Matrix3<f64> {
+        let (sf, cf, st, ct, sp, cp) = (
+            self.sin_roll,
+            self.cos_roll,
+            self.sin_pitch,
+            self.cos_pitch,
+            self.sin_yaw,
+            self.cos_yaw,
+        );
+        Matrix3::new(
+            ct * cp,
+            sf * st * cp - cf * sp,
+            cf * st * cp + sf * sp,
+            ct * sp,
+            sf * st * sp + cf * cp,
+            cf * st * sp - sf * cp,
+            -st,
+            sf * ct,
+            cf * ct,
+        )
+    }
+
+    /// T_S⁻¹, see [`euler_rates_to_body_rates`].
+    pub fn euler_rates_to_body_rates(&self) -> Matrix3<f64> {
+        let (sf, cf, st, ct) = (self.sin_roll, self.cos_roll, self.sin_pitch, self.cos_pitch);
+        Matrix3::new(1.0, 0.0, -st, 0.0, cf, sf * ct, 0.0, -sf, cf * ct)
+    }
+}
+
 /// Body → inertial rotation L_IS(β) for 3-2-1 Euler angles β = (φ, θ, ψ), rad
 /// (algorithms.md §2.2; Reid & Nahon 1985). `v_inertial = L_IS · v_body`.
 pub fn body_to_inertial(euler: Vector3<f64>) -> Matrix3<f64> {
-    let (sf, cf) = euler.x.sin_cos();
-    let (st, ct) = euler.y.sin_cos();
-    let (sp, cp) = euler.z.sin_cos();
-    Matrix3::new(
-        ct * cp,
-        sf * st * cp - cf * sp,
-        cf * st * cp + sf * sp,
-        ct * sp,
-        sf * st * sp + cf * cp,
-        cf * st * sp - sf * cp,
-        -st,
-        sf * ct,
-        cf * ct,
-    )
+    EulerTrig::new(euler).body_to_inertial()
 }
 
 /// Body rates → Euler rates, T_S(β): `β̇ = T_S · [p, q, r]` (algorithms.md §2.2).
@@ -85,9 +130,7 @@ pub fn body_rates_to_euler_rates(euler: Vector3<f64>) -> Matrix3<f64> {
 
 /// Euler rates → body rates, T_S⁻¹(β): `[p, q, r] = T_S⁻¹ · β̇`. Defined for every attitude.
 pub fn euler_rates_to_body_rates(euler: Vector3<f64>) -> Matrix3<f64> {
-    let (sf, cf) = euler.x.sin_cos();
-    let (st, ct) = euler.y.sin_cos();
-    Matrix3::new(1.0, 0.0, -st, 0.0, cf, sf * ct, 0.0, -sf, cf * ct)
+    EulerTrig::new(euler).euler_rates_to_body_rates()
 }
 
 /// Gravity as a body-fixed accelerometer sees it *removed*: the specific force of a body at

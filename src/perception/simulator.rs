@@ -28,9 +28,9 @@
 //! the internal aerospace axes; the result is a [`VehicleMotion`] that
 //! [`super::observer::Observer`] takes as it takes the vehicle's.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
-use crate::frames::{Frame, GRAVITY_INERTIAL};
+use crate::frames::{EulerTrig, Frame, GRAVITY_INERTIAL};
 use crate::motion::{PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, finite};
 
@@ -39,23 +39,10 @@ use crate::params::{ParamError, ParamSource, finite};
 /// reference point in platform body axes, m. See the module documentation for the
 /// equations. Three sin/cos pairs, no allocation; singular nowhere (T_S⁻¹ is regular).
 pub fn head_motion(platform: &PlatformMotion, head_offset: Vector3<f64>) -> VehicleMotion {
-    let (sf, cf) = platform.attitude.x.sin_cos();
-    let (st, ct) = platform.attitude.y.sin_cos();
-    let (sp, cp) = platform.attitude.z.sin_cos();
-    // L_IS (frames::body_to_inertial), built here from the same sines and cosines.
-    let l = Matrix3::new(
-        ct * cp,
-        sf * st * cp - cf * sp,
-        cf * st * cp + sf * sp,
-        ct * sp,
-        sf * st * sp + cf * cp,
-        cf * st * sp - sf * cp,
-        -st,
-        sf * ct,
-        cf * ct,
-    );
-    // T_S⁻¹ (frames::euler_rates_to_body_rates).
-    let t_inv = Matrix3::new(1.0, 0.0, -st, 0.0, cf, sf * ct, 0.0, -sf, cf * ct);
+    let trig = EulerTrig::new(platform.attitude);
+    let (sf, cf, st, ct) = (trig.sin_roll, trig.cos_roll, trig.sin_pitch, trig.cos_pitch);
+    let l = trig.body_to_inertial();
+    let t_inv = trig.euler_rates_to_body_rates();
     let rate = platform.attitude_rate;
     let (pd, td, yd) = (rate.x, rate.y, rate.z);
     let omega = t_inv * rate;
