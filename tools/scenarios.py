@@ -46,3 +46,18 @@ def reproduction_settings():
 
 def deg(x):
     return np.asarray(x) * 180.0 / math.pi
+
+
+#: The time step of the reproduction runs: the FMU's DefaultExperiment stepSize (interface.md),
+#: used as both communication step and output interval.
+STEP = 0.001
+
+
+def experiment_settings(fd301=False):
+    """The VOR experiment of [P] §6 (Fig. 20, Table 6), run on scenario rampStepRamp2.
+
+    Aerospace axes (the paper's signs) and no tilt-rate limit, as the paper's filters have none
+    (algorithms.md §9.1, §9.2), but the platform keeps its own envelope, because the experiment
+    ran on a real platform: the FD301 and its `fd301.limit.*` defaults with `fd301=True`, the
+    6-DOF `platform.limit.*` defaults otherwise."""
+    return {"frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0, "fd301.enabled": bool(fd301)}

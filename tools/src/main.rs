@@ -3,7 +3,8 @@
 //!
 //! - `fmu`  — release build, exported-symbol and GUID checks, then `target/fmu/MotionCueing.fmu`;
 //! - `test` — fmt, clippy, the Rust tests, the FMU, then the fmpy suite in `target/venv`;
-//! - `demo` — the FMU, then the paper's scenarios through fmpy into `target/demo/`.
+//! - `demo` — the FMU, then the paper's scenarios through fmpy into `target/demo/`, and the
+//!   committed copy `docs/reproduction.md` (with `docs/figures/`).
 
 mod fmu;
 mod png;
@@ -111,5 +112,5 @@ fn demo() -> Result<(), String> {
     run(Command::new(python)
         .args(["tools/demo.py", "--fmu"])
         .arg(&fmu)
-        .args(["--out", "target/demo"]))
+        .args(["--out", "target/demo", "--docs", "docs"]))
 }
