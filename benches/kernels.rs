@@ -2,7 +2,9 @@
 //! `cargo bench --bench kernels` (`cargo xtask bench` runs it pinned to one CPU).
 //!
 //! Each kernel runs in batches of `BATCH` calls on a moving input; the report gives the
-//! median, p10 and p90 of the per-call time over the batches. Together with the FMI-level
+//! median, p10 and p90 of the per-call time over the batches. Kernels: the filters (ZOH
+//! design and step), the frames, each washout step, the optimal design (Riccati), the CNS
+//! observer, the output stage, and the whole pipeline step per algorithm. Together with the FMI-level
 //! numbers of `cargo xtask bench` this shows where the time of a step goes: the algorithm,
 //! the output stage, the pipeline around them, and the boundary (the difference).
 
@@ -11,6 +13,7 @@ use motion_cueing::fmi2::instance::Values;
 use motion_cueing::frames::body_to_inertial;
 use motion_cueing::limits::{Envelope, OutputStage};
 use motion_cueing::motion::{PlatformDemand, VehicleMotion};
+use motion_cueing::perception::observer::Observer;
 use motion_cueing::pipeline::{Inputs, Pipeline};
 use motion_cueing::variables as vars;
 use motion_cueing::washout::adaptive::Adaptive;
@@ -154,6 +157,16 @@ fn main() {
         if quick { 5 } else { 21 },
         |_| {
             black_box(Optimal::new(black_box(&defaults)).unwrap());
+        },
+    );
+
+    let mut observer = Observer::new(&defaults).unwrap();
+    kernel(
+        "CNS observer step (one stream, with VOR)",
+        BATCH,
+        batches,
+        |k| {
+            black_box(observer.step(&motion[k], DT));
         },
     );
 
