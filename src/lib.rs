@@ -2,6 +2,7 @@
 #![deny(unsafe_code)]
 
 // The pipeline, in the order a vehicle sample travels through it.
+pub mod fd301;
 pub mod filters;
 pub mod fmi2;
 pub mod frames;

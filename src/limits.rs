@@ -16,12 +16,33 @@
 //!    transparent, and after a limit has acted the tracker converges back to the demand.
 //! 3. **Envelope.** `|a| ≤ A`, then `|v| ≤ V`, then the braking bound: moving towards a limit,
 //!    `|v| ≤ √(2A(L − |p|))`, the speed from which the platform can still stop at L with the
-//!    acceleration A. Position is integrated with the trapezoidal rule and, as a last guard
-//!    that never acts in normal operation, clamped to ±L.
+//!    acceleration A. Position is integrated with the trapezoidal rule and, as a last guard,
+//!    clamped to ±L (it can act only by rounding amounts, ≤ A·dt²/2).
 //!
 //! The result is continuous in position and velocity, bounded in all three, and returns to
 //! neutral when the demand does. Rates and accelerations reported are those of the commanded
 //! motion itself (`PlatformMotion`), which the simulator-side perception uses.
+//!
+//! # Limits changed during a run
+//!
+//! The limits are tunable. Enlarging them is harmless. Reducing them can leave the current
+//! state outside the new envelope — a position beyond the new L, a speed above the new V, or
+//! a speed towards a limit from which the new A cannot stop in time. The stage never jumps
+//! (a jump in the command is exactly what it exists to prevent: a real platform would try to
+//! follow it with unbounded acceleration). What "never outside" means then, per axis:
+//!
+//! - the **acceleration** limit in force holds at every step, without exception;
+//! - a **speed** above the new V is shed at the full deceleration A;
+//! - a **position** beyond the new L is brought back at the full rates: the stage first
+//!   brakes at A (so it may still travel the stopping distance v²/2A outwards, never more),
+//!   then drives inwards at A up to V, and enters the new envelope in minimum time for those
+//!   bounds (no overshoot through the opposite limit: the braking bound on that side holds);
+//! - from the step it is back inside, all three bounds hold again as before, and
+//!   `status.limited` is true throughout the recovery.
+//!
+//! A state that satisfies the envelope in force keeps satisfying it: there is no recovery
+//! without a reduction. An axis with all three limits 0 is **locked** at neutral (the FD301's
+//! surge, sway and yaw, [`crate::fd301`]); `platform.limit.*` themselves must be positive.
 
 use crate::motion::{PlatformDemand, PlatformMotion};
 use crate::params::{ParamError, ParamSource, positive};
@@ -85,7 +106,8 @@ pub fn soft_clip(x: f64, l: f64, z: f64) -> (f64, f64) {
         (x, 1.0)
     } else {
         let t = ((m - a) / w).tanh();
-        ((a + w * t).copysign(x), 1.0 - t * t)
+        // (1 − z)L + zL can round to one ulp above L: never beyond the limit.
+        ((a + w * t).min(l).copysign(x), 1.0 - t * t)
     }
 }
 
@@ -137,20 +159,44 @@ impl Axis {
         }
         let a_ff = (target_v - self.target_v) / dt;
         self.target_v = target_v;
-        let a_des = a_ff + w * w * (target - self.p) + 2.0 * w * (target_v - self.v);
+        let outside = self.p.abs() > l;
+        let a_des = if outside {
+            // Recovery after the limits were reduced below the state (module documentation):
+            // head inwards at the full speed; the bounds below shape the approach.
+            (-vmax.copysign(self.p) - self.v) / dt
+        } else {
+            a_ff + w * w * (target - self.p) + 2.0 * w * (target_v - self.v)
+        };
         let a = a_des.clamp(-amax, amax);
-        limited |= a != a_des;
-        let mut v = (self.v + a * dt).clamp(-vmax, vmax);
-        limited |= v.abs() == vmax;
-        // Braking bound on both sides (hi, lo above), evaluated at the end of the step: with the
-        // trapezoidal position update p' = p + (v + v')dt/2, the largest v' that still allows
-        // a stop at ±L with deceleration A solves v'² + A·dt·v' = 2A(L ∓ p − v·dt/2). A state
-        // that satisfied the bound keeps satisfying it with |a| ≤ A.
-        if v > hi || v < lo {
-            v = v.clamp(lo.min(hi), hi.max(lo));
-            limited = true;
+        limited |= outside || a != a_des;
+        let v_track = self.v + a * dt;
+        // The speeds the envelope allows at the end of the step, F = [-V, V] ∩ [lo, hi]
+        // (never empty: it contains 0), and those an acceleration within A reaches,
+        // W = v ± A·dt. Braking bound on both sides (hi, lo above), evaluated at the end of
+        // the step: with the trapezoidal position update p' = p + (v + v')dt/2, the largest
+        // v' that still allows a stop at ±L with deceleration A solves
+        // v'² + A·dt·v' = 2A(L ∓ p − v·dt/2). A state that satisfied the bound keeps
+        // satisfying it with |a| ≤ A, so F ∩ W is empty only after a reduction of the
+        // limits; then the acceleration bound wins and the stage brakes at A towards F.
+        let (f_lo, f_hi) = (lo.max(-vmax), hi.min(vmax));
+        let (w_lo, w_hi) = (self.v - amax * dt, self.v + amax * dt);
+        let feasible = w_lo <= f_hi && f_lo <= w_hi;
+        let v = if feasible {
+            v_track.clamp(f_lo, f_hi)
+        } else if w_hi < f_lo {
+            w_hi
+        } else {
+            w_lo
+        };
+        limited |= v != v_track || v.abs() == vmax;
+        let mut p = self.p + 0.5 * (self.v + v) * dt;
+        if !outside && p.abs() - l <= amax * dt * dt {
+            // Last guard: from inside, the braking bound keeps |p| ≤ L up to A·dt²/2 and
+            // rounding, which this removes. A larger overshoot can only follow a reduction of
+            // A (braking at A then carries the platform beyond L, continuously): that is
+            // left to the recovery, not jumped.
+            p = p.clamp(-l, l);
         }
-        let p = (self.p + 0.5 * (self.v + v) * dt).clamp(-l, l);
         self.a = (v - self.v) / dt;
         self.p = p;
         self.v = v;
@@ -387,5 +433,193 @@ mod tests {
                     && m.acceleration.x.is_finite()
             );
         }
+    }
+
+    /// Drives one axis (surge) of `st` with a ramp demand `p = rate·t` for `t` seconds.
+    fn ramp(st: &mut OutputStage, rate: f64, t: f64, dt: f64) {
+        let n = (t / dt).round() as usize;
+        for k in 1..=n {
+            st.step(&demand_x(rate * k as f64 * dt, rate), dt);
+        }
+    }
+
+    #[test]
+    fn a_reduced_position_limit_is_reached_in_minimum_time_without_a_jump() {
+        let dt = 1e-3;
+        let (v_lim, a_lim) = (1.0, 6.0);
+        let mut st = OutputStage::new(env(2.0, 10.0, 100.0));
+        ramp(&mut st, 0.5, 1.8, dt);
+        let m0 = st.motion();
+        assert!((m0.position.x - 0.9).abs() < 1e-9 && (m0.velocity.x - 0.5).abs() < 1e-9);
+        // The limit drops below the state, while the platform moves outwards at 0.5 m/s and
+        // the demand keeps growing.
+        st.set_envelope(env(0.3, v_lim, a_lim));
+        let (p0, v0) = (m0.position.x, m0.velocity.x);
+        // Bang-bang minimum time: brake and reverse at A up to −V, then cruise to L.
+        let t1 = (v0 + v_lim) / a_lim;
+        let p1 = p0 + v0 * t1 - 0.5 * a_lim * t1 * t1;
+        let t_min = t1 + (p1 - 0.3) / v_lim;
+        let (mut prev, mut inside_at) = (m0, None);
+        for k in 1..=6000 {
+            let t = 1.8 + k as f64 * dt;
+            let (m, limited) = st.step(&demand_x(0.5 * t, 0.5), dt);
+            let (p, v, a) = (m.position.x, m.velocity.x, m.acceleration.x);
+            assert!(a.abs() <= a_lim * (1.0 + 1e-12), "k={k} a={a}");
+            assert!(p <= p0 + v0 * v0 / (2.0 * a_lim) + 1e-9, "k={k} p={p}");
+            assert!(
+                (p - prev.position.x).abs() <= 0.5 * (v.abs() + prev.velocity.x.abs()) * dt + 1e-15
+            );
+            match inside_at {
+                None if p <= 0.3 => inside_at = Some(k as f64 * dt),
+                None => assert!(limited, "the recovery is reported"),
+                Some(_) => assert!(p.abs() <= 0.3 && v.abs() <= v_lim, "k={k} p={p} v={v}"),
+            }
+            prev = m;
+        }
+        let t_in = inside_at.expect("back inside the reduced envelope");
+        assert!(
+            t_in <= t_min + 3.0 * dt && t_in >= t_min - 3.0 * dt,
+            "{t_in} vs {t_min}"
+        );
+        // and it settles at the soft-zone target of the (still growing) demand
+        assert!(prev.position.x > 0.29 && prev.velocity.x.abs() < 1e-3);
+    }
+
+    #[test]
+    fn reduced_rate_limits_shed_the_excess_at_the_new_acceleration() {
+        let dt = 1e-3;
+        let mut st = OutputStage::new(env(10.0, 10.0, 100.0));
+        ramp(&mut st, 0.9, 1.0, dt);
+        assert!((st.motion().velocity.x - 0.9).abs() < 1e-9);
+        st.set_envelope(env(10.0, 0.2, 0.5));
+        let mut v_prev = 0.9;
+        let mut within = None;
+        for k in 1..=5000 {
+            let (m, _) = st.step(&demand_x(0.9 * (1.0 + k as f64 * dt), 0.9), dt);
+            let (v, a) = (m.velocity.x, m.acceleration.x);
+            assert!(a.abs() <= 0.5 * (1.0 + 1e-12), "k={k} a={a}");
+            match within {
+                None if v <= 0.2 => within = Some(k),
+                None => assert!((v_prev - v - 0.5 * dt).abs() < 1e-12, "sheds at A"),
+                Some(_) => assert!(v.abs() <= 0.2 + 1e-15),
+            }
+            v_prev = v;
+        }
+        // (0.9 − 0.2)/0.5 = 1.4 s (one step more by rounding)
+        assert!(matches!(within, Some(1400 | 1401)), "{within:?}");
+    }
+
+    /// The feasible state of one axis for an envelope: inside, not too fast, and able to
+    /// stop before either limit.
+    fn feasible(p: f64, v: f64, l: f64, vmax: f64, amax: f64) -> bool {
+        let towards = if v * p >= 0.0 {
+            l - p.abs()
+        } else {
+            l + p.abs()
+        };
+        p.abs() <= l && v.abs() <= vmax && v * v <= 2.0 * amax * towards.max(0.0) + 1e-9
+    }
+
+    #[test]
+    fn random_limit_changes_keep_the_envelope_in_force() {
+        let dt = 1e-3;
+        let mut rng = Rng(0xfeed_beef);
+        let mut e = env(0.5, 0.8, 5.0);
+        let mut st = OutputStage::new(e);
+        let (mut pd, mut vd) = (0.0, 0.0);
+        // per axis: (end of the recovery window, excursion bound, speed bound)
+        let mut recovery = [(0.0, 0.0, 0.0); 6];
+        let mut recoveries = 0;
+        for k in 0..100_000 {
+            let t = k as f64 * dt;
+            if rng.next() < 0.002 {
+                let before = st.motion();
+                for i in 0..6 {
+                    e.position[i] = 0.05 + 2.0 * rng.next();
+                    e.velocity[i] = 0.05 + 2.0 * rng.next();
+                    e.acceleration[i] = 0.5 + 20.0 * rng.next();
+                }
+                e.soft_zone = 0.05 + 0.9 * rng.next();
+                e.bandwidth = 0.5 + 10.0 * rng.next();
+                st.set_envelope(e);
+                for (i, r) in recovery.iter_mut().enumerate() {
+                    let (p, v) = axis(&before, i);
+                    let (l, vm, am) = (e.position[i], e.velocity[i], e.acceleration[i]);
+                    if !feasible(p, v, l, vm, am) {
+                        recoveries += 1;
+                        let stop = v * v / (2.0 * am);
+                        let speed = vm.min((4.0 * am * l).sqrt() - am * dt);
+                        let window = (v.abs() + vm) / am + (p.abs() + stop + l) / speed + 10.0 * dt;
+                        *r = (t + window, p.abs() + stop + 1e-9, v.abs().max(vm) + 1e-12);
+                    } else {
+                        *r = (0.0, 0.0, 0.0);
+                    }
+                }
+            }
+            if rng.next() < 0.01 {
+                pd = (rng.next() - 0.5) * 20.0;
+                vd = (rng.next() - 0.5) * 100.0;
+            }
+            let d = PlatformDemand {
+                position: Vector3::new(pd, -pd, pd * rng.next()),
+                velocity: Vector3::new(vd, vd, -vd),
+                attitude: Vector3::new(pd, pd * 0.3, -pd),
+                attitude_rate: Vector3::new(-vd, vd, vd),
+            };
+            let (m, _) = st.step(&d, dt);
+            for (i, r) in recovery.iter().enumerate() {
+                let (p, v) = axis(&m, i);
+                let a = if i < 3 {
+                    m.acceleration[i]
+                } else {
+                    m.attitude_acceleration[i - 3]
+                };
+                let (l, vm, am) = (e.position[i], e.velocity[i], e.acceleration[i]);
+                assert!(a.abs() <= am * (1.0 + 1e-12), "k={k} axis {i}: a={a}");
+                if t < r.0 {
+                    assert!(
+                        p.abs() <= r.1.max(l) && v.abs() <= r.2,
+                        "k={k} axis {i}: p={p} v={v} {r:?}"
+                    );
+                } else {
+                    assert!(
+                        p.abs() <= l && v.abs() <= vm + 1e-12,
+                        "k={k} axis {i}: p={p} v={v}"
+                    );
+                }
+            }
+        }
+        assert!(
+            recoveries > 50,
+            "the test reduced limits below the state: {recoveries}"
+        );
+    }
+
+    fn axis(m: &PlatformMotion, i: usize) -> (f64, f64) {
+        if i < 3 {
+            (m.position[i], m.velocity[i])
+        } else {
+            (m.attitude[i - 3], m.attitude_rate[i - 3])
+        }
+    }
+
+    #[test]
+    fn an_axis_with_zero_limits_is_locked_at_neutral() {
+        let mut e = env(1.0, 1.0, 10.0);
+        e.position[0] = 0.0;
+        e.velocity[0] = 0.0;
+        e.acceleration[0] = 0.0;
+        let mut st = OutputStage::new(e);
+        for &(p, v) in &[(0.0, 0.0), (3.0, 1.0), (-1e9, 5.0), (f64::NAN, 0.0)] {
+            for _ in 0..100 {
+                let (m, _) = st.step(&demand_x(p, v), 1e-3);
+                assert_eq!(
+                    (m.position.x, m.velocity.x, m.acceleration.x),
+                    (0.0, 0.0, 0.0)
+                );
+            }
+        }
+        let (_, limited) = st.step(&demand_x(0.0, 0.0), 1e-3);
+        assert!(!limited, "no demand on the locked axis, nothing limited");
     }
 }

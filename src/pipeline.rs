@@ -5,6 +5,7 @@
 //!   ──► CNS observer (vehicle stream) ──► perception.vehicle.*
 //!   ──► washout algorithm (fed with f, ω; or, for cnsBased, with the CNS estimates)
 //!   ──► output stage (envelope) ──► platform.*
+//!       (with fd301.enabled: demand projected on heave/roll/pitch, FD301 envelope ──► fd301.*)
 //!   ──► motion at the driver's head ──► CNS observer (simulator stream) ──► perception.simulator.*
 //! ```
 //!
@@ -12,6 +13,7 @@
 //! steps with the inputs held (the FMI co-simulation convention), so results do not depend
 //! on the communication step beyond that split.
 
+use crate::fd301;
 use crate::frames::{Frame, specific_force_at_rest};
 use crate::limits::{Envelope, OutputStage};
 use crate::motion::{PlatformMotion, VehicleMotion};
@@ -55,12 +57,25 @@ enum Algorithm {
     CnsBased(Box<Adaptive>),
 }
 
+/// The envelope of the output stage: the 6-DOF `platform.limit.*`, or with the FD301 port
+/// its `fd301.limit.*` (which checks the 6-DOF limits too).
+fn envelope(src: &dyn ParamSource, fd301: bool) -> Result<Envelope, ParamError> {
+    if fd301 {
+        fd301::envelope(src)
+    } else {
+        Envelope::from_source(src)
+    }
+}
+
 /// Everything the FMU reports after a step, in the internal frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
     pub platform: PlatformMotion,
-    /// The output stage limited an axis during the last communication step.
+    /// The output stage in force (6-DOF, or the FD301's) limited an axis during the last
+    /// communication step.
     pub limited: bool,
+    /// The FD301 port's commands (neutral when `fd301.enabled = false`).
+    pub fd301: fd301::Command,
     pub vehicle: Perception,
     pub simulator: Perception,
     /// Norms of simulator minus vehicle: specific force (m/s²), angular velocity, VOR (rad/s).
@@ -83,6 +98,9 @@ pub struct Pipeline {
     simulator_observer: Observer,
     stage: OutputStage,
     outputs: Outputs,
+    /// `fd301.enabled`: the demand is projected on heave, roll and pitch and `stage` runs
+    /// with the FD301 envelope (crate::fd301).
+    fd301: bool,
 }
 
 impl Pipeline {
@@ -110,6 +128,7 @@ impl Pipeline {
             v => return Err(ParamError::new("algorithm", format!("unknown value {v}"))),
         };
         let observer = Observer::new(src)?;
+        let fd301 = src.boolean("fd301.enabled");
         let mut p = Pipeline {
             frame,
             kind,
@@ -118,8 +137,9 @@ impl Pipeline {
             algorithm,
             vehicle_observer: observer.clone(),
             simulator_observer: observer,
-            stage: OutputStage::new(Envelope::from_source(src)?),
+            stage: OutputStage::new(envelope(src, fd301)?),
             outputs: Outputs::default(),
+            fd301,
         };
         p.publish(false);
         Ok(p)
@@ -146,7 +166,7 @@ impl Pipeline {
         self.vehicle_observer.retune(src)?;
         self.simulator_observer.retune(src)?;
         self.head_offset = head_offset(src)?;
-        self.stage.set_envelope(Envelope::from_source(src)?);
+        self.stage.set_envelope(envelope(src, self.fd301)?);
         Ok(())
     }
 
@@ -195,6 +215,11 @@ impl Pipeline {
                 // body aerospace axes) replace the vehicle inputs of the adaptive washout.
                 Algorithm::CnsBased(a) => a.step(&self.vehicle_observer.estimate(), dt),
             };
+            let demand = if self.fd301 {
+                fd301::project(&demand)
+            } else {
+                demand
+            };
             let (motion, lim) = self.stage.step(&demand, dt);
             limited |= lim;
             self.simulator_observer
@@ -210,9 +235,15 @@ impl Pipeline {
             self.vehicle_observer.perception(),
             self.simulator_observer.perception(),
         );
+        let platform = self.stage.motion();
         self.outputs = Outputs {
-            platform: self.stage.motion(),
+            platform,
             limited,
+            fd301: if self.fd301 {
+                fd301::Command::of(&platform, limited)
+            } else {
+                fd301::Command::default()
+            },
             vehicle: v,
             simulator: s,
             error_specific_force: (s.specific_force - v.specific_force).norm(),

@@ -699,6 +699,13 @@ impl Instance {
         r[R::PERCEPTION_ERROR_ANGULAR_VELOCITY as usize] = o.error_angular_velocity;
         r[R::PERCEPTION_ERROR_VOR as usize] = o.error_vor;
         self.values.boolean[vars::boolean::STATUS_LIMITED as usize] = o.limited;
+        // The FD301 commands: heave converts like z, roll and pitch like the Euler angles.
+        let heave = f.from_aerospace(Vector3::new(0.0, 0.0, o.fd301.heave));
+        let att = f.from_aerospace(Vector3::new(o.fd301.roll, o.fd301.pitch, 0.0));
+        r[R::FD301_HEAVE as usize] = heave.z;
+        r[R::FD301_ROLL as usize] = att.x;
+        r[R::FD301_PITCH as usize] = att.y;
+        self.values.boolean[vars::boolean::FD301_SATURATED as usize] = o.fd301.saturated;
     }
 
     /// `fmi2GetStatus` and its typed variants, by kind.
