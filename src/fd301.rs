@@ -1,7 +1,7 @@
 //! The Force Dynamics 301 port (interface.md "The Force Dynamics 301 port", algorithms.md §7).
 //!
 //! The FD301 moves in three degrees of freedom — heave, roll and pitch — within ±0.8 ft
-//! (±0.24384 m) and ±30°, ±30° ([P] Table 1). [P] §6 drove it with "the motion positions
+//! (±0.24384 m) and ±30°, ±30° (\[P\] Table 1). \[P\] §6 drove it with "the motion positions
 //! generated from each of all washout filters", sent for those three axes. With
 //! `fd301.enabled = true` the pipeline does the same, honestly and inside the FD301's limits:
 //!
@@ -27,7 +27,7 @@
 //! # What each algorithm does under the port
 //!
 //! None of them is re-planned for three axes: each runs exactly as for a 6-DOF platform and
-//! its translational surge/sway (and yaw) channel is discarded, as in [P] §6.
+//! its translational surge/sway (and yaw) channel is discarded, as in \[P\] §6.
 //! - **classical** — the sustained specific force is carried by tilt coordination
 //!   (low-pass f, rate-limited by `tilt.rateLimit`), as on a 6-DOF platform; the onset cue
 //!   of the high-passed surge and sway is lost; the high-passed roll/pitch rate channel and

@@ -630,3 +630,45 @@ fn refused_inputs_leave_every_output_finite_for_every_algorithm() {
         }
     }
 }
+
+/// With the FD301, `perception.simulator.*` is the CNS observer run on the motion of the FD301
+/// command at the driver's head — not on the 6-DOF demand: an observer fed here with the
+/// published motion gives the same perception, step by step, on the paper's experiment
+/// (rampStepRamp2, every algorithm).
+#[test]
+fn the_simulator_perception_is_that_of_the_fd301_motion() {
+    use motion_cueing::perception::observer::Observer;
+    use motion_cueing::perception::simulator::{head_motion, head_offset};
+    for algorithm in 1..=4 {
+        let mut values = Values::defaults();
+        set(&mut values, "algorithm", f64::from(algorithm));
+        set(&mut values, "fd301.enabled", 1.0);
+        let mut p = Pipeline::new(&values).unwrap();
+        p.initialise(&Inputs::default());
+        let mut observer = Observer::new(&values).unwrap();
+        let r = head_offset(&values).unwrap();
+        observer.reset_to(&head_motion(&PlatformMotion::default(), r));
+        let (mut moved, mut worst) = (0.0f64, 0.0f64);
+        for k in 1..=10_000 {
+            let t = k as f64 * 1e-3;
+            // rampStepRamp2, iso8855 forward
+            let ax = (2.0 * (t - 1.0))
+                .clamp(0.0, 2.0)
+                .min((2.0 * (7.0 - t)).max(0.0));
+            let u = Inputs {
+                acceleration: Vector3::new(ax, 0.0, 0.0),
+                ..Default::default()
+            };
+            let o = *p.step(&u, 1e-3);
+            observer.advance(&head_motion(&o.platform, r), 1e-3);
+            let mine = observer.perception();
+            worst = worst
+                .max((mine.specific_force - o.simulator.specific_force).norm())
+                .max((mine.vor - o.simulator.vor).norm());
+            moved = moved.max(o.platform.attitude.y.abs());
+            assert_eq!(o.platform.position.x, 0.0);
+        }
+        assert!(moved > 0.05, "algorithm {algorithm}: the FD301 pitches");
+        assert!(worst < 1e-12, "algorithm {algorithm}: {worst}");
+    }
+}
