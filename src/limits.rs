@@ -17,7 +17,8 @@
 //! 3. **Envelope.** `|a| ≤ A`, then `|v| ≤ V`, then the braking bound: moving towards a limit,
 //!    `|v| ≤ √(2A(L − |p|))`, the speed from which the platform can still stop at L with the
 //!    acceleration A. Position is integrated with the trapezoidal rule and, as a last guard,
-//!    clamped to ±L (it can act only by rounding amounts, ≤ A·dt²/2).
+//!    clamped to ±L (from inside it can act only by discretisation and rounding amounts,
+//!    ≤ A·dt²). The soft zone's own rounding is guarded too: |p*| ≤ L exactly.
 //!
 //! The result is continuous in position and velocity, bounded in all three, and returns to
 //! neutral when the demand does. Rates and accelerations reported are those of the commanded
