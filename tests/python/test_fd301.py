@@ -1,8 +1,9 @@
 """The Force Dynamics 301 port through the packed FMU (interface.md, src/fd301.rs).
 
 The paper's experiment ([P] §6): scenario rampStepRamp2 with the algorithm parameters of the
-simulation (the reproduction settings), each algorithm driving the FD301 — 3 DOF, heave, roll
-and pitch, positions only. `python tests/python/test_fd301.py` prints the table of these runs
+simulation (scenarios.experiment_settings, as the demo runs it: aerospace axes, no tilt-rate
+limit), each algorithm driving the FD301 — 3 DOF, heave, roll and pitch, positions only; the
+6-DOF runs it is compared with keep the default 6-DOF envelope. `python tests/python/test_fd301.py` prints the table of these runs
 that the README quotes.
 """
 
@@ -31,8 +32,9 @@ OUTPUTS = PLATFORM + VELOCITY + FD301 + PERCEPTION
 
 
 def run(fmu_path, algorithm, fd301, **extra):
-    return simulate(fmu_path, algorithm, "rampStepRamp2", outputs=OUTPUTS,
-                    start_values={"fd301.enabled": fd301, **extra})
+    """rampStepRamp2 with the experiment settings of the demo (tools/scenarios.py)."""
+    return simulate(fmu_path, algorithm, "rampStepRamp2", outputs=OUTPUTS, reproduction=False,
+                    start_values={**scenarios.experiment_settings(fd301=fd301), **extra})
 
 
 @pytest.fixture(scope="module")
@@ -97,8 +99,8 @@ def test_the_fd301_envelope_shapes_a_larger_cue(fmu_path):
     inp = np.array([(t, 4 * x) for t, x in points], dtype=[("time", np.float64), ("vehicle.acceleration.x", np.float64)])
     import fmpy
 
-    values = scenarios.reproduction_settings()
-    values.update({"algorithm": 1, "fd301.enabled": True})
+    values = scenarios.experiment_settings(fd301=True)
+    values["algorithm"] = 1
     r = fmpy.simulate_fmu(fmu_path, fmi_type="CoSimulation", start_values=values, input=inp, stop_time=stop,
                           step_size=1e-3, output_interval=1e-3, output=OUTPUTS)
     assert r["fd301.saturated"].any()
