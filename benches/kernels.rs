@@ -4,9 +4,10 @@
 //! Each kernel runs in batches of `BATCH` calls on a moving input; the report gives the
 //! median, p10 and p90 of the per-call time over the batches. Kernels: the filters (ZOH
 //! design and step), the frames, each washout step, the optimal design (Riccati), the CNS
-//! observer, the output stage, and the whole pipeline step per algorithm. Together with the FMI-level
-//! numbers of `cargo xtask bench` this shows where the time of a step goes: the algorithm,
-//! the output stage, the pipeline around them, and the boundary (the difference).
+//! observer, the output stage, and the whole pipeline step per algorithm, with and without
+//! the FD301 port. Together with the FMI-level numbers of `cargo xtask bench` this shows
+//! where the time of a step goes: the algorithm, the output stage, the pipeline around them,
+//! and the boundary (the difference).
 
 use motion_cueing::filters::{high_pass_2, low_pass_2};
 use motion_cueing::fmi2::instance::Values;
@@ -194,16 +195,19 @@ fn main() {
         (3, "optimal"),
         (4, "cnsBased"),
     ] {
-        match Pipeline::new(&values(alg)) {
-            Ok(mut p) => kernel(
-                &format!("pipeline step, {name} (no FMI)"),
-                BATCH,
-                batches,
-                |k| {
+        for fd301 in [false, true] {
+            let mut v = values(alg);
+            v.boolean[vars::boolean::FD301_ENABLED as usize] = fd301;
+            let label = format!(
+                "pipeline step, {name}{} (no FMI)",
+                if fd301 { " + FD301" } else { "" }
+            );
+            match Pipeline::new(&v) {
+                Ok(mut p) => kernel(&label, BATCH, batches, |k| {
                     black_box(p.step(&u[k], DT));
-                },
-            ),
-            Err(e) => println!("| pipeline step, {name} | not available: {e} | | |"),
+                }),
+                Err(e) => println!("| {label} | not available: {e} | | |"),
+            }
         }
     }
 }
