@@ -10,5 +10,6 @@ pub mod motion;
 pub mod params;
 pub mod perception;
 pub mod pipeline;
+pub mod snapshot;
 pub mod variables;
 pub mod washout;

@@ -233,6 +233,25 @@ impl OutputStage {
     }
 }
 
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::OutputStage;
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    /// The dynamic state: position, velocity, acceleration and previous target rate of each axis
+    /// (the envelope follows from the parameters).
+    impl VisitState for OutputStage {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            for a in self.axes.iter_mut() {
+                v.f64(&mut a.p);
+                v.f64(&mut a.v);
+                v.f64(&mut a.a);
+                v.f64(&mut a.target_v);
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -221,3 +221,33 @@ impl Pipeline {
         };
     }
 }
+
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::{Algorithm, Pipeline};
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    /// The dynamic state of every block, in data-flow order, and the last outputs. The
+    /// configuration (frame, acceleration kind, step limit, head offset, the algorithm's
+    /// parameters) follows from the parameter values the pipeline is rebuilt from.
+    impl VisitState for Pipeline {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            let tag = match &self.algorithm {
+                Algorithm::Classical(_) => 1,
+                Algorithm::Adaptive(_) => 2,
+                Algorithm::Optimal(_) => 3,
+                Algorithm::CnsBased(_) => 4,
+            };
+            v.tag("algorithm", tag);
+            match &mut self.algorithm {
+                Algorithm::Classical(a) => a.visit_state(v),
+                Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.visit_state(v),
+                Algorithm::Optimal(a) => a.visit_state(v),
+            }
+            self.vehicle_observer.visit_state(v);
+            self.simulator_observer.visit_state(v);
+            self.stage.visit_state(v);
+            self.outputs.visit_state(v);
+        }
+    }
+}

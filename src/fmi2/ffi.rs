@@ -111,7 +111,11 @@ unsafe fn with(
     let Some(h) = (unsafe { handle(c) }) else {
         return Status::Error as c_int;
     };
-    match catch_unwind(AssertUnwindSafe(|| body(&mut h.inst))) {
+    match catch_unwind(AssertUnwindSafe(|| {
+        #[cfg(test)]
+        tests::maybe_panic(&h.inst);
+        body(&mut h.inst)
+    })) {
         Ok(s) => s as c_int,
         Err(p) => {
             let msg = format!(
@@ -202,6 +206,10 @@ pub unsafe extern "C" fn fmi2_instantiate(
     logging_on: c_int,
 ) -> Component {
     let result = catch_unwind(AssertUnwindSafe(|| {
+        #[cfg(test)]
+        if unsafe { string(instance_name) } == Some(tests::PANIC) {
+            panic!("injected panic");
+        }
         if functions.is_null() {
             return std::ptr::null_mut();
         }
@@ -266,6 +274,8 @@ pub unsafe extern "C" fn fmi2_instantiate(
 pub unsafe extern "C" fn fmi2_free_instance(c: Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         if let Some(h) = unsafe { handle(c) } {
+            #[cfg(test)]
+            tests::maybe_panic(&h.inst);
             log_call!(h.inst, "fmi2FreeInstance()");
             h.magic = 0;
             // SAFETY: the pointer came from Box::into_raw in fmi2Instantiate and is freed once.
@@ -427,33 +437,54 @@ pub unsafe extern "C" fn fmi2_set_string(
 }
 
 // ---------------------------------------------------------------------------------------
-// FMU state (not offered yet: canGetAndSetFMUstate = canSerializeFMUstate = false)
-
-const NO_STATE: &str = "canGetAndSetFMUstate and canSerializeFMUstate are false for this FMU";
+// FMU state: an fmi2FMUstate is the address of a state the instance owns; it is only ever
+// compared with the instance's own states, never dereferenced, so a stale or foreign
+// pointer is refused safely.
 
 #[unsafe(export_name = "fmi2GetFMUstate")]
-pub unsafe extern "C" fn fmi2_get_fmu_state(c: Component, _state: *mut *mut c_void) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2_get_fmu_state(c: Component, state: *mut *mut c_void) -> Fmi2Status {
     unsafe {
         with(c, "fmi2GetFMUstate", |inst| {
-            inst.unsupported(Call::GetFmuState, "fmi2GetFMUstate", NO_STATE)
+            log_call!(inst, "fmi2GetFMUstate()");
+            if state.is_null() {
+                return null_error(inst, "fmi2GetFMUstate", "FMUstate");
+            }
+            // SAFETY: non-NULL; the importer passes a pointer to an fmi2FMUstate variable.
+            match inst.get_fmu_state(*state as usize) {
+                Ok(id) => {
+                    *state = id as *mut c_void;
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
         })
     }
 }
 
 #[unsafe(export_name = "fmi2SetFMUstate")]
-pub unsafe extern "C" fn fmi2_set_fmu_state(c: Component, _state: *mut c_void) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2_set_fmu_state(c: Component, state: *mut c_void) -> Fmi2Status {
     unsafe {
         with(c, "fmi2SetFMUstate", |inst| {
-            inst.unsupported(Call::SetFmuState, "fmi2SetFMUstate", NO_STATE)
+            log_call!(inst, "fmi2SetFMUstate()");
+            inst.set_fmu_state(state as usize)
         })
     }
 }
 
 #[unsafe(export_name = "fmi2FreeFMUstate")]
-pub unsafe extern "C" fn fmi2_free_fmu_state(c: Component, _state: *mut *mut c_void) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2_free_fmu_state(c: Component, state: *mut *mut c_void) -> Fmi2Status {
     unsafe {
         with(c, "fmi2FreeFMUstate", |inst| {
-            inst.unsupported(Call::SetFmuState, "fmi2FreeFMUstate", NO_STATE)
+            log_call!(inst, "fmi2FreeFMUstate()");
+            if state.is_null() {
+                return null_error(inst, "fmi2FreeFMUstate", "FMUstate");
+            }
+            // SAFETY: non-NULL, as in fmi2GetFMUstate.
+            let s = inst.free_fmu_state(*state as usize);
+            if s == Status::Ok {
+                *state = std::ptr::null_mut();
+            }
+            s
         })
     }
 }
@@ -461,12 +492,23 @@ pub unsafe extern "C" fn fmi2_free_fmu_state(c: Component, _state: *mut *mut c_v
 #[unsafe(export_name = "fmi2SerializedFMUstateSize")]
 pub unsafe extern "C" fn fmi2_serialized_fmu_state_size(
     c: Component,
-    _state: *mut c_void,
-    _size: *mut usize,
+    state: *mut c_void,
+    size: *mut usize,
 ) -> Fmi2Status {
     unsafe {
         with(c, "fmi2SerializedFMUstateSize", |inst| {
-            inst.unsupported(Call::SetFmuState, "fmi2SerializedFMUstateSize", NO_STATE)
+            log_call!(inst, "fmi2SerializedFMUstateSize()");
+            if size.is_null() {
+                return null_error(inst, "fmi2SerializedFMUstateSize", "size");
+            }
+            match inst.serialized_fmu_state_size(state as usize) {
+                Ok(n) => {
+                    // SAFETY: non-NULL pointer to the importer's size_t.
+                    *size = n;
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
         })
     }
 }
@@ -474,13 +516,17 @@ pub unsafe extern "C" fn fmi2_serialized_fmu_state_size(
 #[unsafe(export_name = "fmi2SerializeFMUstate")]
 pub unsafe extern "C" fn fmi2_serialize_fmu_state(
     c: Component,
-    _state: *mut c_void,
-    _bytes: *mut c_char,
-    _size: usize,
+    state: *mut c_void,
+    bytes: *mut c_char,
+    size: usize,
 ) -> Fmi2Status {
     unsafe {
         with(c, "fmi2SerializeFMUstate", |inst| {
-            inst.unsupported(Call::SetFmuState, "fmi2SerializeFMUstate", NO_STATE)
+            log_call!(inst, "fmi2SerializeFMUstate(size={size})");
+            let Some(out) = slice_mut(bytes as *mut u8, size) else {
+                return null_error(inst, "fmi2SerializeFMUstate", "serializedState");
+            };
+            inst.serialize_fmu_state(state as usize, out)
         })
     }
 }
@@ -488,13 +534,28 @@ pub unsafe extern "C" fn fmi2_serialize_fmu_state(
 #[unsafe(export_name = "fmi2DeSerializeFMUstate")]
 pub unsafe extern "C" fn fmi2_de_serialize_fmu_state(
     c: Component,
-    _bytes: *const c_char,
-    _size: usize,
-    _state: *mut *mut c_void,
+    bytes: *const c_char,
+    size: usize,
+    state: *mut *mut c_void,
 ) -> Fmi2Status {
     unsafe {
         with(c, "fmi2DeSerializeFMUstate", |inst| {
-            inst.unsupported(Call::SetFmuState, "fmi2DeSerializeFMUstate", NO_STATE)
+            log_call!(inst, "fmi2DeSerializeFMUstate(size={size})");
+            if state.is_null() {
+                return null_error(inst, "fmi2DeSerializeFMUstate", "FMUstate");
+            }
+            let Some(input) = slice(bytes as *const u8, size) else {
+                return null_error(inst, "fmi2DeSerializeFMUstate", "serializedState");
+            };
+            // *FMUstate is output only (FMI 2.0.4 §2.1.8): a new state every time.
+            match inst.deserialize_fmu_state(input) {
+                Ok(id) => {
+                    // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
+                    *state = id as *mut c_void;
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
         })
     }
 }
@@ -696,5 +757,216 @@ pub unsafe extern "C" fn fmi2_get_string_status(
                 Err(s) => s,
             }
         })
+    }
+}
+
+/// Panic injection (checklist §6b C4): an instance named [`tests::PANIC`] panics in every
+/// entry point, test builds only; each must return `fmi2Fatal` (NULL, nothing) and log.
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::state::ModelState;
+    use crate::variables::GUID;
+    use std::cell::RefCell;
+    use std::ptr::null_mut;
+    use std::rc::Rc;
+
+    pub const PANIC: &str = "panic in every call";
+
+    pub fn maybe_panic(inst: &Instance) {
+        if inst.name() == PANIC {
+            panic!("injected panic");
+        }
+    }
+
+    type Log = Rc<RefCell<Vec<String>>>;
+
+    fn component(name: &str) -> (Component, Log) {
+        let log: Log = Rc::default();
+        let l2 = log.clone();
+        let f: LogFn = Box::new(move |s, c, m| l2.borrow_mut().push(format!("{s:?} {c} {m}")));
+        let inst = Instance::new(name, true, GUID, false, f).unwrap();
+        let c = Box::into_raw(Box::new(Handle { magic: MAGIC, inst })) as Component;
+        (c, log)
+    }
+
+    fn state_of(c: Component) -> ModelState {
+        unsafe { handle(c) }.unwrap().inst.state()
+    }
+
+    #[test]
+    fn a_panic_in_any_entry_point_is_fatal_and_logged_and_never_unwinds() {
+        let vr = [0u32];
+        let (mut real, mut int) = ([0.0f64], [0 as c_int]);
+        let mut string = [std::ptr::null::<c_char>()];
+        let (mut st, mut size): (*mut c_void, usize) = (null_mut(), 0);
+        let mut bytes = [0 as c_char; 8];
+        let order = [1 as c_int];
+        // Raw pointers for the closures (the panic comes before any write through them).
+        let (real, int, string) = (real.as_mut_ptr(), int.as_mut_ptr(), string.as_mut_ptr());
+        let (stp, size, bytes): (*mut *mut c_void, *mut usize, *mut c_char) =
+            (&mut st, &mut size, bytes.as_mut_ptr());
+        let st = st;
+        let vr = vr.as_ptr();
+        let order = order.as_ptr();
+        type Call<'a> = (&'static str, Box<dyn Fn(Component) -> Fmi2Status + 'a>);
+        let calls: Vec<Call> = unsafe {
+            vec![
+                (
+                    "fmi2SetDebugLogging",
+                    Box::new(|c| fmi2_set_debug_logging(c, 1, 0, std::ptr::null())),
+                ),
+                (
+                    "fmi2SetupExperiment",
+                    Box::new(|c| fmi2_setup_experiment(c, 0, 0.0, 0.0, 0, 0.0)),
+                ),
+                (
+                    "fmi2EnterInitializationMode",
+                    Box::new(|c| fmi2_enter_initialization_mode(c)),
+                ),
+                (
+                    "fmi2ExitInitializationMode",
+                    Box::new(|c| fmi2_exit_initialization_mode(c)),
+                ),
+                ("fmi2Terminate", Box::new(|c| fmi2_terminate(c))),
+                ("fmi2Reset", Box::new(|c| fmi2_reset(c))),
+                ("fmi2GetReal", Box::new(|c| fmi2_get_real(c, vr, 1, real))),
+                (
+                    "fmi2GetInteger",
+                    Box::new(|c| fmi2_get_integer(c, vr, 1, int)),
+                ),
+                (
+                    "fmi2GetBoolean",
+                    Box::new(|c| fmi2_get_boolean(c, vr, 1, int)),
+                ),
+                (
+                    "fmi2GetString",
+                    Box::new(|c| fmi2_get_string(c, vr, 1, string)),
+                ),
+                ("fmi2SetReal", Box::new(|c| fmi2_set_real(c, vr, 1, real))),
+                (
+                    "fmi2SetInteger",
+                    Box::new(|c| fmi2_set_integer(c, vr, 1, int)),
+                ),
+                (
+                    "fmi2SetBoolean",
+                    Box::new(|c| fmi2_set_boolean(c, vr, 1, int)),
+                ),
+                (
+                    "fmi2SetString",
+                    Box::new(|c| fmi2_set_string(c, vr, 1, string as *const *const c_char)),
+                ),
+                ("fmi2GetFMUstate", Box::new(|c| fmi2_get_fmu_state(c, stp))),
+                ("fmi2SetFMUstate", Box::new(|c| fmi2_set_fmu_state(c, st))),
+                (
+                    "fmi2FreeFMUstate",
+                    Box::new(|c| fmi2_free_fmu_state(c, stp)),
+                ),
+                (
+                    "fmi2SerializedFMUstateSize",
+                    Box::new(|c| fmi2_serialized_fmu_state_size(c, st, size)),
+                ),
+                (
+                    "fmi2SerializeFMUstate",
+                    Box::new(|c| fmi2_serialize_fmu_state(c, st, bytes, 8)),
+                ),
+                (
+                    "fmi2DeSerializeFMUstate",
+                    Box::new(|c| fmi2_de_serialize_fmu_state(c, bytes, 8, stp)),
+                ),
+                (
+                    "fmi2GetDirectionalDerivative",
+                    Box::new(|c| fmi2_get_directional_derivative(c, vr, 1, vr, 1, real, real)),
+                ),
+                (
+                    "fmi2SetRealInputDerivatives",
+                    Box::new(|c| fmi2_set_real_input_derivatives(c, vr, 1, order, real)),
+                ),
+                (
+                    "fmi2GetRealOutputDerivatives",
+                    Box::new(|c| fmi2_get_real_output_derivatives(c, vr, 1, order, real)),
+                ),
+                ("fmi2DoStep", Box::new(|c| fmi2_do_step(c, 0.0, 1e-3, 0))),
+                ("fmi2CancelStep", Box::new(|c| fmi2_cancel_step(c))),
+                ("fmi2GetStatus", Box::new(|c| fmi2_get_status(c, 0, int))),
+                (
+                    "fmi2GetRealStatus",
+                    Box::new(|c| fmi2_get_real_status(c, 2, real)),
+                ),
+                (
+                    "fmi2GetIntegerStatus",
+                    Box::new(|c| fmi2_get_integer_status(c, 0, int)),
+                ),
+                (
+                    "fmi2GetBooleanStatus",
+                    Box::new(|c| fmi2_get_boolean_status(c, 3, int)),
+                ),
+                (
+                    "fmi2GetStringStatus",
+                    Box::new(|c| fmi2_get_string_status(c, 0, string)),
+                ),
+            ]
+        };
+        // 30 functions take a component; with Instantiate, FreeInstance, GetTypesPlatform
+        // and GetVersion (which cannot panic: they return static strings) that is all 34.
+        assert_eq!(calls.len(), 30);
+        for (fname, call) in &calls {
+            let (c, log) = component(PANIC);
+            assert_eq!(call(c), Status::Fatal as c_int, "{fname}");
+            assert_eq!(state_of(c), ModelState::Fatal, "{fname}");
+            let last = log.borrow().last().cloned().unwrap_or_default();
+            assert!(
+                last.contains(fname) && last.contains("injected panic"),
+                "{fname}: {last}"
+            );
+            // The instance stays fatal; freeing it panics too, and is caught.
+            assert_eq!(call(c), Status::Fatal as c_int, "{fname}");
+            unsafe { fmi2_free_instance(c) };
+        }
+        let p = unsafe {
+            fmi2_instantiate(
+                c"panic in every call".as_ptr(),
+                1,
+                c"{}".as_ptr(),
+                std::ptr::null(),
+                std::ptr::null(),
+                0,
+                0,
+            )
+        };
+        assert!(p.is_null());
+    }
+
+    #[test]
+    fn after_fatal_only_free_remains_and_null_components_are_errors() {
+        let (c, log) = component("fatal");
+        unsafe { handle(c) }.unwrap().inst.finish(Status::Fatal);
+        unsafe {
+            assert_eq!(fmi2_reset(c), Status::Error as c_int);
+            // A NULL array in the fatal state is an error that keeps the state fatal.
+            assert_eq!(
+                fmi2_get_real(c, std::ptr::null(), 1, null_mut()),
+                Status::Error as c_int
+            );
+            assert_eq!(fmi2_get_fmu_state(c, null_mut()), Status::Error as c_int);
+        }
+        assert_eq!(state_of(c), ModelState::Fatal);
+        assert!(
+            log.borrow()
+                .iter()
+                .any(|m| m.contains("Illegal call sequence"))
+        );
+        unsafe {
+            fmi2_free_instance(c);
+            fmi2_free_instance(null_mut());
+            assert_eq!(
+                fmi2_do_step(null_mut(), 0.0, 1e-3, 0),
+                Status::Error as c_int
+            );
+            assert_eq!(
+                fmi2_set_fmu_state(null_mut(), null_mut()),
+                Status::Error as c_int
+            );
+        }
     }
 }

@@ -5,6 +5,7 @@
 //! which applies the one escalation rule: a call that returns `Error` puts the instance in
 //! the error state, `Fatal` in the fatal state.
 
+use super::snapshot::{self, SavedState};
 use super::state::{Call, ModelState, allowed};
 use crate::frames::Frame;
 use crate::params::ParamSource;
@@ -13,6 +14,7 @@ use crate::variables::{
     self as vars, Causality, Kind, LOG_CATEGORIES, N_BOOLEAN, N_INTEGER, N_REAL, Slot, Variability,
 };
 use nalgebra::Vector3;
+use std::collections::BTreeMap;
 
 /// `fmi2Status`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -110,10 +112,18 @@ pub struct Instance {
     start_time: f64,
     stop_time: Option<f64>,
     time: f64,
-    retune_pending: bool,
+    /// With a tunable parameter changed since the last step: the parameter values the
+    /// pipeline still runs on (the change takes effect at the next `fmi2DoStep`).
+    applied: Option<Values>,
+    /// The FMU states of this instance (`fmi2FMUstate` is the address of one of them).
+    states: BTreeMap<usize, Box<SavedState>>,
 }
 
 const REL_TIME_TOL: f64 = 1e-8;
+
+/// The most internal steps one `fmi2DoStep` may take (⌈h / solver.maxStep⌉): at the
+/// default 1 ms, a step of up to 10⁴ s. A longer step is refused instead of hanging the host.
+pub const MAX_INTERNAL_STEPS: f64 = 1e7;
 
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= REL_TIME_TOL * a.abs().max(b.abs()).max(1.0)
@@ -168,7 +178,8 @@ impl Instance {
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
-            retune_pending: false,
+            applied: None,
+            states: BTreeMap::new(),
         })
     }
 
@@ -182,8 +193,8 @@ impl Instance {
         self.state
     }
 
-    /// Logs `msg`. Errors, warnings and the like always reach the importer; debug
-    /// categories only while switched on.
+    /// Logs `msg`. Warnings, errors and fatal errors always reach the importer; everything
+    /// else (debug categories, `fmi2Discard` messages) only while its category is switched on.
     pub fn log(&mut self, status: Status, category: &str, msg: &str) {
         let cat = match status {
             Status::Ok | Status::Pending => category,
@@ -192,7 +203,7 @@ impl Instance {
             Status::Error => "logStatusError",
             Status::Fatal => "logStatusFatal",
         };
-        let on = status != Status::Ok
+        let on = matches!(status, Status::Warning | Status::Error | Status::Fatal)
             || LOG_CATEGORIES
                 .iter()
                 .position(|c| *c == cat)
@@ -229,10 +240,10 @@ impl Instance {
         }
     }
 
-    /// The escalation rule: Error → error state, Fatal → fatal state.
+    /// The escalation rule: Error → error state, Fatal → fatal state (which nothing leaves).
     pub fn finish(&mut self, status: Status) -> Status {
         match status {
-            Status::Error => self.state = ModelState::Error,
+            Status::Error if self.state != ModelState::Fatal => self.state = ModelState::Error,
             Status::Fatal => self.state = ModelState::Fatal,
             _ => {}
         }
@@ -301,7 +312,7 @@ impl Instance {
                 p.initialise(&self.inputs());
                 self.pipeline = Some(p);
                 self.publish();
-                self.retune_pending = false;
+                self.applied = None;
                 self.state = ModelState::StepComplete;
                 let msg = format!(
                     "initialised: algorithm {}, frame {}",
@@ -337,7 +348,7 @@ impl Instance {
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
-        self.retune_pending = false;
+        self.applied = None;
         self.state = ModelState::Instantiated;
         Status::Ok
     }
@@ -459,8 +470,8 @@ impl Instance {
                 }
                 return self.fail(&msg);
             }
-            self.values.real[vr as usize] = x;
             self.note_parameter_change(var);
+            self.values.real[vr as usize] = x;
         }
         status
     }
@@ -487,8 +498,8 @@ impl Instance {
                 );
                 return self.fail(&msg);
             }
-            self.values.integer[vr as usize] = x;
             self.note_parameter_change(var);
+            self.values.integer[vr as usize] = x;
         }
         Status::Ok
     }
@@ -507,8 +518,8 @@ impl Instance {
                 let msg = format!("fmi2SetBoolean: {} cannot be set now: {why}", var.name);
                 return self.fail(&msg);
             }
-            self.values.boolean[vr as usize] = x != 0;
             self.note_parameter_change(var);
+            self.values.boolean[vr as usize] = x != 0;
         }
         Status::Ok
     }
@@ -529,9 +540,14 @@ impl Instance {
         }
     }
 
+    /// Called before a value is written: the first tunable change after a step keeps the
+    /// parameter values in effect (for FMU states) and schedules the retune.
     fn note_parameter_change(&mut self, var: &vars::Variable) {
-        if var.causality == Causality::Parameter && self.state == ModelState::StepComplete {
-            self.retune_pending = true;
+        if var.causality == Causality::Parameter
+            && self.state == ModelState::StepComplete
+            && self.applied.is_none()
+        {
+            self.applied = Some(self.values.clone());
         }
     }
 
@@ -561,16 +577,22 @@ impl Instance {
             );
             return self.fail(&msg);
         }
+        let max_step = self.values.real[vars::real::SOLVER_MAX_STEP as usize];
+        if (h / max_step - 1e-9).ceil() > MAX_INTERNAL_STEPS {
+            let msg = format!(
+                "fmi2DoStep: communicationStepSize = {h} would take more than {MAX_INTERNAL_STEPS:e} internal steps of solver.maxStep = {max_step} s; use shorter communication steps"
+            );
+            return self.fail(&msg);
+        }
         let inputs = self.inputs();
         let Some(pipeline) = self.pipeline.as_mut() else {
             return self.fail("fmi2DoStep: internal error: no pipeline after initialisation");
         };
-        if self.retune_pending {
-            self.retune_pending = false;
-            if let Err(e) = pipeline.retune(&self.values) {
-                let msg = format!("fmi2DoStep: retuning failed: {e}");
-                return self.fail(&msg);
-            }
+        if self.applied.take().is_some()
+            && let Err(e) = pipeline.retune(&self.values)
+        {
+            let msg = format!("fmi2DoStep: retuning failed: {e}");
+            return self.fail(&msg);
         }
         pipeline.step(&inputs, h);
         self.publish();
@@ -699,6 +721,146 @@ impl Instance {
         r[R::PERCEPTION_ERROR_ANGULAR_VELOCITY as usize] = o.error_angular_velocity;
         r[R::PERCEPTION_ERROR_VOR as usize] = o.error_vor;
         self.values.boolean[vars::boolean::STATUS_LIMITED as usize] = o.limited;
+    }
+
+    /// A copy of the dynamic state (the pipeline only where it is used again: stepComplete).
+    fn capture(&self) -> SavedState {
+        let stepping = self.state == ModelState::StepComplete;
+        SavedState {
+            model_state: self.state,
+            values: self.values.clone(),
+            applied: self.applied.clone().filter(|_| stepping),
+            pipeline: self.pipeline.clone().filter(|_| stepping),
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            time: self.time,
+        }
+    }
+
+    /// Puts `s` into a box of this instance and returns its handle (the box's address).
+    fn adopt(&mut self, s: SavedState) -> usize {
+        let b = Box::new(s);
+        let id = &*b as *const SavedState as usize;
+        self.states.insert(id, b);
+        id
+    }
+
+    fn unknown_state(&mut self, fname: &str, id: usize) -> Status {
+        let msg = if id == 0 {
+            format!("{fname}: the FMU state is NULL")
+        } else {
+            format!(
+                "{fname}: the FMU state is not one of this instance's (freed already, or from another instance?)"
+            )
+        };
+        self.fail(&msg)
+    }
+
+    /// The number of FMU states this instance holds (freed with it at the latest).
+    pub fn fmu_states(&self) -> usize {
+        self.states.len()
+    }
+
+    /// `fmi2GetFMUstate`: `prev` is `*FMUstate` on entry; 0 asks for a new state, else
+    /// `prev` must be a state of this instance, which is overwritten in place. Returns the
+    /// state's handle.
+    pub fn get_fmu_state(&mut self, prev: usize) -> Result<usize, Status> {
+        self.begin(Call::GetFmuState, "fmi2GetFMUstate")?;
+        let s = self.capture();
+        if prev == 0 {
+            return Ok(self.adopt(s));
+        }
+        match self.states.get_mut(&prev) {
+            Some(b) => {
+                **b = s;
+                Ok(prev)
+            }
+            None => Err(self.unknown_state("fmi2GetFMUstate", prev)),
+        }
+    }
+
+    /// `fmi2SetFMUstate`: restores a state of this instance (which remains valid).
+    pub fn set_fmu_state(&mut self, id: usize) -> Status {
+        if let Err(s) = self.begin(Call::SetFmuState, "fmi2SetFMUstate") {
+            return s;
+        }
+        let Some(saved) = self.states.get(&id) else {
+            return self.unknown_state("fmi2SetFMUstate", id);
+        };
+        let saved = saved.as_ref();
+        self.state = saved.model_state;
+        self.values.clone_from(&saved.values);
+        self.applied.clone_from(&saved.applied);
+        self.pipeline.clone_from(&saved.pipeline);
+        self.start_time = saved.start_time;
+        self.stop_time = saved.stop_time;
+        self.time = saved.time;
+        self.log(Status::Ok, "logEvents", "FMU state restored");
+        Status::Ok
+    }
+
+    /// `fmi2FreeFMUstate`: 0 (a NULL state) is ignored.
+    pub fn free_fmu_state(&mut self, id: usize) -> Status {
+        if let Err(s) = self.begin(Call::SetFmuState, "fmi2FreeFMUstate") {
+            return s;
+        }
+        if id == 0 {
+            return Status::Ok;
+        }
+        match self.states.remove(&id) {
+            Some(_) => Status::Ok,
+            None => self.unknown_state("fmi2FreeFMUstate", id),
+        }
+    }
+
+    fn encoded(&mut self, fname: &str, id: usize) -> Result<Vec<u8>, Status> {
+        self.begin(Call::SetFmuState, fname)?;
+        match self.states.get_mut(&id) {
+            Some(b) => Ok(snapshot::encode(b)),
+            None => Err(self.unknown_state(fname, id)),
+        }
+    }
+
+    /// `fmi2SerializedFMUstateSize`.
+    pub fn serialized_fmu_state_size(&mut self, id: usize) -> Result<usize, Status> {
+        self.encoded("fmi2SerializedFMUstateSize", id)
+            .map(|b| b.len())
+    }
+
+    /// `fmi2SerializeFMUstate` into `out`, which must hold at least
+    /// `fmi2SerializedFMUstateSize` bytes (the state takes exactly that many).
+    pub fn serialize_fmu_state(&mut self, id: usize, out: &mut [u8]) -> Status {
+        let bytes = match self.encoded("fmi2SerializeFMUstate", id) {
+            Ok(b) => b,
+            Err(s) => return s,
+        };
+        match out.get_mut(..bytes.len()) {
+            Some(o) => {
+                o.copy_from_slice(&bytes);
+                Status::Ok
+            }
+            None => {
+                let msg = format!(
+                    "fmi2SerializeFMUstate: size = {} is too small: the state takes {} bytes (fmi2SerializedFMUstateSize)",
+                    out.len(),
+                    bytes.len()
+                );
+                self.fail(&msg)
+            }
+        }
+    }
+
+    /// `fmi2DeSerializeFMUstate`: checks `bytes` and makes them a new state of this
+    /// instance (see `snapshot` for the format and the checks).
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<usize, Status> {
+        self.begin(Call::SetFmuState, "fmi2DeSerializeFMUstate")?;
+        match snapshot::decode(bytes) {
+            Ok(s) => Ok(self.adopt(s)),
+            Err(e) => {
+                let msg = format!("fmi2DeSerializeFMUstate: refused: {e}");
+                Err(self.fail(&msg))
+            }
+        }
     }
 
     /// `fmi2GetStatus` and its typed variants, by kind.

@@ -625,6 +625,29 @@ fn canal_output(d: &Discrete<3, 1, 1>, x: &Matrix3<f64>, omega: &V3) -> V3 {
     (d.c * x).transpose() + omega * d.d[0]
 }
 
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::Observer;
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    /// The dynamic state: sensor states, the internal model and the last sensor signals (the
+    /// design follows from the parameters; the sensor discretisation is a cache for the last
+    /// sub-step).
+    impl VisitState for Observer {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            self.canal_x.visit_state(v);
+            self.oto_x.visit_state(v);
+            let s = &mut self.internal;
+            s.x_hat.visit_state(v);
+            s.g_hat.visit_state(v);
+            s.v_hat.visit_state(v);
+            s.oto.visit_state(v);
+            self.alpha_scc.visit_state(v);
+            self.alpha_oto.visit_state(v);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -614,6 +614,21 @@ fn kinematics(phi: f64, theta: f64, psi: f64, f: &[f64; 3], w: &[f64; 3]) -> ([f
     (f_i, rates)
 }
 
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::Adaptive;
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    /// The dynamic state: the 32 states (motion, adaptive parameters, sensitivities) and the
+    /// last demand (the parameters follow from the FMU's parameter values).
+    impl VisitState for Adaptive {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            self.x.visit_state(v);
+            self.last.visit_state(v);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

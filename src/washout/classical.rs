@@ -483,6 +483,24 @@ impl Classical {
     }
 }
 
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::Classical;
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    /// The dynamic state: the filter states, the rate-limited tilt and the last demand (the
+    /// coefficients and their discretisation follow from the parameters and the step).
+    impl VisitState for Classical {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            self.tr.visit_state(v);
+            self.lp_state.visit_state(v);
+            self.ro.visit_state(v);
+            self.tilt.visit_state(v);
+            self.demand.visit_state(v);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -700,6 +700,33 @@ fn single_filter(d: &LqDesign) -> StateSpace<SINGLE_N, 1, 1> {
     }
 }
 
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::{Channel, Optimal};
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    /// The dynamic state of a channel: its filter state and output (the discretisation is a
+    /// cache for the last step size, recomputed from the design).
+    impl<const N: usize, const M: usize> VisitState for Channel<N, M> {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            self.state.visit_state(v);
+            self.output.visit_state(v);
+        }
+    }
+
+    /// The dynamic state: the four channels and the last demand (the designs follow from the
+    /// parameters).
+    impl VisitState for Optimal {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            self.pitch.visit_state(v);
+            self.roll.visit_state(v);
+            self.yaw.visit_state(v);
+            self.heave.visit_state(v);
+            self.demand.visit_state(v);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
