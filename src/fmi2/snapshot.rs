@@ -30,7 +30,8 @@
 //!
 //! Deserialising checks, in order: the size, magic, version, GUID hash, length and checksum;
 //! then the payload as `fmi2Set*` would check the values (finite and within [min, max] for
-//! inputs and parameters), and the combination of state and flags. The pipeline is rebuilt
+//! inputs and parameters), and the combination of state and flags; every state has exactly
+//! one encoding (an undefined stopTime is +0, a Boolean 0 or 1), so `encode(decode(b)) == b`. The pipeline is rebuilt
 //! from the parameter values in effect (`Pipeline::new`), then its dynamic state is
 //! overwritten from the payload, which must be consumed exactly. Any failure is a message
 //! for the log and `fmi2Error`; nothing is ever read outside the given bytes.
@@ -403,6 +404,11 @@ fn payload(r: &mut Reader) -> Option<SavedState> {
     }
     let (start_time, stop, time) = (r.f64()?, r.f64()?, r.f64()?);
     let stop_time = (flags & STOP_DEFINED != 0).then_some(stop);
+    if stop_time.is_none() && stop.to_bits() != 0 {
+        // One encoding per state: an undefined stopTime is written as +0.
+        r.fail(format!("stopTime {stop} is given but flagged undefined"));
+        return None;
+    }
     if !(start_time.is_finite()
         && time.is_finite()
         && stop_time.is_none_or(|s| s.is_finite() && s >= start_time))
@@ -677,6 +683,10 @@ mod tests {
             ("model state", Box::new(|c| c[state] = 8)),
             ("do not fit", Box::new(|c| c[state] = 6)),
             ("unknown flags", Box::new(|c| c[flags] |= 0x80)),
+            (
+                "flagged undefined",
+                Box::new(|c| c[flags + 1 + 8] = 1), // stopTime bytes, no stopTime defined
+            ),
             ("do not fit", Box::new(|c| c[flags] &= !HAS_PIPELINE)),
             (
                 "must be finite",
