@@ -86,7 +86,7 @@ fn check(bytes: &[u8]) {
     );
     let mut inst = Instance::new("fuzz", true, GUID, false, Box::new(|_, _, _| {})).unwrap();
     let id = inst
-        .deserialize_fmu_state(bytes)
+        .deserialize_fmu_state(0, bytes)
         .expect("decoded once, decodes again");
     assert_eq!(inst.set_fmu_state(id), Status::Ok);
     let t = inst.last_successful_time();

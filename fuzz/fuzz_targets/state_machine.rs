@@ -33,7 +33,7 @@ enum Op {
     SetFmuState(u8),
     FreeFmuState(u8),
     Serialize(u8, u16),
-    Deserialize(u8, u16, u8),
+    Deserialize(u8, u16, u8, u8),
     DoStep(f64, f64),
     DoStepNow(u16),
     Status(i32),
@@ -174,7 +174,7 @@ fuzz_target!(|ops: Vec<Op>| {
                     Err(s) => (Call::SetFmuState, s),
                 }
             }
-            Op::Deserialize(i, at, flip) => {
+            Op::Deserialize(i, at, flip, reuse) => {
                 let mut b = if blobs.is_empty() {
                     Vec::new()
                 } else {
@@ -184,10 +184,19 @@ fuzz_target!(|ops: Vec<Op>| {
                     let k = usize::from(at) % b.len();
                     b[k] ^= flip;
                 }
-                match inst.deserialize_fmu_state(&b) {
+                let prev = if reuse % 2 == 0 {
+                    0
+                } else {
+                    pick(&states, reuse)
+                };
+                match inst.deserialize_fmu_state(prev, &b) {
                     Ok(id) => {
                         assert!(flip == 0 || b.is_empty(), "a flipped byte was accepted");
-                        states.push(id);
+                        if states.contains(&prev) {
+                            assert_eq!(id, prev, "DeSerialize reuses a state of the instance");
+                        } else {
+                            states.push(id);
+                        }
                         (Call::SetFmuState, Status::Ok)
                     }
                     Err(s) => (Call::SetFmuState, s),

@@ -547,10 +547,10 @@ pub unsafe extern "C" fn fmi2_de_serialize_fmu_state(
             let Some(input) = slice(bytes as *const u8, size) else {
                 return null_error(inst, "fmi2DeSerializeFMUstate", "serializedState");
             };
-            // *FMUstate is output only (FMI 2.0.4 §2.1.8): a new state every time.
-            match inst.deserialize_fmu_state(input) {
+            // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable. Its value is
+            // only compared with this instance's states, never dereferenced.
+            match inst.deserialize_fmu_state(*state as usize, input) {
                 Ok(id) => {
-                    // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
                     *state = id as *mut c_void;
                     Status::Ok
                 }

@@ -850,12 +850,20 @@ impl Instance {
         }
     }
 
-    /// `fmi2DeSerializeFMUstate`: checks `bytes` and makes them a new state of this
-    /// instance (see `snapshot` for the format and the checks).
-    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<usize, Status> {
+    /// `fmi2DeSerializeFMUstate`: checks `bytes` and makes them a state of this instance (see
+    /// `snapshot` for the format and the checks). `prev` is `*FMUstate` on entry: a state of
+    /// this instance is overwritten in place (as fmi2GetFMUstate does; FMI 2.0 leaves it
+    /// open), anything else is ignored and a new state made.
+    pub fn deserialize_fmu_state(&mut self, prev: usize, bytes: &[u8]) -> Result<usize, Status> {
         self.begin(Call::SetFmuState, "fmi2DeSerializeFMUstate")?;
         match snapshot::decode(bytes) {
-            Ok(s) => Ok(self.adopt(s)),
+            Ok(s) => match self.states.get_mut(&prev) {
+                Some(b) => {
+                    **b = s;
+                    Ok(prev)
+                }
+                None => Ok(self.adopt(s)),
+            },
             Err(e) => {
                 let msg = format!("fmi2DeSerializeFMUstate: refused: {e}");
                 Err(self.fail(&msg))

@@ -559,16 +559,23 @@ mod tests {
             // A fresh instance with other settings, still before initialisation.
             let mut fresh =
                 Instance::new("f", true, vars::GUID, false, Box::new(|_, _, _| {})).unwrap();
-            let id = fresh.deserialize_fmu_state(&b).unwrap();
+            let id = fresh.deserialize_fmu_state(0, &b).unwrap();
             assert_eq!(fresh.set_fmu_state(id), Status::Ok);
             assert_eq!(
                 drive(&mut fresh, 120, 100, 0.01),
                 original,
                 "algorithm {algorithm}"
             );
-            // Serialising the restored state gives the same bytes.
+            // Serialising the restored state gives the same bytes; deserialising into a
+            // state of the instance reuses it.
             let mut back = ready(algorithm, frame);
-            let id = back.deserialize_fmu_state(&b).unwrap();
+            let id = back.deserialize_fmu_state(0, &b).unwrap();
+            assert_eq!(back.deserialize_fmu_state(id, &b), Ok(id));
+            assert_eq!(
+                back.deserialize_fmu_state(12345, &b).map(|x| x == id),
+                Ok(false)
+            );
+            assert_eq!(back.fmu_states(), 2);
             assert_eq!(back.set_fmu_state(id), Status::Ok);
             assert_eq!(blob(&mut back), b);
         }
@@ -583,7 +590,7 @@ mod tests {
         let b = blob(&mut i);
         let original = drive(&mut i, 50, 60, 0.01);
         let mut fresh = ready(1, 1);
-        let id = fresh.deserialize_fmu_state(&b).unwrap();
+        let id = fresh.deserialize_fmu_state(0, &b).unwrap();
         assert_eq!(fresh.set_fmu_state(id), Status::Ok);
         assert_eq!(drive(&mut fresh, 50, 60, 0.01), original);
     }

@@ -384,12 +384,17 @@ class Walk:
     def deserialize(self):
         inst = self.instance()
         blob = self.corrupted()
-        st = c_void_p()
+        prev = self.state_arg(inst) if self.rng.random() < 0.3 else None  # reused if live
+        st = c_void_p(prev)
         data = ctypes.create_string_buffer(blob, len(blob)) if blob and self.rng.random() > 0.03 else None
         ptr = byref(st) if self.rng.random() > 0.03 else None
         s = self.lib.DeSerializeFMUstate(self.c(inst), data, len(blob), ptr)
         if s == 0 and inst and ptr is not None:
-            inst[2].append(st.value)
+            live = prev in inst[2]
+            if live != (st.value == prev):
+                raise SystemExit(f"seed {self.seed}: DeSerializeFMUstate reuse is wrong")
+            if not live:
+                inst[2].append(st.value)
         self.record("DeSerializeFMUstate", s)
 
     def not_offered(self):

@@ -405,9 +405,11 @@ def test_b9_get_and_set_arguments(lib, model_description):
         assert getattr(r, f)(uints([ref]), 1, (ty * 1)()) == ERROR, f
         assert "unknown value reference" in r.log.text(), f
         r.free()
-    # no constants and no independent variable to refuse
+    # no constants and no independent variable to refuse; no String variable whose buffer
+    # would have to outlive fmi2GetString, or whose input fmi2SetString would have to copy
     assert {v.variability for v in md.modelVariables} <= {"fixed", "tunable", "discrete", "continuous"}
     assert all(v.causality != "independent" for v in md.modelVariables)
+    assert all(v.type != "String" for v in md.modelVariables)
     # fixed parameters: settable before initialisation ends, not after
     fixed = [v for v in md.modelVariables if v.causality == "parameter" and v.variability == "fixed"]
     for v in fixed:
@@ -717,6 +719,35 @@ def test_c5_two_instances_with_different_parameters_do_not_interfere(lib, model_
     assert not np.array_equal(alone[0], alone[1])
     a.free()
     b.free()
+
+
+def test_c7_inputs_reach_no_output_within_the_step_and_each_one_after_it(lib, model_description, io):
+    """Every output declares dependencies="" (no direct feedthrough): perturbing any input
+    leaves every output unchanged at the same communication point; after the step, each
+    input changes some output (it is used)."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(pathlib.Path(lib.dll._name).parents[2] / "modelDescription.xml").getroot()
+    assert all(u.get("dependencies") == "" for u in root.find("ModelStructure/Outputs"))
+    ins, outs = io
+    r = Raw(lib, model_description.guid).init()
+    drive(r, io, 0, 100)
+    base = inputs(100)
+    st = c_void_p()
+    assert r.GetFMUstate(byref(st)) == OK
+    assert r.set_real(ins, base) == OK
+    assert r.DoStep(r.time(), 1e-3, 0) == OK
+    reference = r.get_real(outs)
+    for i in range(len(ins)):
+        assert r.SetFMUstate(st) == OK
+        before = r.get_real(outs)
+        u = list(base)
+        u[i] += 0.5
+        assert r.set_real(ins, u) == OK
+        assert r.get_real(outs) == before, f"input {i} reaches an output within the step"
+        assert r.DoStep(r.time(), 1e-3, 0) == OK
+        assert r.get_real(outs) != reference, f"input {i} changes no output"
+    r.free()
 
 
 # ---------------------------------------------------------------------------------------
