@@ -391,9 +391,11 @@ class Walk:
         s = self.lib.DeSerializeFMUstate(self.c(inst), data, len(blob), ptr)
         if s == 0 and inst and ptr is not None:
             live = prev in inst[2]
-            if live != (st.value == prev):
-                raise SystemExit(f"seed {self.seed}: DeSerializeFMUstate reuse is wrong")
-            if not live:
+            if live and st.value != prev:
+                raise SystemExit(f"seed {self.seed}: DeSerializeFMUstate did not reuse the state")
+            if not live:  # a new state (at a freed address, perhaps)
+                if st.value in inst[2]:
+                    raise SystemExit(f"seed {self.seed}: DeSerializeFMUstate returned a live state")
                 inst[2].append(st.value)
         self.record("DeSerializeFMUstate", s)
 
