@@ -282,18 +282,25 @@ impl OutputStage {
 
 /// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
 mod state_visit {
-    use super::OutputStage;
+    use super::{Axis, OutputStage};
     use crate::snapshot::{StateVisitor, VisitState};
 
     /// The dynamic state: position, velocity, acceleration and previous target rate of each axis
     /// (the envelope follows from the parameters).
     impl VisitState for OutputStage {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-            for a in self.axes.iter_mut() {
-                v.f64(&mut a.p);
-                v.f64(&mut a.v);
-                v.f64(&mut a.a);
-                v.f64(&mut a.target_v);
+            let OutputStage { envelope: _, axes } = self;
+            for Axis {
+                p,
+                v: vel,
+                a,
+                target_v,
+            } in axes.iter_mut()
+            {
+                v.f64(p);
+                v.f64(vel);
+                v.f64(a);
+                v.f64(target_v);
             }
         }
     }

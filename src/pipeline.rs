@@ -259,26 +259,39 @@ mod state_visit {
     use crate::snapshot::{StateVisitor, VisitState};
 
     /// The dynamic state of every block, in data-flow order, and the last outputs. The
-    /// configuration (frame, acceleration kind, step limit, head offset, the algorithm's
-    /// parameters) follows from the parameter values the pipeline is rebuilt from.
+    /// configuration (frame, acceleration kind, step limit, head offset, the FD301 switch,
+    /// the algorithm's parameters) follows from the parameter values the pipeline is rebuilt
+    /// from. Every field is named, so a new one does not compile until it is handled here.
     impl VisitState for Pipeline {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-            let tag = match &self.algorithm {
+            let Pipeline {
+                frame: _,
+                kind: _,
+                max_step: _,
+                head_offset: _,
+                algorithm,
+                vehicle_observer,
+                simulator_observer,
+                stage,
+                outputs,
+                fd301: _,
+            } = self;
+            let tag = match algorithm {
                 Algorithm::Classical(_) => 1,
                 Algorithm::Adaptive(_) => 2,
                 Algorithm::Optimal(_) => 3,
                 Algorithm::CnsBased(_) => 4,
             };
             v.tag("algorithm", tag);
-            match &mut self.algorithm {
+            match algorithm {
                 Algorithm::Classical(a) => a.visit_state(v),
                 Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.visit_state(v),
                 Algorithm::Optimal(a) => a.visit_state(v),
             }
-            self.vehicle_observer.visit_state(v);
-            self.simulator_observer.visit_state(v);
-            self.stage.visit_state(v);
-            self.outputs.visit_state(v);
+            vehicle_observer.visit_state(v);
+            simulator_observer.visit_state(v);
+            stage.visit_state(v);
+            outputs.visit_state(v);
         }
     }
 }

@@ -8,10 +8,12 @@
 //!
 //! What a block does **not** visit must be a pure function of the parameters (its
 //! coefficients) or a cache recomputed on demand from them (a discretisation for the last
-//! step size): rebuilding gives it back bit for bit. A block that gains a field that changes
-//! with time must visit it here, or a restored state will differ (the FMU-state round-trip
-//! tests of `src/fmi2/snapshot.rs` and `tests/python/test_state.py` catch that).
+//! step size): rebuilding gives it back bit for bit. Every implementation destructures its
+//! struct naming all fields (`field: _` for those skipped), so a field added later does not
+//! compile until it is visited or knowingly skipped; the FMU-state round-trip tests of
+//! `src/fmi2/snapshot.rs` and `tests/python/test_state.py` check the choice.
 
+use crate::fd301::Command;
 use crate::motion::{PlatformDemand, PlatformMotion};
 use crate::perception::observer::Perception;
 use crate::pipeline::Outputs;
@@ -75,45 +77,94 @@ impl<const R: usize, const C: usize> VisitState for SMatrix<f64, R, C> {
 
 impl VisitState for PlatformDemand {
     fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-        self.position.visit_state(v);
-        self.velocity.visit_state(v);
-        self.attitude.visit_state(v);
-        self.attitude_rate.visit_state(v);
+        let PlatformDemand {
+            position,
+            velocity,
+            attitude,
+            attitude_rate,
+        } = self;
+        position.visit_state(v);
+        velocity.visit_state(v);
+        attitude.visit_state(v);
+        attitude_rate.visit_state(v);
     }
 }
 
 impl VisitState for PlatformMotion {
     fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-        self.position.visit_state(v);
-        self.velocity.visit_state(v);
-        self.acceleration.visit_state(v);
-        self.attitude.visit_state(v);
-        self.attitude_rate.visit_state(v);
-        self.attitude_acceleration.visit_state(v);
+        let PlatformMotion {
+            position,
+            velocity,
+            acceleration,
+            attitude,
+            attitude_rate,
+            attitude_acceleration,
+        } = self;
+        position.visit_state(v);
+        velocity.visit_state(v);
+        acceleration.visit_state(v);
+        attitude.visit_state(v);
+        attitude_rate.visit_state(v);
+        attitude_acceleration.visit_state(v);
     }
 }
 
 impl VisitState for Perception {
     fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-        self.angular_velocity.visit_state(v);
-        self.specific_force.visit_state(v);
-        v.f64(&mut self.tilt_roll);
-        v.f64(&mut self.tilt_pitch);
-        self.vor.visit_state(v);
-        self.acceleration.visit_state(v);
-        self.gravity.visit_state(v);
+        let Perception {
+            angular_velocity,
+            specific_force,
+            tilt_roll,
+            tilt_pitch,
+            vor,
+            acceleration,
+            gravity,
+        } = self;
+        angular_velocity.visit_state(v);
+        specific_force.visit_state(v);
+        v.f64(tilt_roll);
+        v.f64(tilt_pitch);
+        vor.visit_state(v);
+        acceleration.visit_state(v);
+        gravity.visit_state(v);
+    }
+}
+
+impl VisitState for Command {
+    fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+        let Command {
+            heave,
+            roll,
+            pitch,
+            saturated,
+        } = self;
+        v.f64(heave);
+        v.f64(roll);
+        v.f64(pitch);
+        v.bool(saturated);
     }
 }
 
 impl VisitState for Outputs {
     fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-        self.platform.visit_state(v);
-        v.bool(&mut self.limited);
-        self.vehicle.visit_state(v);
-        self.simulator.visit_state(v);
-        v.f64(&mut self.error_specific_force);
-        v.f64(&mut self.error_angular_velocity);
-        v.f64(&mut self.error_vor);
+        let Outputs {
+            platform,
+            limited,
+            fd301,
+            vehicle,
+            simulator,
+            error_specific_force,
+            error_angular_velocity,
+            error_vor,
+        } = self;
+        platform.visit_state(v);
+        v.bool(limited);
+        fd301.visit_state(v);
+        vehicle.visit_state(v);
+        simulator.visit_state(v);
+        v.f64(error_specific_force);
+        v.f64(error_angular_velocity);
+        v.f64(error_vor);
     }
 }
 
@@ -176,13 +227,12 @@ mod tests {
     fn outputs_visit_all_their_fields() {
         let mut o = Outputs::default();
         o.visit_state(&mut Fill(0.0));
-        // 18 platform, 1 flag, 2 × 17 perception, 3 errors.
-        assert_eq!(bits(&mut o).len(), 18 + 1 + 2 * 17 + 3);
-        assert!(o.limited);
-        assert_eq!(
-            o.platform.attitude_acceleration,
-            Vector3::new(16.0, 17.0, 18.0)
-        );
-        assert_eq!(o.error_vor, 18.0 + 2.0 * 17.0 + 3.0);
+        // 18 platform, 1 flag, FD301 3 + 1 flag, 2 × 17 perception, 3 errors.
+        assert_eq!(bits(&mut o).len(), 18 + 1 + 4 + 2 * 17 + 3);
+        assert!(o.limited && o.fd301.saturated);
+        let last = Vector3::new(16.0, 17.0, 18.0);
+        assert_eq!(o.platform.attitude_acceleration, last);
+        assert_eq!(o.fd301.pitch, 21.0);
+        assert_eq!(o.error_vor, 18.0 + 3.0 + 2.0 * 17.0 + 3.0);
     }
 }

@@ -455,12 +455,19 @@ mod tests {
     use crate::fmi2::instance::{Instance, Status};
     use crate::variables::{boolean, integer, real};
 
+    /// An initialised instance; a negative `algorithm` is its absolute value with the FD301
+    /// port enabled.
     fn ready(algorithm: i32, frame: i32) -> Instance {
         let mut i = Instance::new("t", true, vars::GUID, false, Box::new(|_, _, _| {})).unwrap();
         assert_eq!(i.setup_experiment(None, 0.0, None), Status::Ok);
         assert_eq!(i.enter_initialization_mode(), Status::Ok);
         let vrs = [integer::ALGORITHM, integer::FRAME];
-        assert_eq!(i.set_integer(&vrs, &[algorithm, frame]), Status::Ok);
+        assert_eq!(i.set_integer(&vrs, &[algorithm.abs(), frame]), Status::Ok);
+        let fd301 = [boolean::FD301_ENABLED];
+        assert_eq!(
+            i.set_boolean(&fd301, &[i32::from(algorithm < 0)]),
+            Status::Ok
+        );
         assert_eq!(i.exit_initialization_mode(), Status::Ok);
         i
     }
@@ -525,7 +532,7 @@ mod tests {
 
     #[test]
     fn restoring_a_state_repeats_the_run_bit_for_bit() {
-        for (algorithm, frame) in [(1, 1), (2, 2), (3, 1), (4, 2)] {
+        for (algorithm, frame) in [(1, 1), (2, 2), (3, 1), (4, 2), (-4, 1), (-3, 2)] {
             let mut i = ready(algorithm, frame);
             drive(&mut i, 0, 150, 0.01);
             let id = i.get_fmu_state(0).unwrap();
@@ -550,7 +557,7 @@ mod tests {
 
     #[test]
     fn a_serialised_state_continues_identically_in_a_fresh_instance() {
-        for (algorithm, frame) in [(1, 2), (2, 1), (3, 2), (4, 1)] {
+        for (algorithm, frame) in [(1, 2), (2, 1), (3, 2), (4, 1), (-1, 1), (-4, 2)] {
             let mut i = ready(algorithm, frame);
             drive(&mut i, 0, 120, 0.01);
             let b = blob(&mut i);

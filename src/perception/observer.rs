@@ -627,7 +627,7 @@ fn canal_output(d: &Discrete<3, 1, 1>, x: &Matrix3<f64>, omega: &V3) -> V3 {
 
 /// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
 mod state_visit {
-    use super::Observer;
+    use super::{Internal, Observer};
     use crate::snapshot::{StateVisitor, VisitState};
 
     /// The dynamic state: sensor states, the internal model and the last sensor signals (the
@@ -635,15 +635,29 @@ mod state_visit {
     /// sub-step).
     impl VisitState for Observer {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-            self.canal_x.visit_state(v);
-            self.oto_x.visit_state(v);
-            let s = &mut self.internal;
-            s.x_hat.visit_state(v);
-            s.g_hat.visit_state(v);
-            s.v_hat.visit_state(v);
-            s.oto.visit_state(v);
-            self.alpha_scc.visit_state(v);
-            self.alpha_oto.visit_state(v);
+            let Observer {
+                design: _,
+                sensors: _,
+                canal_x,
+                oto_x,
+                internal,
+                alpha_scc,
+                alpha_oto,
+            } = self;
+            let Internal {
+                x_hat,
+                g_hat,
+                v_hat,
+                oto,
+            } = internal;
+            canal_x.visit_state(v);
+            oto_x.visit_state(v);
+            x_hat.visit_state(v);
+            g_hat.visit_state(v);
+            v_hat.visit_state(v);
+            oto.visit_state(v);
+            alpha_scc.visit_state(v);
+            alpha_oto.visit_state(v);
         }
     }
 }

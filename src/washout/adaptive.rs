@@ -623,8 +623,9 @@ mod state_visit {
     /// last demand (the parameters follow from the FMU's parameter values).
     impl VisitState for Adaptive {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-            self.x.visit_state(v);
-            self.last.visit_state(v);
+            let Adaptive { p: _, x, last } = self;
+            x.visit_state(v);
+            last.visit_state(v);
         }
     }
 }

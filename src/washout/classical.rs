@@ -492,11 +492,28 @@ mod state_visit {
     /// coefficients and their discretisation follow from the parameters and the step).
     impl VisitState for Classical {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-            self.tr.visit_state(v);
-            self.lp_state.visit_state(v);
-            self.ro.visit_state(v);
-            self.tilt.visit_state(v);
-            self.demand.visit_state(v);
+            // Every field named: a new one does not compile until it is visited or skipped.
+            let Classical {
+                tun: _,
+                tilt_law: _,
+                third_order: _,
+                hp_tr: _,
+                lp: _,
+                hp_ro: _,
+                hp_tr_d: _,
+                lp_d: _,
+                hp_ro_d: _,
+                tr,
+                lp_state,
+                ro,
+                tilt,
+                demand,
+            } = self;
+            tr.visit_state(v);
+            lp_state.visit_state(v);
+            ro.visit_state(v);
+            tilt.visit_state(v);
+            demand.visit_state(v);
         }
     }
 }

@@ -709,8 +709,14 @@ mod state_visit {
     /// cache for the last step size, recomputed from the design).
     impl<const N: usize, const M: usize> VisitState for Channel<N, M> {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-            self.state.visit_state(v);
-            self.output.visit_state(v);
+            let Channel {
+                filter: _,
+                discrete: _,
+                state,
+                output,
+            } = self;
+            state.visit_state(v);
+            output.visit_state(v);
         }
     }
 
@@ -718,11 +724,19 @@ mod state_visit {
     /// parameters).
     impl VisitState for Optimal {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-            self.pitch.visit_state(v);
-            self.roll.visit_state(v);
-            self.yaw.visit_state(v);
-            self.heave.visit_state(v);
-            self.demand.visit_state(v);
+            let Optimal {
+                pitch,
+                roll,
+                yaw,
+                heave,
+                info: _,
+                demand,
+            } = self;
+            pitch.visit_state(v);
+            roll.visit_state(v);
+            yaw.visit_state(v);
+            heave.visit_state(v);
+            demand.visit_state(v);
         }
     }
 }

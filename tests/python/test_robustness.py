@@ -104,11 +104,13 @@ class Raw:
         f = getattr(self.lib, name)
         return lambda *args: f(self.c, *args)
 
-    def init(self, start=0.0, stop=None, integers=None, reals=None):
+    def init(self, start=0.0, stop=None, integers=None, reals=None, booleans=None):
         assert self.SetupExperiment(0, 0.0, start, stop is not None, stop or 0.0) == OK
         assert self.EnterInitializationMode() == OK
         for k, v in (integers or {}).items():
             assert self.SetInteger(uints([k]), 1, ints([v])) == OK
+        for k, v in (booleans or {}).items():
+            assert self.SetBoolean(uints([k]), 1, ints([int(v)])) == OK
         for k, v in (reals or {}).items():
             assert self.SetReal(uints([k]), 1, doubles([v])) == OK
         assert self.ExitInitializationMode() == OK, self.log.text()

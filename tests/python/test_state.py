@@ -50,9 +50,17 @@ def reseal(blob):
     return body + zlib.crc32(body).to_bytes(4, "little")
 
 
-@pytest.mark.parametrize("algorithm", [1, 2, 3, 4])
-def test_d1_get_step_set_step_is_bit_identical(lib, model_description, io, algorithm):  # noqa: F811
-    r = Raw(lib, model_description.guid).init(integers={vr(model_description, "algorithm"): algorithm})
+CONFIGURATIONS = [(1, False), (2, False), (3, False), (4, False), (4, True)]  # (algorithm, fd301.enabled)
+
+
+def ready(lib, md, algorithm, fd301, name="raw"):  # noqa: F811
+    return Raw(lib, md.guid, name=name).init(integers={vr(md, "algorithm"): algorithm},
+                                             booleans={vr(md, "fd301.enabled"): fd301})
+
+
+@pytest.mark.parametrize("algorithm, fd301", CONFIGURATIONS)
+def test_d1_get_step_set_step_is_bit_identical(lib, model_description, io, algorithm, fd301):  # noqa: F811
+    r = ready(lib, model_description, algorithm, fd301)
     drive(r, io, 0, 200)
     st = get_state(r)
     first = drive(r, io, 200, 150)
@@ -84,11 +92,11 @@ def test_d1_a_stale_or_foreign_state_is_refused_without_a_crash(lib, model_descr
     b.free()
 
 
-@pytest.mark.parametrize("algorithm", [1, 2, 3, 4])
+@pytest.mark.parametrize("algorithm, fd301", CONFIGURATIONS)
 def test_d2_a_serialised_state_continues_identically_in_a_fresh_instance(lib, model_description, io,  # noqa: F811
-                                                                         algorithm):
+                                                                         algorithm, fd301):
     md = model_description
-    r = Raw(lib, md.guid).init(integers={vr(md, "algorithm"): algorithm})
+    r = ready(lib, md, algorithm, fd301)
     drive(r, io, 0, 250)
     st = get_state(r)
     blob = serialise(r, st)
