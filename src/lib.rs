@@ -11,5 +11,6 @@ pub mod motion;
 pub mod params;
 pub mod perception;
 pub mod pipeline;
+pub mod snapshot;
 pub mod variables;
 pub mod washout;

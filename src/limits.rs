@@ -280,6 +280,32 @@ impl OutputStage {
     }
 }
 
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::{Axis, OutputStage};
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    /// The dynamic state: position, velocity, acceleration and previous target rate of each axis
+    /// (the envelope follows from the parameters).
+    impl VisitState for OutputStage {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            let OutputStage { envelope: _, axes } = self;
+            for Axis {
+                p,
+                v: vel,
+                a,
+                target_v,
+            } in axes.iter_mut()
+            {
+                v.f64(p);
+                v.f64(vel);
+                v.f64(a);
+                v.f64(target_v);
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

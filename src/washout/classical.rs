@@ -483,6 +483,41 @@ impl Classical {
     }
 }
 
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::Classical;
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    /// The dynamic state: the filter states, the rate-limited tilt and the last demand (the
+    /// coefficients and their discretisation follow from the parameters and the step).
+    impl VisitState for Classical {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            // Every field named: a new one does not compile until it is visited or skipped.
+            let Classical {
+                tun: _,
+                tilt_law: _,
+                third_order: _,
+                hp_tr: _,
+                lp: _,
+                hp_ro: _,
+                hp_tr_d: _,
+                lp_d: _,
+                hp_ro_d: _,
+                tr,
+                lp_state,
+                ro,
+                tilt,
+                demand,
+            } = self;
+            tr.visit_state(v);
+            lp_state.visit_state(v);
+            ro.visit_state(v);
+            tilt.visit_state(v);
+            demand.visit_state(v);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

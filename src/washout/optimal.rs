@@ -700,6 +700,47 @@ fn single_filter(d: &LqDesign) -> StateSpace<SINGLE_N, 1, 1> {
     }
 }
 
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::{Channel, Optimal};
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    /// The dynamic state of a channel: its filter state and output (the discretisation is a
+    /// cache for the last step size, recomputed from the design).
+    impl<const N: usize, const M: usize> VisitState for Channel<N, M> {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            let Channel {
+                filter: _,
+                discrete: _,
+                state,
+                output,
+            } = self;
+            state.visit_state(v);
+            output.visit_state(v);
+        }
+    }
+
+    /// The dynamic state: the four channels and the last demand (the designs follow from the
+    /// parameters).
+    impl VisitState for Optimal {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            let Optimal {
+                pitch,
+                roll,
+                yaw,
+                heave,
+                info: _,
+                demand,
+            } = self;
+            pitch.visit_state(v);
+            roll.visit_state(v);
+            yaw.visit_state(v);
+            heave.visit_state(v);
+            demand.visit_state(v);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
