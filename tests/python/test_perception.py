@@ -93,3 +93,34 @@ def test_no_motion_gives_no_perception_error(fmu_path):
             assert np.max(np.abs(r[n])) < 1e-9, (algorithm, n)
         # at rest the head feels 1 g upwards (iso8855: +z)
         assert r["perception.simulator.specificForce.z"][-1] == pytest.approx(9.81, abs=1e-9)
+
+
+def test_gravity_from_the_attitude_matches_a_specific_force_input(fmu_path):
+    """accelerationKind = kinematic adds gravity from vehicle.attitude; the same motion given
+    as specificForce (what an accelerometer reads) must give the same platform motion and the
+    same perception, vehicle and simulator side. Aerospace axes, a vehicle parked on a 10 %
+    grade, nose up, and banked 5° right-side down, then accelerating forward."""
+    theta, phi, g = np.arctan(0.1), np.radians(5.0), 9.81
+    sf = np.array([g * np.sin(theta), -g * np.sin(phi) * np.cos(theta), -g * np.cos(phi) * np.cos(theta)])
+    times = [0, 1, 1]
+    outputs = ["platform.pitch", "platform.roll", "platform.surge", "perception.vehicle.tilt.pitch",
+               "perception.vehicle.tilt.roll", "perception.vehicle.specificForce.x", "perception.simulator.tilt.pitch"]
+
+    def run(kind, inputs):
+        table = np.zeros(3, dtype=[("time", float)] + [(n, float) for n in inputs])
+        table["time"] = times
+        for n, v in inputs.items():
+            table[n] = v
+        return fmpy.simulate_fmu(
+            fmu_path,
+            start_values={"algorithm": 4, "frame": scenarios.FRAMES["aerospace"], "vehicle.accelerationKind": kind,
+                          "vehicle.attitude.pitch": theta, "vehicle.attitude.roll": phi},
+            input=table, stop_time=8.0, step_size=0.001, output_interval=0.01, output=outputs)
+
+    kinematic = run(1, {"vehicle.acceleration.x": [0, 0, 2.0]})
+    specific = run(2, {"vehicle.acceleration.x": [sf[0], sf[0], sf[0] + 2.0],
+                       "vehicle.acceleration.y": [sf[1]] * 3, "vehicle.acceleration.z": [sf[2]] * 3})
+    for n in outputs:
+        np.testing.assert_allclose(kinematic[n], specific[n], atol=1e-9, err_msg=n)
+    # and the grade is felt: perceived pitch-up from the start (no start-up transient)
+    assert scenarios.deg(kinematic["perception.vehicle.tilt.pitch"][0]) == pytest.approx(np.degrees(theta), abs=0.05)
