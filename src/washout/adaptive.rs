@@ -70,7 +70,7 @@
 //! CNS-based control: the lead feeds the CNS estimates (f̂ = â − ĝ in z-down axes, ω̂) as
 //! the [`VehicleMotion`]; they have the same form and magnitude as the vehicle signals.
 
-use crate::frames::GRAVITY_INERTIAL;
+use crate::frames::{EulerTrig, GRAVITY_INERTIAL};
 use crate::motion::{PlatformDemand, VehicleMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
 use nalgebra::Vector3;
@@ -199,6 +199,12 @@ pub struct Adaptive {
     x: State,
     /// The demand of the last step (returned again for a non-finite input).
     last: PlatformDemand,
+    /// Derived, not state: the sines and cosines of (φ_S, θ_S) clipped to the tilt bound
+    /// and ψ_S of `x`, refreshed by [`Adaptive::project`] whenever `x` changes (and by the
+    /// state visitor). The attitude feedback at the state a step ends on is needed twice —
+    /// for the demanded rates and for the first RK4 stage of the next step — and is
+    /// computed once.
+    trig: EulerTrig,
 }
 
 fn axis_params(src: &dyn ParamSource, ax: &str) -> Result<AxisParams, ParamError> {
@@ -353,6 +359,7 @@ impl Adaptive {
             p,
             x,
             last: PlatformDemand::default(),
+            trig: EulerTrig::new(Vector3::zeros()),
         };
         a.project();
         Ok(a)
@@ -406,10 +413,12 @@ impl Adaptive {
         }
         let n = self.substeps(&u, dt);
         let h = dt / n as f64;
+        let mut k1 = [0.0; N];
         for _ in 0..n {
-            self.rk4(&u, h);
+            self.rk4(&u, h, &mut k1);
         }
-        let (_, rates) = self.deriv(&self.x, &u);
+        // The rates at the final state: only the attitude rates of the right-hand side.
+        let rates = self.attitude_rates(&self.x, &self.trig, &u);
         let x = &self.x;
         self.last = PlatformDemand {
             position: Vector3::new(x[S], x[Y + S], x[SZ]),
@@ -424,14 +433,7 @@ impl Adaptive {
     /// fastest local time scale, at most [`MAX_SUBSTEPS`].
     fn substeps(&self, u: &Input, dt: f64) -> usize {
         let (p, x) = (&self.p, &self.x);
-        let t = p.bounds.tilt_max;
-        let (f_i, rates) = kinematics(
-            clip(x[Y + ANG], -t, t),
-            clip(x[ANG], -t, t),
-            x[PSI],
-            &u.f,
-            &u.w,
-        );
+        let (f_i, rates) = kinematics(&self.trig, &u.f, &u.w);
         let a_z = f_i[2] + GRAVITY_INERTIAL.z;
         let f_norm = (u.f[0] * u.f[0] + u.f[1] * u.f[1] + u.f[2] * u.f[2]).sqrt();
         let mut k = p.kappa_linear;
@@ -454,15 +456,24 @@ impl Adaptive {
         }
     }
 
-    /// One classical RK4 step of length h, then the projection onto the bounds.
-    fn rk4(&mut self, u: &Input, h: f64) {
+    /// One classical RK4 step of length h, then the projection onto the bounds. `k` is
+    /// scratch space for the stage derivatives.
+    fn rk4(&mut self, u: &Input, h: f64, k: &mut State) {
         // Written with `while` loops over plain arrays: range iterators are slow in
         // unoptimised (test) builds, and this is the inner loop.
         let x0 = self.x;
         let mut acc = x0; // x0 + h/6 (k1 + 2 k2 + 2 k3 + k4), accumulated
         let mut xs = x0; // the stage state
-        for (c_stage, c_acc) in [(0.5, 1.0), (0.5, 2.0), (1.0, 2.0), (0.0, 1.0)] {
-            let (k, _) = self.deriv(&xs, u);
+        // Stage 1 is at x0, whose kinematics `trig` already holds.
+        let mut trig = self.trig;
+        for (stage, (c_stage, c_acc)) in [(0.5, 1.0), (0.5, 2.0), (1.0, 2.0), (0.0, 1.0)]
+            .into_iter()
+            .enumerate()
+        {
+            if stage > 0 {
+                trig = self.trig_of(&xs);
+            }
+            self.deriv(&xs, &trig, u, k);
             let (hs, ha) = (c_stage * h, c_acc * h / 6.0);
             let mut i = 0;
             while i < N {
@@ -473,6 +484,18 @@ impl Adaptive {
         }
         self.x = acc;
         self.project();
+    }
+
+    /// The sines and cosines of the attitude of `x` as the bounds see it (RK stages may sit
+    /// slightly outside): (φ_S, θ_S) clipped to the tilt bound, ψ_S.
+    #[inline]
+    fn trig_of(&self, x: &State) -> EulerTrig {
+        let t = self.p.bounds.tilt_max;
+        EulerTrig::new(Vector3::new(
+            clip(x[Y + ANG], -t, t),
+            clip(x[ANG], -t, t),
+            x[PSI],
+        ))
     }
 
     /// Clips the adaptive parameters and the tilt into their bounds.
@@ -486,18 +509,38 @@ impl Adaptive {
         }
         self.x[DPSI] = clip(self.x[DPSI], 0.0, 1.0);
         self.x[LAMZ] = clip(self.x[LAMZ], 0.0, b.lambda_max);
+        self.trig = self.trig_of(&self.x);
     }
 
-    /// The right-hand side ẋ = F(x, u), and the simulator Euler rates β̇_S = (φ̇, θ̇, ψ̇).
-    fn deriv(&self, x: &State, u: &Input) -> (State, Vector3<f64>) {
+    /// The simulator Euler rates β̇_S of [`Adaptive::deriv`] alone (for the demand at the
+    /// end of a step, where the rest of the right-hand side is not used).
+    fn attitude_rates(&self, x: &State, trig: &EulerTrig, u: &Input) -> Vector3<f64> {
+        let b = &self.p.bounds;
+        let t = b.tilt_max;
+        let (phi, theta) = (clip(x[Y + ANG], -t, t), clip(x[ANG], -t, t));
+        let (f_i, rates_a) = kinematics(trig, &u.f, &u.w);
+        let axis = |o: usize, acc: f64, ang: f64, ang_rate_a: f64, sign: f64| {
+            let gam = clip(x[o + GAM], 0.0, b.gamma_max);
+            let del = clip(x[o + DEL], 0.0, 1.0);
+            tilt(b, gam, del, acc, ang, ang_rate_a, sign).0
+        };
+        Vector3::new(
+            axis(Y, f_i[1], phi, rates_a[0], -1.0),
+            axis(0, f_i[0], theta, rates_a[1], 1.0),
+            yaw_rate(&self.p.yaw, clip(x[DPSI], 0.0, 1.0), rates_a[2], x),
+        )
+    }
+
+    /// The right-hand side ẋ = F(x, u) into `dx` (every element written), and the simulator
+    /// Euler rates β̇_S = (φ̇, θ̇, ψ̇); `trig` is [`Adaptive::trig_of`] of `x`.
+    fn deriv(&self, x: &State, trig: &EulerTrig, u: &Input, dx: &mut State) -> Vector3<f64> {
         let p = &self.p;
         let b = &p.bounds;
-        let mut dx = [0.0; N];
         // The tilt as the bounds see it (RK stages may sit slightly outside).
         let t = b.tilt_max;
         let (phi, theta) = (clip(x[Y + ANG], -t, t), clip(x[ANG], -t, t));
         // f_I = L_IS(β_S) f_A, a_I = f_I + g_I (algorithms.md §3.1); β̇_A = T_S(β_S) ω_A.
-        let (f_i, rates_a) = kinematics(phi, theta, x[PSI], &u.f, &u.w);
+        let (f_i, rates_a) = kinematics(trig, &u.f, &u.w);
         let a_i = [f_i[0], f_i[1], f_i[2] + GRAVITY_INERTIAL.z];
         let mut rates_s = [0.0; 3];
 
@@ -519,18 +562,7 @@ impl Adaptive {
             dx[o + SL] = x[o + SLD];
             dx[o + SLD] = sl_acc;
             // Tilt (8) with LIM, and the tilt sensitivities.
-            let tilt_cmd = gam * acc; // f_I^x = a_I^x (g_I has no horizontal component)
-            let tilt = clip(tilt_cmd, -b.tilt_rate, b.tilt_rate);
-            let saturated = tilt_cmd.abs() > b.tilt_rate;
-            let mut rate = sign * tilt + del * ang_rate_a;
-            let mut d_sg = if saturated { 0.0 } else { sign * acc };
-            let mut d_sd = ang_rate_a;
-            if (ang >= b.tilt_max && rate > 0.0) || (ang <= -b.tilt_max && rate < 0.0) {
-                // Held by the attitude clamp: nothing moves the angle, so ∂θ̇/∂p = 0.
-                rate = 0.0;
-                d_sg = 0.0;
-                d_sd = 0.0;
-            }
+            let (rate, d_sg, d_sd) = tilt(b, gam, del, acc, ang, ang_rate_a, sign);
             dx[o + ANG] = rate;
             dx[o + SG] = d_sg;
             dx[o + SD] = d_sd;
@@ -556,7 +588,7 @@ impl Adaptive {
             let yw = &p.yaw;
             let del = clip(x[DPSI], 0.0, 1.0);
             let psi = x[PSI];
-            let psi_rate = del * rates_a[2] - yw.k1 * x[PSI_I] - yw.k2 * psi;
+            let psi_rate = yaw_rate(yw, del, rates_a[2], x);
             let sig_rate = rates_a[2] - yw.k1 * x[SPSI_I] - yw.k2 * x[SPSI];
             dx[PSI] = psi_rate;
             dx[PSI_I] = psi;
@@ -587,8 +619,39 @@ impl Adaptive {
                 + hv.w[2] * (lam - hv.p_lambda);
             dx[LAMZ] = adapt(lam, 0.0, b.lambda_max, hv.g_lambda, grad, b.rate_lambda);
         }
-        (dx, Vector3::from(rates_s))
+        Vector3::from(rates_s)
     }
+}
+
+/// The tilt rate of one axis, (8) with LIM and the attitude clamp, and the rates of its
+/// tilt sensitivities σ̇_γ, σ̇_δ: `acc` = a_I^x = f_I^x (roll: the y components), `ang` the
+/// clipped angle, `ang_rate_a` the vehicle's Euler rate, `sign` +1 for pitch, −1 for roll.
+#[inline(always)]
+fn tilt(
+    b: &Bounds,
+    gam: f64,
+    del: f64,
+    acc: f64,
+    ang: f64,
+    ang_rate_a: f64,
+    sign: f64,
+) -> (f64, f64, f64) {
+    let tilt_cmd = gam * acc; // f_I^x = a_I^x (g_I has no horizontal component)
+    let tilt = clip(tilt_cmd, -b.tilt_rate, b.tilt_rate);
+    let saturated = tilt_cmd.abs() > b.tilt_rate;
+    let rate = sign * tilt + del * ang_rate_a;
+    if (ang >= b.tilt_max && rate > 0.0) || (ang <= -b.tilt_max && rate < 0.0) {
+        // Held by the attitude clamp: nothing moves the angle, so ∂θ̇/∂p = 0.
+        return (0.0, 0.0, 0.0);
+    }
+    let d_sg = if saturated { 0.0 } else { sign * acc };
+    (rate, d_sg, ang_rate_a)
+}
+
+/// ψ̇_S of (13): `δ_ψ ψ̇_A − k_ψ1 ∫ψ_S − k_ψ2 ψ_S`.
+#[inline(always)]
+fn yaw_rate(yw: &YawParams, del: f64, rate_a: f64, x: &State) -> f64 {
+    del * rate_a - yw.k1 * x[PSI_I] - yw.k2 * x[PSI]
 }
 
 /// `(L_IS(β) f, T_S(β) ω)` for β = (φ, θ, ψ): [`crate::frames::body_to_inertial`] and
@@ -596,10 +659,10 @@ impl Adaptive {
 /// slow in unoptimised (test) builds and this is the inner loop. A test checks both against
 /// `crate::frames`.
 #[inline]
-fn kinematics(phi: f64, theta: f64, psi: f64, f: &[f64; 3], w: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
+fn kinematics(trig: &EulerTrig, f: &[f64; 3], w: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let (sf, cf) = (trig.sin_roll, trig.cos_roll);
+    let (st, ct) = (trig.sin_pitch, trig.cos_pitch);
+    let (sp, cp) = (trig.sin_yaw, trig.cos_yaw);
     let f_i = [
         ct * cp * f[0] + (sf * st * cp - cf * sp) * f[1] + (cf * st * cp + sf * sp) * f[2],
         ct * sp * f[0] + (sf * st * sp + cf * cp) * f[1] + (cf * st * sp - sf * cp) * f[2],
@@ -623,9 +686,17 @@ mod state_visit {
     /// last demand (the parameters follow from the FMU's parameter values).
     impl VisitState for Adaptive {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-            let Adaptive { p: _, x, last } = self;
+            // The parameters follow from the FMU's parameter values; `trig` is derived
+            // from x (not serialised) and refreshed below, after a restore.
+            let Adaptive {
+                p: _,
+                x,
+                last,
+                trig: _,
+            } = self;
             x.visit_state(v);
             last.visit_state(v);
+            self.trig = self.trig_of(&self.x);
         }
     }
 }
@@ -895,7 +966,7 @@ mod tests {
             Vector3::new(1.0, -2.0, -9.0),
             Vector3::new(0.2, -0.5, 0.7),
         );
-        let (fi, rates) = kinematics(att.x, att.y, att.z, &f.into(), &w.into());
+        let (fi, rates) = kinematics(&EulerTrig::new(att), &f.into(), &w.into());
         assert!((Vector3::from(fi) - body_to_inertial(att) * f).norm() < 1e-12);
         assert!((Vector3::from(rates) - body_rates_to_euler_rates(att) * w).norm() < 1e-12);
     }
