@@ -101,6 +101,11 @@ pub struct Pipeline {
     /// `fd301.enabled`: the demand is projected on heave, roll and pitch and `stage` runs
     /// with the FD301 envelope (crate::fd301).
     fd301: bool,
+    /// Derived, not state: the perception fields of `outputs` (vehicle, simulator, the
+    /// errors) are not yet computed for the current observer states. [`Pipeline::advance`]
+    /// leaves them to [`Pipeline::outputs`] (a platform loop reads only the platform
+    /// outputs); the state visitor computes them before it visits `outputs`.
+    perception_stale: bool,
 }
 
 impl Pipeline {
@@ -140,6 +145,7 @@ impl Pipeline {
             stage: OutputStage::new(envelope(src, fd301)?),
             outputs: Outputs::default(),
             fd301,
+            perception_stale: false,
         };
         p.publish(false);
         Ok(p)
@@ -158,6 +164,8 @@ impl Pipeline {
 
     /// Applies changed tunable parameters at a communication point, keeping all state.
     pub fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
+        // The outputs of the last step are those of the parameters it ran with.
+        self.refresh_perception();
         match &mut self.algorithm {
             Algorithm::Classical(a) => a.retune(src)?,
             Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.retune(src)?,
@@ -175,9 +183,36 @@ impl Pipeline {
         self.frame
     }
 
-    /// The outputs of the last step (neutral before the first).
-    pub fn outputs(&self) -> &Outputs {
+    /// The outputs of the last step (neutral before the first), the perception computed
+    /// now if [`Pipeline::advance`] left it.
+    pub fn outputs(&mut self) -> &Outputs {
+        self.refresh_perception();
         &self.outputs
+    }
+
+    /// The outputs of the last step whose perception fields (`vehicle`, `simulator`,
+    /// `error_*`) may be out of date (see [`Pipeline::perception_stale`]); `platform`,
+    /// `limited` and `fd301` always hold.
+    pub fn motion_outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    /// Whether the perception fields of [`Pipeline::motion_outputs`] are out of date.
+    pub fn perception_stale(&self) -> bool {
+        self.perception_stale
+    }
+
+    /// Computes the perception outputs for the current observer states if they are out of
+    /// date.
+    pub fn refresh_perception(&mut self) {
+        if self.perception_stale {
+            perceive(
+                &mut self.outputs,
+                &self.vehicle_observer,
+                &self.simulator_observer,
+            );
+            self.perception_stale = false;
+        }
     }
 
     /// The vehicle motion of the inputs in the internal frame: aerospace axes, specific force.
@@ -201,6 +236,14 @@ impl Pipeline {
 
     /// Advances one communication step of `h` seconds (h > 0, finite) with the inputs held.
     pub fn step(&mut self, u: &Inputs, h: f64) -> &Outputs {
+        self.advance(u, h);
+        self.outputs()
+    }
+
+    /// [`Pipeline::step`] without computing the perception outputs, which
+    /// [`Pipeline::outputs`] computes when they are asked for (the same values: they depend
+    /// only on the state the step ends in).
+    pub fn advance(&mut self, u: &Inputs, h: f64) {
         let vehicle = self.vehicle_motion(u);
         let n = (h / self.max_step - 1e-9).ceil().max(1.0);
         let dt = h / n;
@@ -225,37 +268,44 @@ impl Pipeline {
             self.simulator_observer
                 .advance(&head_motion(&motion, self.head_offset), dt);
         }
-        self.publish(limited);
-        &self.outputs
+        self.publish_motion(limited);
+        self.perception_stale = true;
     }
 
     /// Collects the outputs of the current state.
     fn publish(&mut self, limited: bool) {
-        let (v, s) = (
-            self.vehicle_observer.perception(),
-            self.simulator_observer.perception(),
-        );
+        self.publish_motion(limited);
+        self.perception_stale = true;
+        self.refresh_perception();
+    }
+
+    /// Collects the platform outputs of the current state.
+    fn publish_motion(&mut self, limited: bool) {
         let platform = self.stage.motion();
-        self.outputs = Outputs {
-            platform,
-            limited,
-            fd301: if self.fd301 {
-                fd301::Command::of(&platform, limited)
-            } else {
-                fd301::Command::default()
-            },
-            vehicle: v,
-            simulator: s,
-            error_specific_force: (s.specific_force - v.specific_force).norm(),
-            error_angular_velocity: (s.angular_velocity - v.angular_velocity).norm(),
-            error_vor: (s.vor - v.vor).norm(),
+        let o = &mut self.outputs;
+        o.platform = platform;
+        o.limited = limited;
+        o.fd301 = if self.fd301 {
+            fd301::Command::of(&platform, limited)
+        } else {
+            fd301::Command::default()
         };
     }
 }
 
+/// The perception outputs of `o` for the two observers' current states.
+fn perceive(o: &mut Outputs, vehicle: &Observer, simulator: &Observer) {
+    let (v, s) = (vehicle.perception(), simulator.perception());
+    o.vehicle = v;
+    o.simulator = s;
+    o.error_specific_force = (s.specific_force - v.specific_force).norm();
+    o.error_angular_velocity = (s.angular_velocity - v.angular_velocity).norm();
+    o.error_vor = (s.vor - v.vor).norm();
+}
+
 /// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
 mod state_visit {
-    use super::{Algorithm, Pipeline};
+    use super::{Algorithm, Pipeline, perceive};
     use crate::snapshot::{StateVisitor, VisitState};
 
     /// The dynamic state of every block, in data-flow order, and the last outputs. The
@@ -275,6 +325,7 @@ mod state_visit {
                 stage,
                 outputs,
                 fd301: _,
+                perception_stale,
             } = self;
             let tag = match algorithm {
                 Algorithm::Classical(_) => 1,
@@ -291,6 +342,12 @@ mod state_visit {
             vehicle_observer.visit_state(v);
             simulator_observer.visit_state(v);
             stage.visit_state(v);
+            // The perception outputs are derived from the observers: computed before they
+            // are written, and read back with the rest (so never out of date after a visit).
+            if *perception_stale {
+                perceive(outputs, vehicle_observer, simulator_observer);
+                *perception_stale = false;
+            }
             outputs.visit_state(v);
         }
     }

@@ -117,7 +117,16 @@ pub struct Instance {
     applied: Option<Values>,
     /// The FMU states of this instance (`fmi2FMUstate` is the address of one of them).
     states: BTreeMap<usize, Box<SavedState>>,
+    /// The `perception.*` values are not yet written for the last step: `fmi2DoStep`
+    /// leaves them (and the pipeline their computation) until `fmi2GetReal` asks for one, a
+    /// state is captured or the values are copied for a retune.
+    perception_pending: bool,
 }
+
+/// The value references of the `perception.*` outputs: one contiguous range (a test
+/// checks it against the variable names).
+const PERCEPTION_VRS: std::ops::RangeInclusive<u32> =
+    vars::real::PERCEPTION_VEHICLE_ANGULAR_VELOCITY_X..=vars::real::PERCEPTION_ERROR_VOR;
 
 const REL_TIME_TOL: f64 = 1e-8;
 
@@ -174,6 +183,7 @@ impl Instance {
             enabled: [logging_on; LOG_CATEGORIES.len()],
             state: ModelState::Instantiated,
             values: Values::defaults(),
+            perception_pending: false,
             pipeline: None,
             start_time: 0.0,
             stop_time: None,
@@ -345,6 +355,7 @@ impl Instance {
         }
         self.values = Values::defaults();
         self.pipeline = None;
+        self.perception_pending = false;
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
@@ -353,20 +364,33 @@ impl Instance {
         Status::Ok
     }
 
+    /// The variable of `vr` (a table look-up, inlined into the getters and setters), or
+    /// the error for an unknown one.
+    #[inline]
     fn check_vr(
         &mut self,
         fname: &str,
         slot: Slot,
         vr: u32,
     ) -> Result<&'static vars::Variable, Status> {
-        vars::by_vr(slot, vr).ok_or_else(|| {
-            let msg = format!("{fname}: unknown value reference {vr} ({slot:?})");
-            self.fail(&msg)
-        })
+        match vars::by_vr(slot, vr) {
+            Some(v) => Ok(v),
+            None => Err(self.unknown_vr(fname, slot, vr)),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn unknown_vr(&mut self, fname: &str, slot: Slot, vr: u32) -> Status {
+        let msg = format!("{fname}: unknown value reference {vr} ({slot:?})");
+        self.fail(&msg)
     }
 
     /// `fmi2GetReal` (and the other getters through [`Instance::get`]).
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        if self.perception_pending && vrs.iter().any(|vr| PERCEPTION_VRS.contains(vr)) {
+            self.publish_perception();
+        }
         self.get(vrs, out, Slot::Real, "fmi2GetReal", |v, vr| v.real[vr])
     }
 
@@ -547,6 +571,7 @@ impl Instance {
             && self.state == ModelState::StepComplete
             && self.applied.is_none()
         {
+            self.publish_perception();
             self.applied = Some(self.values.clone());
         }
     }
@@ -594,8 +619,8 @@ impl Instance {
             let msg = format!("fmi2DoStep: retuning failed: {e}");
             return self.fail(&msg);
         }
-        pipeline.step(&inputs, h);
-        self.publish();
+        pipeline.advance(&inputs, h);
+        self.publish_motion();
         self.time = t + h;
         Status::Ok
     }
@@ -623,11 +648,20 @@ impl Instance {
 
     /// Writes the pipeline's outputs, converted to the user's frame, into the values.
     fn publish(&mut self) {
+        self.publish_motion();
+        self.publish_perception();
+    }
+
+    /// Writes the platform outputs, `status.limited` and the FD301 commands of the last
+    /// step, converted to the user's frame, into the values; the `perception.*` ones are
+    /// left to [`Instance::publish_perception`].
+    fn publish_motion(&mut self) {
+        self.perception_pending = true;
         let Some(p) = self.pipeline.as_ref() else {
             return;
         };
         let f = p.frame();
-        let o: &Outputs = p.outputs();
+        let o: &Outputs = p.motion_outputs();
         let r = &mut self.values.real;
         use vars::real as R;
         put3(
@@ -662,6 +696,30 @@ impl Instance {
             ],
             o.platform.attitude_rate,
         );
+        self.values.boolean[vars::boolean::STATUS_LIMITED as usize] = o.limited;
+        // The FD301 commands: heave converts like z, roll and pitch like the Euler angles.
+        let heave = f.from_aerospace(Vector3::new(0.0, 0.0, o.fd301.heave));
+        let att = f.from_aerospace(Vector3::new(o.fd301.roll, o.fd301.pitch, 0.0));
+        r[R::FD301_HEAVE as usize] = heave.z;
+        r[R::FD301_ROLL as usize] = att.x;
+        r[R::FD301_PITCH as usize] = att.y;
+        self.values.boolean[vars::boolean::FD301_SATURATED as usize] = o.fd301.saturated;
+    }
+
+    /// Writes the `perception.*` outputs into the values if [`Instance::publish_motion`]
+    /// left them.
+    fn publish_perception(&mut self) {
+        if !self.perception_pending {
+            return;
+        }
+        self.perception_pending = false;
+        let Some(p) = self.pipeline.as_mut() else {
+            return;
+        };
+        let f = p.frame();
+        let o: &Outputs = p.outputs();
+        let r = &mut self.values.real;
+        use vars::real as R;
         let streams = [
             (
                 &o.vehicle,
@@ -720,14 +778,6 @@ impl Instance {
         r[R::PERCEPTION_ERROR_SPECIFIC_FORCE as usize] = o.error_specific_force;
         r[R::PERCEPTION_ERROR_ANGULAR_VELOCITY as usize] = o.error_angular_velocity;
         r[R::PERCEPTION_ERROR_VOR as usize] = o.error_vor;
-        self.values.boolean[vars::boolean::STATUS_LIMITED as usize] = o.limited;
-        // The FD301 commands: heave converts like z, roll and pitch like the Euler angles.
-        let heave = f.from_aerospace(Vector3::new(0.0, 0.0, o.fd301.heave));
-        let att = f.from_aerospace(Vector3::new(o.fd301.roll, o.fd301.pitch, 0.0));
-        r[R::FD301_HEAVE as usize] = heave.z;
-        r[R::FD301_ROLL as usize] = att.x;
-        r[R::FD301_PITCH as usize] = att.y;
-        self.values.boolean[vars::boolean::FD301_SATURATED as usize] = o.fd301.saturated;
     }
 
     /// A copy of the dynamic state (the pipeline only where it is used again: stepComplete).
@@ -773,6 +823,7 @@ impl Instance {
     /// state's handle.
     pub fn get_fmu_state(&mut self, prev: usize) -> Result<usize, Status> {
         self.begin(Call::GetFmuState, "fmi2GetFMUstate")?;
+        self.publish_perception();
         let s = self.capture();
         if prev == 0 {
             return Ok(self.adopt(s));
@@ -797,6 +848,8 @@ impl Instance {
         let saved = saved.as_ref();
         self.state = saved.model_state;
         self.values.clone_from(&saved.values);
+        // Captured with every output written.
+        self.perception_pending = false;
         self.applied.clone_from(&saved.applied);
         self.pipeline.clone_from(&saved.pipeline);
         self.start_time = saved.start_time;
@@ -958,6 +1011,19 @@ pub fn resource_path(uri: &str) -> Option<std::path::PathBuf> {
 mod tests {
     use super::*;
     use std::path::PathBuf;
+
+    #[test]
+    fn the_perception_range_holds_exactly_the_perception_outputs() {
+        for v in vars::VARIABLES.iter().filter(|v| v.slot() == Slot::Real) {
+            assert_eq!(
+                PERCEPTION_VRS.contains(&v.vr),
+                v.name.starts_with("perception."),
+                "{} (vr {})",
+                v.name,
+                v.vr
+            );
+        }
+    }
 
     #[test]
     fn resource_uris_in_every_form() {
