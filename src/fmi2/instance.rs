@@ -1119,6 +1119,52 @@ mod tests {
     }
 
     #[test]
+    fn perception_outputs_read_late_equal_those_read_every_step() {
+        // Two instances on the same moving input; `b` reads every output after every step,
+        // `a` reads only the platform outputs until the end, then everything. Equal bits.
+        let start = || {
+            let (_, f) = logged();
+            let mut i = Instance::new("a", true, vars::GUID, false, f).unwrap();
+            i.setup_experiment(None, 0.0, None);
+            i.enter_initialization_mode();
+            assert_eq!(i.exit_initialization_mode(), Status::Ok);
+            i
+        };
+        let (mut a, mut b) = (start(), start());
+        let all: Vec<u32> = (0..vars::N_REAL as u32).collect();
+        let platform: Vec<u32> =
+            (vars::real::PLATFORM_SURGE..=vars::real::PLATFORM_VELOCITY_YAW).collect();
+        let (mut out_a, mut out_b) = (vec![0.0; all.len()], vec![0.0; all.len()]);
+        let mut p = vec![0.0; platform.len()];
+        for k in 0..500 {
+            let t = k as f64 * 1e-3;
+            let u = [
+                2.0 * (3.0 * t).sin(),
+                -1.5 * (2.0 * t).cos(),
+                0.3 * t.sin(),
+                0.2 * (5.0 * t).sin(),
+            ];
+            let vrs = [
+                vars::real::VEHICLE_ACCELERATION_X,
+                vars::real::VEHICLE_ACCELERATION_Y,
+                vars::real::VEHICLE_ANGULAR_VELOCITY_Y,
+                vars::real::VEHICLE_ANGULAR_VELOCITY_Z,
+            ];
+            for i in [&mut a, &mut b] {
+                assert_eq!(i.set_real(&vrs, &u), Status::Ok);
+                assert_eq!(i.do_step(t, 1e-3), Status::Ok);
+            }
+            assert_eq!(a.get_real(&platform, &mut p), Status::Ok);
+            assert_eq!(b.get_real(&all, &mut out_b), Status::Ok);
+        }
+        assert_eq!(a.get_real(&all, &mut out_a), Status::Ok);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&out_a), bits(&out_b));
+        let err = vars::real::PERCEPTION_ERROR_SPECIFIC_FORCE as usize;
+        assert!(out_a[err] > 0.0, "the perception outputs moved");
+    }
+
+    #[test]
     fn do_step_checks_time_and_step() {
         let (_, f) = logged();
         let mut i = Instance::new("a", true, vars::GUID, false, f).unwrap();
