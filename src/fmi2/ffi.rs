@@ -656,23 +656,41 @@ pub unsafe extern "C" fn fmi2_cancel_step(c: Component) -> Fmi2Status {
     }
 }
 
+/// The shared body of the five `fmi2Get*Status` functions: checks `value` and `kind`, then
+/// writes the answer for kinds this FMU reports, or logs why not and returns `fmi2Discard`.
+unsafe fn status<T>(
+    c: Component,
+    fname: &str,
+    kind: c_int,
+    value: *mut T,
+    answer: impl FnOnce(&Instance, StatusKind) -> Option<T>,
+) -> Fmi2Status {
+    unsafe {
+        with(c, fname, |inst| {
+            if value.is_null() {
+                return null_error(inst, fname, "value");
+            }
+            match inst.status_kind(fname, kind) {
+                Ok(k) => match answer(inst, k) {
+                    Some(v) => {
+                        *value = v;
+                        Status::Ok
+                    }
+                    None => inst.no_status(fname, k),
+                },
+                Err(s) => s,
+            }
+        })
+    }
+}
+
 #[unsafe(export_name = "fmi2GetStatus")]
 pub unsafe extern "C" fn fmi2_get_status(
     c: Component,
     kind: c_int,
     value: *mut c_int,
 ) -> Fmi2Status {
-    unsafe {
-        with(c, "fmi2GetStatus", |inst| {
-            if value.is_null() {
-                return null_error(inst, "fmi2GetStatus", "value");
-            }
-            match inst.status_kind("fmi2GetStatus", kind) {
-                Ok(k) => inst.no_status("fmi2GetStatus", k),
-                Err(s) => s,
-            }
-        })
-    }
+    unsafe { status(c, "fmi2GetStatus", kind, value, |_, _| None) }
 }
 
 #[unsafe(export_name = "fmi2GetRealStatus")]
@@ -682,18 +700,8 @@ pub unsafe extern "C" fn fmi2_get_real_status(
     value: *mut f64,
 ) -> Fmi2Status {
     unsafe {
-        with(c, "fmi2GetRealStatus", |inst| {
-            if value.is_null() {
-                return null_error(inst, "fmi2GetRealStatus", "value");
-            }
-            match inst.status_kind("fmi2GetRealStatus", kind) {
-                Ok(StatusKind::LastSuccessfulTime) => {
-                    *value = inst.last_successful_time();
-                    Status::Ok
-                }
-                Ok(k) => inst.no_status("fmi2GetRealStatus", k),
-                Err(s) => s,
-            }
+        status(c, "fmi2GetRealStatus", kind, value, |inst, k| {
+            (k == StatusKind::LastSuccessfulTime).then(|| inst.last_successful_time())
         })
     }
 }
@@ -704,17 +712,7 @@ pub unsafe extern "C" fn fmi2_get_integer_status(
     kind: c_int,
     value: *mut c_int,
 ) -> Fmi2Status {
-    unsafe {
-        with(c, "fmi2GetIntegerStatus", |inst| {
-            if value.is_null() {
-                return null_error(inst, "fmi2GetIntegerStatus", "value");
-            }
-            match inst.status_kind("fmi2GetIntegerStatus", kind) {
-                Ok(k) => inst.no_status("fmi2GetIntegerStatus", k),
-                Err(s) => s,
-            }
-        })
-    }
+    unsafe { status(c, "fmi2GetIntegerStatus", kind, value, |_, _| None) }
 }
 
 #[unsafe(export_name = "fmi2GetBooleanStatus")]
@@ -723,20 +721,10 @@ pub unsafe extern "C" fn fmi2_get_boolean_status(
     kind: c_int,
     value: *mut c_int,
 ) -> Fmi2Status {
+    // The FMU never asks the master to stop: fmi2Terminated is false.
     unsafe {
-        with(c, "fmi2GetBooleanStatus", |inst| {
-            if value.is_null() {
-                return null_error(inst, "fmi2GetBooleanStatus", "value");
-            }
-            match inst.status_kind("fmi2GetBooleanStatus", kind) {
-                Ok(StatusKind::Terminated) => {
-                    // The FMU never asks the master to stop.
-                    *value = 0;
-                    Status::Ok
-                }
-                Ok(k) => inst.no_status("fmi2GetBooleanStatus", k),
-                Err(s) => s,
-            }
+        status(c, "fmi2GetBooleanStatus", kind, value, |_, k| {
+            (k == StatusKind::Terminated).then_some(0)
         })
     }
 }
@@ -747,17 +735,7 @@ pub unsafe extern "C" fn fmi2_get_string_status(
     kind: c_int,
     value: *mut *const c_char,
 ) -> Fmi2Status {
-    unsafe {
-        with(c, "fmi2GetStringStatus", |inst| {
-            if value.is_null() {
-                return null_error(inst, "fmi2GetStringStatus", "value");
-            }
-            match inst.status_kind("fmi2GetStringStatus", kind) {
-                Ok(k) => inst.no_status("fmi2GetStringStatus", k),
-                Err(s) => s,
-            }
-        })
-    }
+    unsafe { status(c, "fmi2GetStringStatus", kind, value, |_, _| None) }
 }
 
 /// Panic injection (checklist §6b C4): an instance named [`tests::PANIC`] panics in every
