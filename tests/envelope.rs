@@ -405,6 +405,21 @@ fn property(algorithm: i32) {
     );
 }
 
+// The same property searched by proptest: any algorithm, with or without the FD301, any
+// history kind and seed (short runs; proptest shrinks a failure to the simplest case).
+proptest::proptest! {
+    #![proptest_config(proptest::test_runner::Config { cases: 12, failure_persistence: None, ..Default::default() })]
+    #[test]
+    fn proptest_any_case_stays_inside_the_envelope(
+        algorithm in 1i32..=4,
+        fd301 in proptest::bool::ANY,
+        history in 0usize..HISTORIES.len(),
+        seed in proptest::num::u64::ANY,
+    ) {
+        run(&Case { algorithm, fd301, history: HISTORIES[history], seed, duration: 3.0 });
+    }
+}
+
 #[test]
 fn classical_never_leaves_the_envelope() {
     property(1);
