@@ -452,6 +452,36 @@ fn lq_problem(
     }
 }
 
+/// Builds the LQ problem of one channel from its plant and weights, solves and checks it.
+#[allow(clippy::too_many_arguments)]
+fn design(
+    a_v: DMatrix<f64>,
+    b_v: DMatrix<f64>,
+    c_v: DMatrix<f64>,
+    d_v: DMatrix<f64>,
+    a_d: DMatrix<f64>,
+    b_d: DMatrix<f64>,
+    q: &[Named],
+    r: &[Named],
+    rd: &[Named],
+    gamma: &[Named],
+) -> Result<LqDesign, ParamError> {
+    let v = |x: &[Named]| x.iter().map(|w| w.value).collect::<Vec<_>>();
+    let problem = lq_problem(
+        a_v,
+        b_v,
+        c_v,
+        d_v,
+        a_d,
+        b_d,
+        &v(q),
+        &v(r),
+        &v(rd),
+        &v(gamma),
+    );
+    solve(problem, q, r, rd, gamma)
+}
+
 /// Solves a channel's problem and closes the loop into W(s); turns a refusal into a
 /// [`ParamError`] that names the weights responsible.
 fn solve(
@@ -592,20 +622,7 @@ pub(crate) fn design_tilt(src: &dyn ParamSource, tilt: Tilt) -> Result<LqDesign,
     c_v.view_mut((1, 4), (1, 2)).copy_from(&c_o);
     let d_v = diag(&[d_s, d_o]);
     let (a_d, b_d) = integrator_chain(3, 2, 1);
-    let v = |x: &[Named]| x.iter().map(|w| w.value).collect::<Vec<_>>();
-    let problem = lq_problem(
-        a_v,
-        b_v,
-        c_v,
-        d_v,
-        a_d,
-        b_d,
-        &v(&q),
-        &v(&r),
-        &v(&rd),
-        &v(&gamma),
-    );
-    solve(problem, &q, &r, &rd, &gamma)
+    design(a_v, b_v, c_v, d_v, a_d, b_d, &q, &r, &rd, &gamma)
 }
 
 /// Yaw: canal only; x_d = [∫ψ, ψ], u = ψ̇.
@@ -625,20 +642,7 @@ pub(crate) fn design_yaw(src: &dyn ParamSource) -> Result<LqDesign, ParamError> 
     })?;
     let (a_s, b_s, c_s, d_s) = blocks(&scc);
     let (a_d, b_d) = integrator_chain(2, 1, 0);
-    let v = |x: &[Named]| x.iter().map(|w| w.value).collect::<Vec<_>>();
-    let problem = lq_problem(
-        a_s,
-        b_s,
-        c_s,
-        diag(&[d_s]),
-        a_d,
-        b_d,
-        &v(&q),
-        &v(&r),
-        &v(&rd),
-        &v(&gamma),
-    );
-    solve(problem, &q, &r, &rd, &gamma)
+    design(a_s, b_s, c_s, diag(&[d_s]), a_d, b_d, &q, &r, &rd, &gamma)
 }
 
 /// Heave: otolith only, our 1-axis LQ (the paper's heave form is unknown, algorithms.md
@@ -656,20 +660,7 @@ pub(crate) fn design_heave(src: &dyn ParamSource) -> Result<LqDesign, ParamError
         .ok_or_else(|| ParamError::new(names.join(", "), "the otolith poles must be positive"))?;
     let (a_o, b_o, c_o, d_o) = blocks(&ots);
     let (a_d, b_d) = integrator_chain(3, 1, 0);
-    let v = |x: &[Named]| x.iter().map(|w| w.value).collect::<Vec<_>>();
-    let problem = lq_problem(
-        a_o,
-        b_o,
-        c_o,
-        diag(&[d_o]),
-        a_d,
-        b_d,
-        &v(&q),
-        &v(&r),
-        &v(&rd),
-        &v(&gamma),
-    );
-    solve(problem, &q, &r, &rd, &gamma)
+    design(a_o, b_o, c_o, diag(&[d_o]), a_d, b_d, &q, &r, &rd, &gamma)
 }
 
 /// The tilt channel's filter with the platform angle appended: `z' = [z; θ_S]`,
