@@ -2,7 +2,7 @@
 //!
 //! - `$OUT_DIR/modelDescription.xml`, the packed FMI 2.0 description, with the GUID, value
 //!   references, display units, descriptions with sources, and a ModelStructure computed by
-//!   the rules of FMI 2.0 §2.2.8 (fmi2-conformance.md §1.11);
+//!   the rules of FMI 2.0 §2.2.8 (docs/fmi-conformance.md §1.11);
 //! - `$OUT_DIR/variables.rs`, the value-reference table the Rust code uses (`src/variables.rs`
 //!   includes it).
 //!
@@ -499,7 +499,7 @@ fn model_description(model: &Element, vars: &[Var], guid: &str, date: &str) -> S
     x.push_str("  </ModelVariables>\n  <ModelStructure>\n");
     // Outputs are computed in fmi2DoStep only, from the inputs held over the step: no output
     // depends on an input at the same communication point (no direct feedthrough), hence
-    // dependencies="" (FMI 2.0 §2.2.8; fmi2-conformance.md §1.11).
+    // dependencies="" (FMI 2.0 §2.2.8; docs/fmi-conformance.md §1.11).
     let outputs: Vec<usize> = vars
         .iter()
         .enumerate()

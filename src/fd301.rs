@@ -1,4 +1,4 @@
-//! The Force Dynamics 301 port (interface.md "The Force Dynamics 301 port", algorithms.md §7).
+//! The Force Dynamics 301 port (docs/interface.md "The Force Dynamics 301 port", docs/algorithms.md §7).
 //!
 //! The FD301 moves in three degrees of freedom — heave, roll and pitch — within ±0.8 ft
 //! (±0.24384 m) and ±30°, ±30° (\[P\] Table 1). \[P\] §6 drove it with "the motion positions
@@ -10,7 +10,7 @@
 //! 2. **Envelope** ([`envelope`]). The output stage of [`crate::limits`] runs with the
 //!    `fd301.limit.*` limits instead of `platform.limit.*`: position from Table 1, rates of
 //!    60 °/s and 0.5 m/s and accelerations of 300 °/s² and 5 m/s² — these four are our
-//!    proposal (algorithms.md §7, inference: no rate, acceleration or bandwidth figure of the
+//!    proposal (docs/algorithms.md §7, inference: no rate, acceleration or bandwidth figure of the
 //!    FD301 is published), to be replaced by manufacturer data. Surge, sway and yaw get
 //!    zero limits, which lock them at neutral. The soft zone and the tracking bandwidth are
 //!    the stage's own (`platform.softZone`, `platform.trackingBandwidth`), and so are its

@@ -1,12 +1,12 @@
 //! Axes, Euler angles and the conversion between the user's frame and ours.
 //!
-//! Internally every algorithm works in the literature's frame (algorithms.md §1):
+//! Internally every algorithm works in the literature's frame (docs/algorithms.md §1):
 //! **aerospace axes**, x forward, y right, z down, for both the vehicle body and the
 //! simulator's inertial frame, with Euler angles β = (φ roll, θ pitch, ψ yaw) in the
 //! 3-2-1 (z-y-x) sequence; nose up θ > 0, right wing down φ > 0, nose right ψ > 0.
 //!
 //! The user chooses the axes of every vector input and output with the parameter `frame`
-//! (interface.md §Frames). ISO 8855 (x forward, y left, z up) differs from aerospace by a
+//! (docs/interface.md §Frames). ISO 8855 (x forward, y left, z up) differs from aerospace by a
 //! rotation of 180° about x, i.e. `v_aero = diag(1, −1, −1) · v_iso`. The same diagonal maps
 //! angular velocities and the 3-2-1 Euler angles (roll is unchanged, pitch and yaw change
 //! sign), so the conversion is its own inverse and happens exactly once, at the FMI boundary.
@@ -19,7 +19,7 @@ pub const GRAVITY: f64 = 9.81;
 /// Gravity in inertial aerospace axes (z down), m/s²: `g_I = [0, 0, +g]` ([P] Eq. 1).
 pub const GRAVITY_INERTIAL: Vector3<f64> = Vector3::new(0.0, 0.0, GRAVITY);
 
-/// The axes in which the user supplies and receives vectors (interface.md, enumeration `Frame`).
+/// The axes in which the user supplies and receives vectors (docs/interface.md, enumeration `Frame`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Frame {
     /// ISO 8855: x forward, y left, z up (FMI value 1).
@@ -114,12 +114,12 @@ impl EulerTrig {
 }
 
 /// Body → inertial rotation L_IS(β) for 3-2-1 Euler angles β = (φ, θ, ψ), rad
-/// (algorithms.md §2.2; Reid & Nahon 1985). `v_inertial = L_IS · v_body`.
+/// (docs/algorithms.md §2.2; Reid & Nahon 1985). `v_inertial = L_IS · v_body`.
 pub fn body_to_inertial(euler: Vector3<f64>) -> Matrix3<f64> {
     EulerTrig::new(euler).body_to_inertial()
 }
 
-/// Body rates → Euler rates, T_S(β): `β̇ = T_S · [p, q, r]` (algorithms.md §2.2).
+/// Body rates → Euler rates, T_S(β): `β̇ = T_S · [p, q, r]` (docs/algorithms.md §2.2).
 /// Singular at θ = ±90°; callers keep |θ| well below that (platform tilt limits).
 pub fn body_rates_to_euler_rates(euler: Vector3<f64>) -> Matrix3<f64> {
     let (sf, cf) = euler.x.sin_cos();
@@ -135,7 +135,7 @@ pub fn euler_rates_to_body_rates(euler: Vector3<f64>) -> Matrix3<f64> {
 
 /// Gravity as a body-fixed accelerometer sees it *removed*: the specific force of a body at
 /// rest with roll φ and pitch θ, in body aerospace axes, m/s²:
-/// `f = −L_ISᵀ g_I = [g sinθ, −g sinφ cosθ, −g cosφ cosθ]` (algorithms.md §1).
+/// `f = −L_ISᵀ g_I = [g sinθ, −g sinφ cosθ, −g cosφ cosθ]` (docs/algorithms.md §1).
 pub fn specific_force_at_rest(roll: f64, pitch: f64) -> Vector3<f64> {
     let (sf, cf) = roll.sin_cos();
     let (st, ct) = pitch.sin_cos();
@@ -143,7 +143,7 @@ pub fn specific_force_at_rest(roll: f64, pitch: f64) -> Vector3<f64> {
 }
 
 /// Maps a vector between body aerospace axes (x fwd, y right, z down) and the head axes of
-/// the CNS literature (x forward, y left, z up; algorithms.md §1). Its own inverse.
+/// the CNS literature (x forward, y left, z up; docs/algorithms.md §1). Its own inverse.
 #[inline]
 pub fn aerospace_to_head(v: Vector3<f64>) -> Vector3<f64> {
     Vector3::new(v.x, -v.y, -v.z)

@@ -25,7 +25,7 @@ use crate::washout::classical::Classical;
 use crate::washout::optimal::Optimal;
 use nalgebra::Vector3;
 
-/// The vehicle inputs of one communication step, in the user's frame (interface.md).
+/// The vehicle inputs of one communication step, in the user's frame (docs/interface.md).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Inputs {
     /// `vehicle.acceleration.*`, m/s².
@@ -254,7 +254,7 @@ impl Pipeline {
                 Algorithm::Classical(a) => a.step(&vehicle, dt),
                 Algorithm::Adaptive(a) => a.step(&vehicle, dt),
                 Algorithm::Optimal(a) => a.step(&vehicle, dt),
-                // [P] §4, algorithms.md §5.4: the CNS estimates (f̂ = â − ĝ, ω̂, already in
+                // [P] §4, docs/algorithms.md §5.4: the CNS estimates (f̂ = â − ĝ, ω̂, already in
                 // body aerospace axes) replace the vehicle inputs of the adaptive washout.
                 Algorithm::CnsBased(a) => a.step(&self.vehicle_observer.estimate(), dt),
             };

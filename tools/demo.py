@@ -1,6 +1,6 @@
 """The paper reproduced, from the packed FMU: `cargo xtask demo` runs this script.
 
-It drives `MotionCueing.fmu` through fmpy on the named scenarios of interface.md (`step4`,
+It drives `MotionCueing.fmu` through fmpy on the named scenarios of docs/interface.md (`step4`,
 `rampStepRamp2`) for the four algorithms and writes a report with the paper's numbers and ours
 side by side:
 
@@ -11,10 +11,10 @@ side by side:
   VOR of each algorithm;
 - the perception error (RMS and peak of `perception.error.*`) per algorithm and scenario;
 - [P] Table 6 (VOR peaks) beside ours;
-- where our numbers differ from the paper, and why (algorithms.md §9);
+- where our numbers differ from the paper, and why (docs/algorithms.md §9);
 - every parameter that differs from the paper or fills a gap in it, generated from the FMU's
   modelDescription.xml (the "[source: …]" suffix of each description), and the errata of [P]
-  we resolved (algorithms.md §9.5).
+  we resolved (docs/algorithms.md §9.5).
 
     python tools/demo.py --fmu target/fmu/MotionCueing.fmu --out target/demo [--docs docs]
 
@@ -90,11 +90,11 @@ PAPER_TABLE6 = {
 PAPER_VOR_ERROR = {"classical": 46.57, "adaptive": 9.54, "optimal": 23.71, "cnsBased": 8.03}
 
 # --------------------------------------------------------------------------------------------
-# Why our numbers differ, from algorithms.md §9 (the reference simulations of the spec).
+# Why our numbers differ, from docs/algorithms.md §9 (the reference simulations of the spec).
 
 REASONS = {
     "classical": (
-        "algorithms.md §9.1: with [P] Table 3 (ζ = 0.75, ω_n = 1 rad/s), unity scale, the "
+        "docs/algorithms.md §9.1: with [P] Table 3 (ζ = 0.75, ω_n = 1 rad/s), unity scale, the "
         "Reid–Nahon attitude feedback and the small-angle tilt, the spec's reference simulation "
         "gives +2.06/−2.11 m surge, +0.18/−0.80 m heave and +24.0/−0.66° pitch. "
         "[P]'s +24.4/−1.00° and +0.20/−0.81 m are matched by ζ = 0.7 instead (+24.4/−1.08°, "
@@ -102,7 +102,7 @@ REASONS = {
         "we keep Table 3."
     ),
     "adaptive": (
-        "algorithms.md §9.2: [P] gives no adaptive weights or initial values; our calibration "
+        "docs/algorithms.md §9.2: [P] gives no adaptive weights or initial values; our calibration "
         "(d = 1.5, e = 1, P_λ = 1, P_γ = 2, every W, G, ρ = 1, heave k = (0, 1, 1.5) with λ_z "
         "frozen) gives +0.184/−0.192 m surge and +0.022/−0.806 m heave in the spec's reference "
         "simulation."
@@ -120,12 +120,12 @@ REASONS = {
         "specific force only, which step4 leaves at zero."
     ),
     "optimal": (
-        "algorithms.md §9.3: [P] gives no LQ weights; ours are the calibration of §4.3 "
+        "docs/algorithms.md §9.3: [P] gives no LQ weights; ours are the calibration of §4.3 "
         "(Q = diag(5, 1), R = diag(1, 3), R_d = diag(0.1, 3, 1), γ = 0.3, K'_OTO = 1), which "
         "gives +1.21/−1.20 m surge in the spec's reference simulation."
     ),
     "cnsBased": (
-        "algorithms.md §9.4 and §5.2: [P]'s Table 2 (its CNS parameters) is missing, so the "
+        "docs/algorithms.md §9.4 and §5.2: [P]'s Table 2 (its CNS parameters) is missing, so the "
         "observer gains it used are unknown. With the Merfeld-lab gains (Rader, Oman and "
         "Merfeld 2009; our default) and the §5.4 wiring, the spec's reference simulation gives "
         "±0.10 m surge, +0.02/−0.54 m heave and +22.3/−0.11° pitch; the Observer set gives "
@@ -134,7 +134,7 @@ REASONS = {
 }
 
 VOR_REASON = (
-    "algorithms.md §5.3 and §9.5 item 10: for a longitudinal input with the target straight "
+    "docs/algorithms.md §5.3 and §9.5 item 10: for a longitudinal input with the target straight "
     "ahead the translational VOR v̂ × p̂ is zero (v̂ is parallel to p̂), so the model's VOR "
     "comes from rotation alone: on the vehicle side the small false pitch rate of the "
     "somatogravic illusion, on the simulator side the platform's tilt rate. [P]'s ≈ 50 °/s "
@@ -142,11 +142,11 @@ VOR_REASON = (
     "was computed, nor which eye axis it measured."
 )
 
-#: algorithms.md §9.5, with how the FMU resolves each item (hand-written).
+#: docs/algorithms.md §9.5, with how the FMU resolves each item (hand-written).
 ERRATA = [
     ("Eq. 4 uses atan and gives no signs.",
      "`classical.tilt.law` offers small angle (default: it matches Table 5, §9.1), asin and "
-     "[P]'s atan; signs follow the frames of interface.md."),
+     "[P]'s atan; signs follow the frames of docs/interface.md."),
     ("Eq. 8: read \"f_I^s\" as f_I^x.", "Implemented as f_I^x (src/washout/adaptive.rs)."),
     ("Eq. 16: read a_I^z, not a_I^x. Eq. 17: read λ_z, not δ_z.",
      "The heave mode uses a_I^z and λ_z (src/washout/adaptive.rs, `adaptive.z.*`)."),
@@ -158,14 +158,14 @@ ERRATA = [
      "unexplained.",
      "`optimal.*.canal.tau1` = 5.73 s, `optimal.yaw.canal.tau2` = 0.005 s; "
      "`optimal.*.otolith.kPrime` = 1, because the printed 0.0032 makes the design produce no "
-     "motion (algorithms.md §4.1)."),
+     "motion (docs/algorithms.md §4.1)."),
     ("Table 3: the rows are misaligned (the adaptive and CNS rows list \"2nd LP ζ: –\").",
      "Read as ζ = 0.75, ω_n = 1 rad/s for the adaptive filters' second-order part: "
      "`adaptive.*.d` = 2ζω_n = 1.5, `adaptive.*.e` = ω_n² = 1."),
     ("The step duration is not given; a release is needed to get −2.10 m surge.",
-     "Scenario step4 of interface.md: 4 m/s² on [1 s, 21 s), 40 s."),
+     "Scenario step4 of docs/interface.md: 4 m/s² on [1 s, 21 s), 40 s."),
     ("The ramp durations of the 2 m/s² ramp-step-ramp (Fig. 15) are not given.",
-     "Scenario rampStepRamp2 of interface.md: 1 s ramps, held 2 m/s² from 2 s to 6 s."),
+     "Scenario rampStepRamp2 of docs/interface.md: 1 s ramps, held 2 m/s² from 2 s to 6 s."),
     ("The Table 6 VOR magnitudes (≈ 50 °/s) cannot be explained by the model for these inputs.",
      "Reported as a difference, below; not calibrated away."),
 ]
@@ -629,14 +629,14 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
         "are quoted from its text. Every other number is measured by that command on that FMU; "
         "`tests/python/test_report.py` reruns step4 and checks the committed Table 5 against the "
         "FMU. The reasons given for differences are those of the project's specification "
-        "(algorithms.md §9, the reproduction notes).")
+        "(docs/algorithms.md §9, the reproduction notes).")
 
     # ---- runs
     r.h(2, "Runs")
     rep = scenarios.reproduction_settings()
     r.ul([
         "**step4**: `vehicle.acceleration.x` = 4 m/s² on [1 s, 21 s), 0 elsewhere, 40 s (the paper's "
-        "Fig. 13 with the release of §9.5 item 8). Reproduction settings of interface.md: "
+        "Fig. 13 with the release of §9.5 item 8). Reproduction settings of docs/interface.md: "
         f"`frame` = aerospace, every `platform.limit.*` (positions, velocities, accelerations) = "
         f"{rep['platform.limit.surge']:g}, `tilt.rateLimit` = {rep['tilt.rateLimit']:g} rad/s: the "
         "runs measure the workspace each algorithm needs. All other parameters at their defaults.",
@@ -790,7 +790,7 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
         + " °/s on the vehicle side against [P]'s +46.85/−66.81 °/s. " + VOR_REASON)
 
     # ---- errata
-    r.h(2, "Errata of [P] we resolved (algorithms.md §9.5)")
+    r.h(2, "Errata of [P] we resolved (docs/algorithms.md §9.5)")
     r.table(["#", "[P] says", "the FMU"], [[str(i + 1), e, how] for i, (e, how) in enumerate(ERRATA)])
     r.p("Found while writing this report: [P] §7's 97.67 % surge reduction against classical is "
         "96.67 % by its own Table 5, its 23.71 % optimal VOR error is "

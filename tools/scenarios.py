@@ -1,4 +1,4 @@
-"""The named scenarios of interface.md and the reproduction settings, in one place.
+"""The named scenarios of docs/interface.md and the reproduction settings, in one place.
 
 Used by the fmpy test suite (tests/python) and by the demo (tools/demo.py), so that both
 drive the packed FMU with exactly the same inputs.
@@ -34,7 +34,7 @@ def stop_time(name):
 
 
 def reproduction_settings():
-    """interface.md: reproducing Table 5 measures the workspace an algorithm needs, so every
+    """docs/interface.md: reproducing Table 5 measures the workspace an algorithm needs, so every
     platform.limit.* is 100 (m, rad, and their rates) and tilt.rateLimit is 100 rad/s."""
     values = {"frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0}
     for axis in AXES:
@@ -48,7 +48,7 @@ def deg(x):
     return np.asarray(x) * 180.0 / math.pi
 
 
-#: The time step of the reproduction runs: the FMU's DefaultExperiment stepSize (interface.md),
+#: The time step of the reproduction runs: the FMU's DefaultExperiment stepSize (docs/interface.md),
 #: used as both communication step and output interval.
 STEP = 0.001
 
@@ -57,7 +57,7 @@ def experiment_settings(fd301=False):
     """The VOR experiment of [P] §6 (Fig. 20, Table 6), run on scenario rampStepRamp2.
 
     Aerospace axes (the paper's signs) and no tilt-rate limit, as the paper's filters have none
-    (algorithms.md §9.1, §9.2), but the platform keeps its own envelope, because the experiment
+    (docs/algorithms.md §9.1, §9.2), but the platform keeps its own envelope, because the experiment
     ran on a real platform: the FD301 and its `fd301.limit.*` defaults with `fd301=True`, the
     6-DOF `platform.limit.*` defaults otherwise."""
     return {"frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0, "fd301.enabled": bool(fd301)}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The public interface of interface.md: inputs, the parameters every user may set, outputs. -->
+<!-- The public interface of docs/interface.md: inputs, the parameters every user may set, outputs. -->
 <Variables>
   <!-- Inputs: vehicle motion at the driver's head, in the axes chosen by `frame`. -->
   <Real name="vehicle.acceleration.x" causality="input" unit="m/s2" start="0" min="-200" max="200"
@@ -27,7 +27,7 @@
         description="kinematic (1): the acceleration input excludes gravity, which is added from vehicle.attitude; specificForce (2): the input is what an accelerometer reads"/>
   <Real name="tilt.rateLimit" causality="parameter" variability="tunable" unit="rad/s" start="0.05235987755982988" min="0"
         description="Maximum tilt-coordination rate, kept below the canal threshold"
-        source="3 deg/s, Groen and Bles 2004 (algorithms.md 2.1)"/>
+        source="3 deg/s, Groen and Bles 2004 (docs/algorithms.md 2.1)"/>
   <Boolean name="fd301.enabled" causality="parameter" variability="fixed" start="false"
         description="Drive the Force Dynamics 301 port (3 DOF: heave, roll, pitch)"/>
   <Real name="cns.targetDistance" causality="parameter" variability="tunable" unit="m" start="1.0" min="0.05"
@@ -35,7 +35,7 @@
         source="[P] 6, d = 1 m"/>
   <Real name="solver.maxStep" causality="parameter" variability="fixed" unit="s" start="0.001" min="1e-05" max="0.005"
         description="Longest internal step: a communication step is split into equal sub-steps no longer than this"
-        source="algorithms.md 10: at most 5 ms (our choice of 1 ms)"/>
+        source="docs/algorithms.md 10: at most 5 ms (our choice of 1 ms)"/>
   <!-- Outputs: the commanded platform motion, inertial axes of `frame`. -->
   <Real name="platform.surge" causality="output" unit="m"
         description="Commanded platform translation along x"/>

@@ -3,22 +3,22 @@
 <Variables>
   <Real name="platform.limit.surge" causality="parameter" variability="tunable" unit="m" start="1.0" min="0" max="1000"
         description="Symmetric surge excursion limit of the 6-DOF platform"
-        source="interface.md"/>
+        source="docs/interface.md"/>
   <Real name="platform.limit.sway" causality="parameter" variability="tunable" unit="m" start="1.0" min="0" max="1000"
         description="Symmetric sway excursion limit of the 6-DOF platform"
-        source="interface.md"/>
+        source="docs/interface.md"/>
   <Real name="platform.limit.heave" causality="parameter" variability="tunable" unit="m" start="0.5" min="0" max="1000"
         description="Symmetric heave excursion limit of the 6-DOF platform"
-        source="interface.md"/>
+        source="docs/interface.md"/>
   <Real name="platform.limit.roll" causality="parameter" variability="tunable" unit="rad" start="0.5235987755982988" min="0" max="1000"
         description="Symmetric roll excursion limit of the 6-DOF platform"
-        source="interface.md (30 deg)"/>
+        source="docs/interface.md (30 deg)"/>
   <Real name="platform.limit.pitch" causality="parameter" variability="tunable" unit="rad" start="0.5235987755982988" min="0" max="1000"
         description="Symmetric pitch excursion limit of the 6-DOF platform"
-        source="interface.md (30 deg)"/>
+        source="docs/interface.md (30 deg)"/>
   <Real name="platform.limit.yaw" causality="parameter" variability="tunable" unit="rad" start="0.5235987755982988" min="0" max="1000"
         description="Symmetric yaw excursion limit of the 6-DOF platform"
-        source="interface.md (30 deg)"/>
+        source="docs/interface.md (30 deg)"/>
   <Real name="platform.limit.velocity.surge" causality="parameter" variability="tunable" unit="m/s" start="1.0" min="0" max="1000"
         description="Symmetric surge velocity limit of the 6-DOF platform"
         source="our default for a mid-size hexapod (inference); 40 deg/s for rotations"/>

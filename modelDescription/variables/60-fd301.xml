@@ -13,20 +13,20 @@
         source="[P] Table 1: +-30 deg"/>
   <Real name="fd301.limit.velocity.heave" causality="parameter" variability="tunable" unit="m/s" start="0.5" min="0" max="1000"
         description="Symmetric heave velocity limit of the Force Dynamics 301"
-        source="algorithms.md 7: our proposal (inference), no published figure"/>
+        source="docs/algorithms.md 7: our proposal (inference), no published figure"/>
   <Real name="fd301.limit.velocity.roll" causality="parameter" variability="tunable" unit="rad/s" start="1.0471975511965976" min="0" max="1000"
         description="Symmetric roll rate limit of the Force Dynamics 301"
-        source="algorithms.md 7: 60 deg/s, our proposal (inference), no published figure"/>
+        source="docs/algorithms.md 7: 60 deg/s, our proposal (inference), no published figure"/>
   <Real name="fd301.limit.velocity.pitch" causality="parameter" variability="tunable" unit="rad/s" start="1.0471975511965976" min="0" max="1000"
         description="Symmetric pitch rate limit of the Force Dynamics 301"
-        source="algorithms.md 7: 60 deg/s, our proposal (inference), no published figure"/>
+        source="docs/algorithms.md 7: 60 deg/s, our proposal (inference), no published figure"/>
   <Real name="fd301.limit.acceleration.heave" causality="parameter" variability="tunable" unit="m/s2" start="5.0" min="0" max="10000"
         description="Symmetric heave acceleration limit of the Force Dynamics 301"
-        source="algorithms.md 7: our proposal (inference), no published figure"/>
+        source="docs/algorithms.md 7: our proposal (inference), no published figure"/>
   <Real name="fd301.limit.acceleration.roll" causality="parameter" variability="tunable" unit="rad/s2" start="5.235987755982989" min="0" max="10000"
         description="Symmetric roll angular acceleration limit of the Force Dynamics 301"
-        source="algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure"/>
+        source="docs/algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure"/>
   <Real name="fd301.limit.acceleration.pitch" causality="parameter" variability="tunable" unit="rad/s2" start="5.235987755982989" min="0" max="10000"
         description="Symmetric pitch angular acceleration limit of the Force Dynamics 301"
-        source="algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure"/>
+        source="docs/algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure"/>
 </Variables>

@@ -146,7 +146,7 @@ pub fn from_transfer_function<const N: usize>(
 }
 
 /// Second-order high-pass `s²/(s² + 2ζωs + ω²)` with the position-friendly states of
-/// algorithms.md §2.3: `q̇₁ = q₂`, `q̇₂ = −ω²q₁ − 2ζωq₂ + u`, `y = u − ω²q₁ − 2ζωq₂`.
+/// docs/algorithms.md §2.3: `q̇₁ = q₂`, `q̇₂ = −ω²q₁ − 2ζωq₂ + u`, `y = u − ω²q₁ − 2ζωq₂`.
 /// Because `q₁ = u/(s² + 2ζωs + ω²)` is the double integral of `y`, the states are the
 /// position (q₁) and velocity (q₂) that the high-passed acceleration produces.
 pub fn high_pass_2(zeta: f64, omega: f64) -> StateSpace<2, 1, 1> {
@@ -159,7 +159,7 @@ pub fn high_pass_2(zeta: f64, omega: f64) -> StateSpace<2, 1, 1> {
 }
 
 /// Second-order low-pass `ω²/(s² + 2ζωs + ω²)`: `q̇₁ = q₂`, `q̇₂ = −ω²q₁ − 2ζωq₂ + ω²u`,
-/// `y = q₁` (algorithms.md §2.3).
+/// `y = q₁` (docs/algorithms.md §2.3).
 pub fn low_pass_2(zeta: f64, omega: f64) -> StateSpace<2, 1, 1> {
     StateSpace {
         a: SMatrix::<f64, 2, 2>::new(0.0, 1.0, -omega * omega, -2.0 * zeta * omega),
@@ -170,7 +170,7 @@ pub fn low_pass_2(zeta: f64, omega: f64) -> StateSpace<2, 1, 1> {
 }
 
 /// First-order high-pass `s/(s + ω)`: `ẋ = −ωx + u`, `y = u − ωx`. Its state is the
-/// integral of the output, `x = u/(s + ω)` (algorithms.md §2.3).
+/// integral of the output, `x = u/(s + ω)` (docs/algorithms.md §2.3).
 pub fn high_pass_1(omega: f64) -> StateSpace<1, 1, 1> {
     StateSpace {
         a: SMatrix::<f64, 1, 1>::new(-omega),

@@ -973,7 +973,7 @@ fn put3(r: &mut [f64], frame: Frame, vrs: [u32; 3], v: Vector3<f64>) {
     }
 }
 
-/// The local folder of an `fmuResourceLocation` URI (FMI 2.0.4 §2.1.5; fmi2-conformance.md
+/// The local folder of an `fmuResourceLocation` URI (FMI 2.0.4 §2.1.5; docs/fmi-conformance.md
 /// §1.8): `file:///abs`, `file:/abs` and `file://localhost/abs`, percent-decoded exactly once.
 /// `None` for other schemes or hosts, or a malformed escape.
 pub fn resource_path(uri: &str) -> Option<std::path::PathBuf> {

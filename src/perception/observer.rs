@@ -1,6 +1,6 @@
 //! The CNS observer: a Merfeld-type sensory-conflict model of how the central nervous system
 //! estimates angular velocity, linear acceleration and gravity from the vestibular organs,
-//! and the vestibulo-ocular reflex (VOR) it drives (algorithms.md §5.1–§5.3; Merfeld et al.
+//! and the vestibulo-ocular reflex (VOR) it drives (docs/algorithms.md §5.1–§5.3; Merfeld et al.
 //! 1993, Merfeld & Zupan 2002; \[P\] §3, Fig. 11, Eqs 39–40).
 //!
 //! # Frames and the input
@@ -33,7 +33,7 @@
 //! - otoliths: `α_oto = f` (unity, \[P\] and Merfeld), optionally through a first-order
 //!   low-pass `2πf_o/(s + 2πf_o)` (`cns.otolith.lowPassFrequency`, default off; Observer 2 Hz).
 //!
-//! Internal model and conflict signals (\[P\] Eq. 40; algorithms.md §5.1):
+//! Internal model and conflict signals (\[P\] Eq. 40; docs/algorithms.md §5.1):
 //! - internal canal `α̂_scc = s/(s + 1/τ̂) · ω̂`, realised as `x̂̇ = ω̂ − x̂/τ̂`,
 //!   `α̂_scc = ω̂ − x̂/τ̂` (x̂ is the low-passed ω̂);
 //! - estimated GIF `f̂ = ĝ − â`, internal otolith `α̂_oto = f̂` (through the same low-pass as
@@ -46,7 +46,7 @@
 //! Feedback (Merfeld; gains below):
 //! - `ω̂ = K_ω e_ω + K_fω e_f`, `â = K_a e_a`, `ĝ̇ = −(ω̂ + K_f e_f) × ĝ`.
 //! - The two algebraic loops are solved in closed form (the explicit one-step-delay form is
-//!   unstable for large K_ω, algorithms.md §5.1):
+//!   unstable for large K_ω, docs/algorithms.md §5.1):
 //!   `ω̂ = [K_ω (α_scc + x̂/τ̂) + K_fω e_f] / (1 + K_ω)` and, without the otolith low-pass,
 //!   `â = K_a (f − ĝ)/(1 − K_a)`, so `f̂ = (ĝ − K_a f)/(1 − K_a)`. With the otolith low-pass
 //!   α̂_oto is a state and â = K_a(α_oto − α̂_oto) is explicit.
@@ -54,9 +54,9 @@
 //! **Reported ω̂** is the one that drives the internal canal model and the gravity update
 //! (Merfeld's ω̂, the Observer's ω̂_int, with k_wg = 1). The MIT Observer additionally
 //! reports `(K_ω + 1)/K_ω · ω̂_int`; we do not, so the initial response to an angular-velocity
-//! step is `K_ω/(1 + K_ω)` of it (0.75 with the default gains, algorithms.md §9.0).
+//! step is `K_ω/(1 + K_ω)` of it (0.75 with the default gains, docs/algorithms.md §9.0).
 //!
-//! # VOR (algorithms.md §5.3, \[P\] §3)
+//! # VOR (docs/algorithms.md §5.3, \[P\] §3)
 //!
 //! `VOR = −ω̂ + G_t · v̂ × p̂`, with `v̂̇ = â − v̂/τ_v` (τ_v = `cns.vor.velocityTimeConstant`,
 //! 0.1 s \[P\]), `p̂ = (1/d, 0, 0)` (d = `cns.targetDistance`, target straight ahead) and the
@@ -145,7 +145,7 @@ pub struct Perception {
     pub gravity: Vector3<f64>,
 }
 
-/// The observer's coefficients, from the parameters (algorithms.md §5.2).
+/// The observer's coefficients, from the parameters (docs/algorithms.md §5.2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Design {
     /// K_ω/(1 + K_ω) and K_fω/(1 + K_ω): the closed-form canal loop.
@@ -383,7 +383,7 @@ fn renormalise(g: V3) -> V3 {
 
 impl Design {
     /// The algebraic loops and the derivatives, for sensor signals `alpha_scc`, `alpha_oto`
-    /// (head axes) and the internal state `s` (algorithms.md §5.1, evaluation order there).
+    /// (head axes) and the internal state `s` (docs/algorithms.md §5.1, evaluation order there).
     #[inline]
     fn rates(&self, alpha_scc: &V3, alpha_oto: &V3, s: &Internal) -> Rates {
         let (a_hat, oto_hat, doto) = if self.w_oto > 0.0 {
@@ -583,7 +583,7 @@ impl Observer {
 
     /// The CNS estimate of the motion as the washout algorithms take it, aerospace axes:
     /// specific force â − ĝ and angular velocity ω̂ (the wiring of the CNS-based washout,
-    /// algorithms.md §5.4). The same values as [`Observer::perception`], without the tilt
+    /// docs/algorithms.md §5.4). The same values as [`Observer::perception`], without the tilt
     /// and the VOR (so without trig), for use in every sub-step.
     pub fn estimate(&self) -> VehicleMotion {
         let s = &self.internal;
@@ -708,7 +708,7 @@ mod tests {
         Observer::new(src).unwrap()
     }
 
-    /// The MIT Observer alternative set (algorithms.md §5.2), with its 2 Hz sensor low-passes.
+    /// The MIT Observer alternative set (docs/algorithms.md §5.2), with its 2 Hz sensor low-passes.
     fn observer_set() -> Defaults {
         Defaults::new()
             .with("cns.gain.omega", 8.0)
@@ -778,7 +778,7 @@ mod tests {
         );
         assert!((at_11 / DEG - 22.5).abs() <= 0.5, "{}", at_11 / DEG);
 
-        // Onset, analytic (algorithms.md §5.1–§5.2): â_x = −K_a/(1 − K_a)·4 = 2.667 m/s²;
+        // Onset, analytic (docs/algorithms.md §5.1–§5.2): â_x = −K_a/(1 − K_a)·4 = 2.667 m/s²;
         // the false pitch rate is K_fω/(1 + K_ω)·∠(f, f̂), nose up (q > 0 in aerospace).
         let p = first.unwrap();
         assert!(
@@ -875,7 +875,7 @@ mod tests {
     #[test]
     fn rightward_acceleration_is_felt_as_left_side_down() {
         // Specific force +y (rightward acceleration) tilts the GIF like a roll to the left:
-        // φ = −asin(f_y/g) < 0 (algorithms.md §1).
+        // φ = −asin(f_y/g) < 0 (docs/algorithms.md §1).
         let mut obs = observer(&Defaults::new());
         let mut last = Perception::default();
         run(

@@ -1,4 +1,4 @@
-//! The motion the platform produces at the driver's head (algorithms.md §6), so that the CNS
+//! The motion the platform produces at the driver's head (docs/algorithms.md §6), so that the CNS
 //! observer can rate what the simulator makes the driver feel, in the same terms as the
 //! vehicle motion.
 //!

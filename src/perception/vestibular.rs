@@ -1,11 +1,11 @@
 //! Linear vestibular organ models of the optimal washout ([P] Eqs 19–20, Table 4, with the
-//! errata of algorithms.md §4.1 and §9.5 resolved). Reusable blocks: the optimal (LQ)
+//! errata of docs/algorithms.md §4.1 and §9.5 resolved). Reusable blocks: the optimal (LQ)
 //! design builds its plant from them, and they can rate any motion.
 //!
 //! Units: the canal input is an angular velocity about one head axis, rad/s; the otolith
 //! input a specific force along one axis, m/s². Both outputs are in *multiples of the
 //! perception threshold*: the gains are 1/threshold ([P] Table 4, our decoding in
-//! algorithms.md §4.1).
+//! docs/algorithms.md §4.1).
 
 use super::super::filters::{StateSpace, from_transfer_function};
 
@@ -69,7 +69,7 @@ impl Canal {
     }
 }
 
-/// Otolith, [P] Eq. 20 in the Telban–Cardullo form (algorithms.md §4.1):
+/// Otolith, [P] Eq. 20 in the Telban–Cardullo form (docs/algorithms.md §4.1):
 /// `f̂/f = K (s + A_0) / (s + B_0) · B_1 / (s + B_1)`, i.e. `G_OTO K' (s + A_0)/((s + B_0)(s + B_1))`
 /// with `G_OTO K' = K B_1`. K is the mid-band gain, ≈ 0.8/threshold.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -86,7 +86,7 @@ pub struct Otolith {
 
 impl Otolith {
     /// Surge and sway, [P] Table 4: G_OTO = 4.71·B_1 (threshold 0.17 m/s²), A_0 = 0.1,
-    /// B_0 = 0.2, B_1 = 62.5; K'_OTO = 0.0032 is dropped (set to 1), algorithms.md §4.1.
+    /// B_0 = 0.2, B_1 = 62.5; K'_OTO = 0.0032 is dropped (set to 1), docs/algorithms.md §4.1.
     pub const SURGE_SWAY: Otolith = Otolith {
         gain: 4.71,
         a0: 0.1,

@@ -1,18 +1,18 @@
 //! Coordinated adaptive washout (Parrish, Dieudonne & Martin 1975; Reid & Nahon 1985;
-//! [P] §2.2, Eqs 7–18; algorithms.md §3).
+//! [P] §2.2, Eqs 7–18; docs/algorithms.md §3).
 //!
 //! Frames and units: aerospace axes (x forward, y right, z down), SI, radians. Input: the
 //! specific force f_A (m/s², body) and angular velocity ω_A (rad/s, body) of the vehicle —
 //! or, for the CNS-based control, the CNS estimates of them, which need nothing special.
 //! Output: the platform demand S_I (inertial, m), Ṡ_I, β_S = (φ_S, θ_S, ψ_S) and β̇_S.
 //!
-//! # Modes (algorithms.md §3.1, errata §9.5)
+//! # Modes (docs/algorithms.md §3.1, errata §9.5)
 //! With β_S the simulator attitude this algorithm commands (its own state),
 //! `f_I = L_IS(β_S) f_A` and `a_I = f_I + g_I` (Reid–Nahon attitude feedback, §2.1), and the
 //! vehicle Euler rates `β̇_A = T_S(β_S) ω_A`:
 //! - pitch/surge: `S̈_x = λ_x a_I^x − d_x Ṡ_x − e_x S_x` (7), `θ̇_S = LIM(γ_x f_I^x) + δ_x θ̇_A` (8);
 //! - roll/sway: `S̈_y = λ_y a_I^y − d_y Ṡ_y − e_y S_y`, `φ̇_S = −LIM(γ_y f_I^y) + δ_y φ̇_A`
-//!   (the minus sign rolls the left wing down for a rightward f_y, algorithms.md §1, §3.1);
+//!   (the minus sign rolls the left wing down for a rightward f_y, docs/algorithms.md §1, §3.1);
 //! - yaw: `ψ̇_S = δ_ψ ψ̇_A − k_ψ1 ∫ψ_S dt − k_ψ2 ψ_S` (13);
 //! - heave: `S̈_z = λ_z a_I^z − k_z1 ∫S_z dt − k_z2 S_z − k_z3 Ṡ_z` (16, a_I^z for [P]'s a_I^x).
 //!
@@ -22,7 +22,7 @@
 //!
 //! # Adaptation (Eqs 9–12, 14–15, 17–18; gradients of §3.2)
 //! Each adaptive parameter p ∈ {λ_x, γ_x, δ_x, λ_y, γ_y, δ_y, δ_ψ, λ_z} follows the steepest
-//! descent `ṗ = −G_p ∂J/∂p` of its mode's cost J_x, J_y, J_ψ, J_z (algorithms.md §3.1). The
+//! descent `ṗ = −G_p ∂J/∂p` of its mode's cost J_x, J_y, J_ψ, J_z (docs/algorithms.md §3.1). The
 //! gradients use the **filtered sensitivities** of §3.2 (MIT rule: the filters
 //! differentiated with the parameters frozen), integrated as states alongside the modes:
 //! - σ_λ = ∂S/∂λ: `σ̈_λ = a_I − d σ̇_λ − e σ_λ` (2 states per axis);
@@ -41,7 +41,7 @@
 //! σ_γ and σ_δ ignore that f_I^x itself depends on θ_S (which would make them leaky). Both
 //! are dropped.
 //!
-//! # Bounds and guards (algorithms.md §3.1, §10; all documented as inference)
+//! # Bounds and guards (docs/algorithms.md §3.1, §10; all documented as inference)
 //! - Projection: λ ∈ [0, λ_max], γ ∈ [0, γ_max], δ ∈ [0, 1] (λ_z shares λ_max). The vector
 //!   field is projected (no outward rate at a bound) and the state is clipped after every
 //!   step, so no input can drive a parameter out.
@@ -123,7 +123,7 @@ pub struct AdaptiveGains {
     pub delta: [f64; 3],
 }
 
-/// Pitch/surge or roll/sway coefficients ([P] Eqs 7–12, algorithms.md §3.3).
+/// Pitch/surge or roll/sway coefficients ([P] Eqs 7–12, docs/algorithms.md §3.3).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct AxisParams {
     /// d (1/s), e (1/s²): fixed filter coefficients.
@@ -165,7 +165,7 @@ struct HeaveParams {
     p_lambda: f64,
 }
 
-/// Bounds and guards (algorithms.md §3.1, §10).
+/// Bounds and guards (docs/algorithms.md §3.1, §10).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Bounds {
     lambda_max: f64,
@@ -539,7 +539,7 @@ impl Adaptive {
         // The tilt as the bounds see it (RK stages may sit slightly outside).
         let t = b.tilt_max;
         let (phi, theta) = (clip(x[Y + ANG], -t, t), clip(x[ANG], -t, t));
-        // f_I = L_IS(β_S) f_A, a_I = f_I + g_I (algorithms.md §3.1); β̇_A = T_S(β_S) ω_A.
+        // f_I = L_IS(β_S) f_A, a_I = f_I + g_I (docs/algorithms.md §3.1); β̇_A = T_S(β_S) ω_A.
         let (f_i, rates_a) = kinematics(trig, &u.f, &u.w);
         let a_i = [f_i[0], f_i[1], f_i[2] + GRAVITY_INERTIAL.z];
         let mut rates_s = [0.0; 3];
@@ -566,7 +566,7 @@ impl Adaptive {
             dx[o + ANG] = rate;
             dx[o + SG] = d_sg;
             dx[o + SD] = d_sd;
-            // Gradients of J (9), algorithms.md §3.2.
+            // Gradients of J (9), docs/algorithms.md §3.2.
             let rate_err = ang_rate_a - rate;
             let g_lam = -(acc - s_acc) * sl_acc
                 + a.rho * (w[1] * x[o + V] * x[o + SLD] + w[2] * x[o + S] * x[o + SL])
@@ -712,7 +712,7 @@ mod tests {
     /// One scalar of a demand.
     type Signal = fn(&PlatformDemand) -> f64;
 
-    /// The parameters of step4 (interface.md): defaults with the tilt-rate limit opened.
+    /// The parameters of step4 (docs/interface.md): defaults with the tilt-rate limit opened.
     fn open() -> Defaults {
         Defaults::new().with("tilt.rateLimit", 100.0)
     }
@@ -898,7 +898,7 @@ mod tests {
             d.position.x > 0.0 && d.attitude.y > 0.0 && d.attitude_rate.y > 0.0,
             "{d:?}"
         );
-        // Rightward specific force → sway right, roll left wing down (φ < 0, algorithms.md §1).
+        // Rightward specific force → sway right, roll left wing down (φ < 0, docs/algorithms.md §1).
         let mut u = rest();
         u.specific_force.y = 2.0;
         let d = *hold(u, 0.5).demand.last().unwrap();
@@ -1172,7 +1172,7 @@ mod tests {
     #[test]
     fn cns_like_estimates_are_handled_like_vehicle_signals() {
         // The CNS-based control feeds the CNS estimates: f̂ tracks f within ~0.1 s
-        // (algorithms.md §9.4), with small errors, and ω̂ shows a transient perceived
+        // (docs/algorithms.md §9.4), with small errors, and ω̂ shows a transient perceived
         // rotation. Modelled here by a first-order lag of 0.1 s, seeded noise and a pitch-rate
         // pulse. The demand must stay bounded and still capture the held f by tilt.
         let mut rng = Rng(42);

@@ -1,4 +1,4 @@
-//! Classical washout (Reid & Nahon 1985; Nahon & Reid 1990; [P] §2.1, Fig. 2; algorithms.md §2).
+//! Classical washout (Reid & Nahon 1985; Nahon & Reid 1990; [P] §2.1, Fig. 2; docs/algorithms.md §2).
 //!
 //! Vehicle specific force f_A and angular velocity ω_A (body aerospace axes, SI) in, platform
 //! demand out (inertial aerospace axes, 3-2-1 Euler angles). Per internal step of `dt` s:
@@ -28,7 +28,7 @@
 //! rate-limited increment divided by `dt`, so the reported attitude rate integrates exactly
 //! to the reported tilt.
 //!
-//! Defaults ([P] Table 3 and our calibration, algorithms.md §9.1): ζ = 0.75, ω = 1 rad/s for
+//! Defaults ([P] Table 3 and our calibration, docs/algorithms.md §9.1): ζ = 0.75, ω = 1 rad/s for
 //! HP_TR and LP, ω = 1 rad/s for HP_RO, K = 1, limits wide open, small-angle tilt, no
 //! third-order term. With `tilt.rateLimit` opened up these reproduce [P] Table 5.
 
@@ -75,14 +75,14 @@ mod names {
 }
 
 /// The level-at-rest specific force `[0, 0, −g]` (body aerospace, m/s²): the trim about which
-/// the specific force is scaled (algorithms.md §2.5).
+/// the specific force is scaled (docs/algorithms.md §2.5).
 const TRIM: Vector3<f64> = Vector3::new(0.0, 0.0, -GRAVITY);
 
 /// The step the filters are discretised for before the first call to `step`, s (the default
 /// `solver.maxStep`); any other `dt` re-discretises.
 const INITIAL_DT: f64 = 1e-3;
 
-/// The shape of a scaling-and-limiting block (algorithms.md §2.5).
+/// The shape of a scaling-and-limiting block (docs/algorithms.md §2.5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Shape {
     /// `y = clamp(K·u, ±limit)` (FMI value 1).
@@ -107,7 +107,7 @@ impl Shape {
     }
 }
 
-/// Scaling and limiting of one input axis (algorithms.md §2.5).
+/// Scaling and limiting of one input axis (docs/algorithms.md §2.5).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Scaling {
     /// Small-signal gain K ≥ 0, 1.
@@ -150,12 +150,12 @@ impl Scaling {
     }
 }
 
-/// How the tilt (φ_SL, θ_SL) follows from the low-passed specific force f_AL (algorithms.md §1,
+/// How the tilt (φ_SL, θ_SL) follows from the low-passed specific force f_AL (docs/algorithms.md §1,
 /// body aerospace axes; the static relation is `f = [g sinθ, −g sinφ cosθ, −g cosφ cosθ]`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TiltLaw {
     /// θ = f_x/g, φ = −f_y/g, each clamped to ±π/2 (FMI value 1, the default: it reproduces
-    /// [P] Table 5, algorithms.md §9.1).
+    /// [P] Table 5, docs/algorithms.md §9.1).
     SmallAngle,
     /// θ = asin(f_x/g), φ = −asin(f_y/(g cosθ)), arguments clamped to [−1, 1] (value 2).
     Asin,
@@ -525,7 +525,7 @@ mod tests {
 
     const DEG: f64 = std::f64::consts::PI / 180.0;
 
-    /// The Table 5 configuration of interface.md: defaults with the tilt-rate limit opened.
+    /// The Table 5 configuration of docs/interface.md: defaults with the tilt-rate limit opened.
     fn open() -> Defaults {
         Defaults::new().with("tilt.rateLimit", 100.0)
     }
@@ -546,7 +546,7 @@ mod tests {
         (0..n).map(|_| alg.step(u, dt)).collect()
     }
 
-    /// Scenario `step4` (interface.md): f_x = 4 m/s² on [1 s, 21 s), level at rest otherwise,
+    /// Scenario `step4` (docs/interface.md): f_x = 4 m/s² on [1 s, 21 s), level at rest otherwise,
     /// 40 s. The input of a step is the one at its midpoint; returns the demand at the end of
     /// each step (time (k + 1)·dt).
     fn step4(src: &Defaults, dt: f64) -> Vec<PlatformDemand> {
@@ -722,7 +722,7 @@ mod tests {
         }
     }
 
-    /// The classical row of algorithms.md §9.0 on step4: surge ±2.10 m ± 5 %, heave min
+    /// The classical row of docs/algorithms.md §9.0 on step4: surge ±2.10 m ± 5 %, heave min
     /// −0.81 ± 0.05 m, pitch max 24.4° ± 1°.
     #[test]
     fn reproduces_table_5() {

@@ -1,11 +1,11 @@
 //! Optimal (linear-quadratic) washout: Sivan, Ish-Shalom & Huang 1982, Telban & Cardullo 2005,
-//! as [P] §2.3 (Eqs 19–38) states it, read with the errata of algorithms.md §4 and §9.5.
+//! as [P] §2.3 (Eqs 19–38) states it, read with the errata of docs/algorithms.md §4 and §9.5.
 //!
 //! # Design (once, in [`Optimal::new`], i.e. in `fmi2ExitInitializationMode`)
 //! For each channel an LQ problem is built from the vestibular models of
 //! [`crate::perception::vestibular`] and solved with the Riccati solver of
 //! [`super::riccati`] (matrix sign function + Newton–Kleinman, checked: residual, symmetry,
-//! closed-loop stability). Channels (algorithms.md §4.2):
+//! closed-loop stability). Channels (docs/algorithms.md §4.2):
 //!
 //! | channel | vestibular error states x_e | motion states x_d | input u_A → output u_S |
 //! |---|---|---|---|
@@ -15,7 +15,7 @@
 //! | heave | otolith (2) | [∫z, z, ż] | a_A,z → a_S,z |
 //!
 //! The otolith of a tilt channel sees the linearised specific force of the body at rest
-//! tilted by the Euler angle (algorithms.md §1, `frames::specific_force_at_rest`):
+//! tilted by the Euler angle (docs/algorithms.md §1, `frames::specific_force_at_rest`):
 //! `f_x = a_x + g·θ` (nose up gives a forward specific force) and `f_y = a_y − g·φ` (right
 //! wing down gives a *leftward* specific force, `f_y = −g sinφ`). So the roll/sway plant is
 //! the pitch/surge plant with the tilt coupling `−g` instead of `+g`, and a sustained rightward
@@ -49,14 +49,14 @@
 //! (`θ̇_S = C_f[0] z + D_f[0] u_A`), so the whole channel is one `StateSpace<10, 2, 2>` and
 //! its exact ZOH discretisation (`crate::filters`, cached per dt) integrates position,
 //! velocity and angle without any step-size error. Platform position and velocity are read
-//! from the x_d states (algorithms.md §9.0: integrating a_S separately would add a visible
+//! from the x_d states (docs/algorithms.md §9.0: integrating a_S separately would add a visible
 //! step-size error); the yaw angle is the ψ state of x_d.
 //!
 //! # Inputs and outputs (aerospace axes, SI)
 //! `u_A` is the motion part of the vehicle's specific force about the level trim
 //! `f_rest = [0, 0, −g]`: `a_A = f − f_rest`, i.e. `f_x`, `f_y` and `f_z + g`, and the body
 //! rates `[p, q, r]` are the rate inputs. The angular outputs are treated as Euler-angle rates
-//! (the channels are decoupled and linear: small angles, algorithms.md §4.2). Caveat of this
+//! (the channels are decoupled and linear: small angles, docs/algorithms.md §4.2). Caveat of this
 //! mapping: the vehicle otolith model adds `g·∫q` to `a_A,x`, so a vehicle that really pitches
 //! (and whose `f_x` already contains that gravity component) is counted twice; for road
 //! vehicles, whose pitch and roll stay small, this is negligible.
@@ -247,7 +247,7 @@ struct Named {
     value: f64,
 }
 
-/// The LQ problem of one channel (algorithms.md §4.2) and the plant blocks it came from.
+/// The LQ problem of one channel (docs/algorithms.md §4.2) and the plant blocks it came from.
 #[derive(Clone, Debug)]
 pub(crate) struct LqProblem {
     pub a_v: DMatrix<f64>,
@@ -402,7 +402,7 @@ fn diag(v: &[f64]) -> DMatrix<f64> {
     DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(v))
 }
 
-/// Builds the augmented LQ problem from the plant and the weights (algorithms.md §4.2).
+/// Builds the augmented LQ problem from the plant and the weights (docs/algorithms.md §4.2).
 #[allow(clippy::too_many_arguments)]
 fn lq_problem(
     a_v: DMatrix<f64>,
@@ -645,7 +645,7 @@ pub(crate) fn design_yaw(src: &dyn ParamSource) -> Result<LqDesign, ParamError> 
     design(a_s, b_s, c_s, diag(&[d_s]), a_d, b_d, &q, &r, &rd, &gamma)
 }
 
-/// Heave: otolith only, our 1-axis LQ (the paper's heave form is unknown, algorithms.md
+/// Heave: otolith only, our 1-axis LQ (the paper's heave form is unknown, docs/algorithms.md
 /// §9.3); x_d = [∫z, z, ż], u = a_z.
 pub(crate) fn design_heave(src: &dyn ParamSource) -> Result<LqDesign, ParamError> {
     let pre = "optimal.heave";
@@ -763,7 +763,7 @@ mod tests {
         }
     }
 
-    /// Scenario `step4` (interface.md): f_x = +4 m/s² on [1 s, 21 s), at rest level otherwise.
+    /// Scenario `step4` (docs/interface.md): f_x = +4 m/s² on [1 s, 21 s), at rest level otherwise.
     /// The input over the step starting at t; the 1e-9 guards the grid points 1 s and 21 s.
     fn step4(t: f64) -> VehicleMotion {
         let on = (1.0 - 1e-9..21.0 - 1e-9).contains(&t);
@@ -790,7 +790,7 @@ mod tests {
 
     #[test]
     fn step4_reproduces_the_optimal_row_of_table_5() {
-        // algorithms.md §9.0: surge peak 1.20 m ± 15 %, pitch max 13.0° ± 2°, dt = 1 ms.
+        // docs/algorithms.md §9.0: surge peak 1.20 m ± 15 %, pitch max 13.0° ± 2°, dt = 1 ms.
         let mut opt = Optimal::new(&defaults()).unwrap();
         let trace = run(&mut opt, 1e-3, 40.0, step4);
         let (x_hi, x_lo) = peaks(&trace, |d| d.position.x);
@@ -949,7 +949,7 @@ mod tests {
 
     #[test]
     fn dc_gains_of_w_are_those_of_section_9_3() {
-        // W(0) = D_f − C_f A_f⁻¹ B_f: W_θ̇θ̇(0) = 1 and W_aa(0) = 0 (algorithms.md §9.3).
+        // W(0) = D_f − C_f A_f⁻¹ B_f: W_θ̇θ̇(0) = 1 and W_aa(0) = 0 (docs/algorithms.md §9.3).
         let d = design_tilt(&defaults(), Tilt::Pitch).unwrap();
         let w0 = &d.d_f - &d.c_f * d.a_f.clone().lu().solve(&d.b_f).unwrap();
         println!("W(0) = {w0}");
@@ -959,7 +959,7 @@ mod tests {
 
     #[test]
     fn filter_poles_are_stable_and_the_slowest_is_canal_adaptation() {
-        // algorithms.md §4.2: every pole of A_f in the left half plane, the slowest ≈ −1/τ_a.
+        // docs/algorithms.md §4.2: every pole of A_f in the left half plane, the slowest ≈ −1/τ_a.
         for tilt in [Tilt::Pitch, Tilt::Roll] {
             let d = design_tilt(&defaults(), tilt).unwrap();
             let mut re: Vec<f64> = d.filter_poles.iter().map(|e| e.re).collect();
@@ -1019,7 +1019,7 @@ mod tests {
 
     #[test]
     fn k_prime_of_table_4_gives_almost_no_motion() {
-        // algorithms.md §4.1: with K'_OTO = 0.0032 the otolith error is negligible and the
+        // docs/algorithms.md §4.1: with K'_OTO = 0.0032 the otolith error is negligible and the
         // design produces (almost) no motion, which is why the default is 1.
         let mut opt =
             Optimal::new(&defaults().with("optimal.pitch.otolith.kPrime", 0.0032)).unwrap();

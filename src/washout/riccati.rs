@@ -1,5 +1,5 @@
 //! The continuous-time algebraic Riccati equation (CARE) with a cross term, for the
-//! linear-quadratic design of the optimal washout (algorithms.md §4.2, [P] Eqs 30–33).
+//! linear-quadratic design of the optimal washout (docs/algorithms.md §4.2, [P] Eqs 30–33).
 //!
 //! Solves, for the stabilising symmetric P,
 //!

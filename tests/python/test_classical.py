@@ -22,7 +22,7 @@ def test_surge_washes_out_and_tilt_holds_while_the_input_is_held(step4):
 
 
 def test_frames_iso8855_mirrors_aerospace(fmu_path, step4):
-    """interface.md: a forward acceleration tilts the driver back: pitch > 0 in aerospace,
+    """docs/interface.md: a forward acceleration tilts the driver back: pitch > 0 in aerospace,
     < 0 in iso8855; heave (z down vs z up) changes sign, surge does not."""
     iso = simulate(fmu_path, "classical", "step4", start_values={"frame": scenarios.FRAMES["iso8855"]})
     assert step4["platform.pitch"].max() > 0.3 and iso["platform.pitch"].min() < -0.3

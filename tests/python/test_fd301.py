@@ -1,4 +1,4 @@
-"""The Force Dynamics 301 port through the packed FMU (interface.md, src/fd301.rs).
+"""The Force Dynamics 301 port through the packed FMU (docs/interface.md, src/fd301.rs).
 
 The paper's experiment ([P] §6): scenario rampStepRamp2 with the algorithm parameters of the
 simulation (scenarios.experiment_settings, as the demo runs it: aerospace axes, no tilt-rate
@@ -16,7 +16,7 @@ from conftest import FMU, PLATFORM, simulate  # conftest puts tools/ (scenarios)
 import scenarios  # noqa: E402
 
 G = 9.81
-LIMITS = {  # fd301.limit.* defaults: [P] Table 1, and algorithms.md §7 (our proposal)
+LIMITS = {  # fd301.limit.* defaults: [P] Table 1, and docs/algorithms.md §7 (our proposal)
     "heave": (0.24384, 0.5, 5.0),
     "roll": (math.radians(30), math.radians(60), math.radians(300)),
     "pitch": (math.radians(30), math.radians(60), math.radians(300)),

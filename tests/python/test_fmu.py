@@ -65,7 +65,7 @@ def test_description_declares_the_interface(model_description):
     assert names["frame"].declaredType.name == "Frame"
     assert names["vehicle.accelerationKind"].declaredType.name == "AccelerationKind"
     assert names["algorithm"].declaredType.name == "Algorithm"
-    assert int(names["algorithm"].start) == 4  # cnsBased, interface.md
+    assert int(names["algorithm"].start) == 4  # cnsBased, docs/interface.md
     limits = {"surge": 1.0, "sway": 1.0, "heave": 0.5, "roll": np.radians(30), "pitch": np.radians(30), "yaw": np.radians(30)}
     for axis, want in limits.items():
         assert float(names[f"platform.limit.{axis}"].start) == pytest.approx(want)
@@ -75,7 +75,7 @@ def test_description_declares_the_interface(model_description):
 
 
 def test_checks_fmpy_misses(fmu_path, model_description):
-    """fmi2-conformance.md §6b A4: no initial on inputs, unique VRs per type, start in range."""
+    """docs/fmi-conformance.md §6b A4: no initial on inputs, unique VRs per type, start in range."""
     import xml.etree.ElementTree as ET
 
     with zipfile.ZipFile(fmu_path) as z:

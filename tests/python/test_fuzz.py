@@ -1,4 +1,4 @@
-"""Call-sequence fuzzing of the packed FMU (fmi2-conformance.md §6b C3).
+"""Call-sequence fuzzing of the packed FMU (docs/fmi-conformance.md §6b C3).
 
 A seeded random walk over all 34 functions through ctypes, with wild arguments: NULL wherever
 the C signature has a pointer, NaN, infinite, huge and negative steps, wrong communication

@@ -1,6 +1,6 @@
-"""Every name of ../shared/spec/interface.md is declared with its causality and unit.
+"""Every name of docs/interface.md is declared with its causality and unit.
 
-The list below is interface.md's tables written out (the `.x/.y/.z` shorthands expanded);
+The list below is docs/interface.md's tables written out (the `.x/.y/.z` shorthands expanded);
 a change to the contract shows up here as a failing test."""
 
 import pytest
@@ -63,7 +63,7 @@ def test_enumerations_have_the_values_of_interface_md(model_description):
 
 
 def test_tunable_and_fixed(model_description):
-    """interface.md: gains, scale factors and limits are tunable; what shapes state or needs
+    """docs/interface.md: gains, scale factors and limits are tunable; what shapes state or needs
     a new Riccati solution is fixed."""
     v = {x.name: x for x in model_description.modelVariables}
     for name in ["tilt.rateLimit", "platform.limit.surge", "cns.targetDistance"]:

@@ -1,5 +1,5 @@
-"""The CNS perception outputs through the packed FMU: algorithms.md §9.0 (CNS targets) and
-the sign conventions of interface.md."""
+"""The CNS perception outputs through the packed FMU: docs/algorithms.md §9.0 (CNS targets) and
+the sign conventions of docs/interface.md."""
 
 import numpy as np
 import pytest

@@ -1,5 +1,5 @@
-"""algorithms.md §9.0: the reproduction targets of the paper's Table 5, through the packed FMU,
-on scenario step4 with the reproduction settings of interface.md."""
+"""docs/algorithms.md §9.0: the reproduction targets of the paper's Table 5, through the packed FMU,
+on scenario step4 with the reproduction settings of docs/interface.md."""
 
 import numpy as np
 import pytest
@@ -53,7 +53,7 @@ def test_surge_workspace_ordering(runs):
 
 @pytest.mark.parametrize("algorithm", ["adaptive", "cnsBased"])
 def test_pitch_settles_at_the_gravity_tilt_while_the_input_is_held(runs, algorithm):
-    """algorithms.md §9.0: atan(4/9.81) = 22.2° ± 0.5° while the 4 m/s2 is held."""
+    """docs/algorithms.md §9.0: atan(4/9.81) = 22.2° ± 0.5° while the 4 m/s2 is held."""
     r = runs[algorithm]
     held = (r["time"] >= 18.0) & (r["time"] < 21.0)
     pitch = scenarios.deg(r["platform.pitch"][held])

@@ -1,4 +1,4 @@
-"""The FMI call surface through the packed FMU, call by call (fmi2-conformance.md §6b B and C).
+"""The FMI call surface through the packed FMU, call by call (docs/fmi-conformance.md §6b B and C).
 
 The tests call the library of the unpacked FMU through ctypes (`Lib`, every status returned,
 never raised), so each argument and state can be chosen freely; the C host of `tests/c/host.c`
@@ -859,7 +859,7 @@ def test_c6_load_use_unload_and_reload_the_library_a_hundred_times(unzipdir, mod
         mapped.append(so in pathlib.Path("/proc/self/maps").read_text())
     assert len(set(results)) == 1 and results[0] != 0.0
     # Each reload is real: the FMU starts no thread and registers no thread-local destructor,
-    # so dlclose unmaps it (fmi2-conformance.md §5.5).
+    # so dlclose unmaps it (docs/fmi-conformance.md §5.5).
     assert not any(mapped)
     (rss0, fds0, maps0), (rss1, fds1, maps1) = marks
     assert fds1 == fds0 and maps1 <= maps0 + 2, marks

@@ -1,4 +1,4 @@
-"""FMU state through the packed FMU (fmi2-conformance.md §6b D): get, set, free, serialise.
+"""FMU state through the packed FMU (docs/fmi-conformance.md §6b D): get, set, free, serialise.
 
 The serialised form (src/fmi2/snapshot.rs) is: magic `MCueFMUs`, format version (u32), FNV-1a
 hash of the GUID (u64), payload length (u64), payload, CRC-32 of all that (zlib's crc32).
