@@ -121,6 +121,44 @@ struct Var {
     description: String,
     vr: u32,
     file: String,
+    /// The items (name, value) of an Enumeration, and of its Integer alias.
+    items: Vec<(String, i64)>,
+    /// For a generated Integer alias: the name of the Enumeration it stands for.
+    alias_of: Option<String>,
+}
+
+/// The suffix of the Integer alias generated for every Enumeration parameter and input:
+/// `algorithm` → `algorithmCode` (see model.xml, "Integer aliases").
+const ALIAS_SUFFIX: &str = "Code";
+
+/// The Integer alias of an Enumeration variable, for importers that cannot set Enumerations
+/// (OSP libcosim ignores them, libcosim issue 246). Its value 0 (the start) leaves the choice
+/// to the Enumeration; an item's value chooses that item and overrides the Enumeration.
+fn alias(e: &Var, vr: u32) -> Var {
+    let listed: Vec<String> = e.items.iter().map(|(n, v)| format!("{v} {n}")).collect();
+    let max = e.items.iter().map(|(_, v)| *v).max().unwrap_or(0);
+    Var {
+        kind: "Integer",
+        name: format!("{}{ALIAS_SUFFIX}", e.name),
+        causality: e.causality.clone(),
+        variability: e.variability.clone(),
+        initial: e.initial,
+        start: Some("0".into()),
+        min: Some("0".into()),
+        max: Some(max.to_string()),
+        unit: None,
+        declared_type: None,
+        description: format!(
+            "Integer alias of the Enumeration {} for importers without Enumeration support: 0 (default) leaves the choice to {}; {} choose and override it",
+            e.name,
+            e.name,
+            listed.join(", ")
+        ),
+        vr,
+        file: e.file.clone(),
+        items: e.items.clone(),
+        alias_of: Some(e.name.clone()),
+    }
 }
 
 fn valid_structured_name(name: &str) -> bool {
@@ -342,15 +380,29 @@ fn main() {
                 fail(&ctx("a Real needs a unit (use \"1\" for dimensionless)"));
             }
             let declared_type = el.attr("declaredType").map(String::from);
+            let mut items = Vec::new();
             if kind == "Enumeration" {
                 let ty = declared_type
                     .as_deref()
                     .unwrap_or_else(|| fail(&ctx("an Enumeration needs declaredType")));
-                let items = enum_items(ty)
+                items = enum_items(ty)
                     .unwrap_or_else(|| fail(&ctx(&format!("type {ty} is not defined"))));
                 let s: i64 = start.as_deref().unwrap_or("").parse().unwrap_or(i64::MIN);
                 if !items.iter().any(|(_, v)| *v == s) {
                     fail(&ctx("start is not an item of its enumeration"));
+                }
+                if items
+                    .iter()
+                    .any(|(_, v)| *v == 0 || *v > i64::from(i32::MAX))
+                {
+                    fail(&ctx(&format!(
+                        "the items of {ty} must be positive (0 is its Integer alias's \"not set\")"
+                    )));
+                }
+                if causality == "output" {
+                    fail(&ctx(
+                        "an Enumeration output is not supported (it would need an Integer alias)",
+                    ));
                 }
             }
             let description = el
@@ -382,7 +434,21 @@ fn main() {
                 description,
                 vr,
                 file: file.clone(),
+                items,
+                alias_of: None,
             });
+            if kind == "Enumeration" {
+                let a = alias(vars.last().unwrap(), next_vr[1]);
+                next_vr[1] += 1;
+                if vars.iter().any(|v| v.name == a.name) {
+                    fail(&format!(
+                        "{file}: {}: the name of the Integer alias of {} is already declared",
+                        a.name,
+                        vars.last().unwrap().name
+                    ));
+                }
+                vars.push(a);
+            }
         }
     }
 
@@ -610,9 +676,18 @@ fn rust_table(vars: &[Var], guid: &str, categories: &[String], model: &Element) 
                 Some(x) => format!("{:?}", x.parse::<f64>().unwrap()),
             }
         };
+        let items: Vec<String> = v
+            .items
+            .iter()
+            .map(|(n, x)| format!("({n:?}, {x})"))
+            .collect();
+        let alias_of = match &v.alias_of {
+            Some(e) => format!("Some({})", vars.iter().find(|x| &x.name == e).unwrap().vr),
+            None => "None".into(),
+        };
         let _ = writeln!(
             r,
-            "    Variable {{ name: {:?}, vr: {}, kind: Kind::{}, causality: Causality::{}, variability: Variability::{}, start: {}, min: {}, max: {}, unit: {:?}, description: {:?} }},",
+            "    Variable {{ name: {:?}, vr: {}, kind: Kind::{}, causality: Causality::{}, variability: Variability::{}, start: {}, min: {}, max: {}, unit: {:?}, description: {:?}, items: &[{}], alias_of: {alias_of} }},",
             v.name,
             v.vr,
             v.kind,
@@ -622,7 +697,8 @@ fn rust_table(vars: &[Var], guid: &str, categories: &[String], model: &Element) 
             f(&v.min, "f64::NEG_INFINITY"),
             f(&v.max, "f64::INFINITY"),
             v.unit.as_deref().unwrap_or(""),
-            v.description
+            v.description,
+            items.join(", ")
         );
     }
     let _ = writeln!(r, "];");

@@ -42,6 +42,19 @@
     <Unit name="rad.s/m"><BaseUnit rad="1" s="1" m="-1"/><DisplayUnit name="deg.s/m" factor="57.2957795130823"/></Unit>
     <Unit name="rad/(m.s)"><BaseUnit rad="1" s="-1" m="-1"/><DisplayUnit name="deg/(m.s)" factor="57.2957795130823"/></Unit>
   </UnitDefinitions>
+  <!--
+    Integer aliases. For every Enumeration parameter (or input) `x` of variables/*.xml,
+    build.rs generates an Integer variable `xCode` right after it, with the same causality
+    and variability, start 0, min 0, max the largest item value: masters that cannot set an
+    Enumeration (OSP libcosim ignores them, its issue 246; tools that set parameters by
+    Integer only) choose the item by its value there. The rule, whatever the order of the
+    set calls: `xCode` = 0 leaves the choice to `x`; `xCode` = an item's value chooses that
+    item and overrides `x`. Both read back what was set; the initialisation message of
+    logEvents names the values in effect. A value that is not an item (nor 0 for `xCode`)
+    is refused when it is set (fmi2SetInteger returns fmi2Error, naming the variable).
+    So the items of every enumeration are positive, and a name `xCode` must not be
+    declared by hand.
+  -->
   <TypeDefinitions>
     <SimpleType name="Algorithm" description="Motion-cueing algorithm">
       <Enumeration>
@@ -71,7 +84,7 @@
     <Category name="logStatusError" description="Messages of calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal"/>
     <Category name="logAll" description="All categories"/>
-    <Category name="logFmiCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logFmiCalls" description="Every FMI function call with its arguments; not switched on by loggingOn in fmi2Instantiate, only by fmi2SetDebugLogging (named, logAll, or nCategories = 0)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
 </model>

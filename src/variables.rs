@@ -43,6 +43,11 @@ pub struct Variable {
     pub max: f64,
     pub unit: &'static str,
     pub description: &'static str,
+    /// The items (name, value) of an Enumeration, and of its Integer alias; empty otherwise.
+    pub items: &'static [(&'static str, i32)],
+    /// For the Integer alias `<name>Code` that build.rs generates for every Enumeration
+    /// parameter: the value reference of that Enumeration (model.xml, "Integer aliases").
+    pub alias_of: Option<u32>,
 }
 
 impl Variable {
@@ -65,6 +70,23 @@ pub enum Slot {
 }
 
 include!(concat!(env!("OUT_DIR"), "/variables.rs"));
+
+/// The Integer alias of the Enumeration with value reference `vr`, if it has one.
+pub fn alias_of_enumeration(vr: u32) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.alias_of == Some(vr))
+}
+
+/// The value an Enumeration (or Integer) parameter takes effect with, given the Integer
+/// values by value reference: the alias's value when it is not 0, else the variable's own
+/// (model.xml, "Integer aliases"). The rule is independent of the order of the set calls.
+pub fn effective_integer(var: &Variable, integer: &[i32]) -> i32 {
+    match alias_of_enumeration(var.vr) {
+        Some(a) if var.kind == Kind::Enumeration && integer[a.vr as usize] != 0 => {
+            integer[a.vr as usize]
+        }
+        _ => integer[var.vr as usize],
+    }
+}
 
 /// The variable of a structured name, or `None`.
 pub fn lookup(name: &str) -> Option<&'static Variable> {

@@ -35,8 +35,12 @@ import re
 import shlex
 import shutil
 import sys
+import time as clock
 
-import matplotlib
+print("demo: loading numpy, matplotlib and fmpy (the first run also builds matplotlib's font cache)",
+      file=sys.stderr, flush=True)
+
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 
@@ -220,28 +224,41 @@ def fd301_moves(result):
     return max(float(np.max(np.abs(result[f"fd301.{a}"]))) for a in ("heave", "roll", "pitch")) > 1e-9
 
 
-def run_all(fmu, md, log):
+def run_all(fmu, md, log, simulate=simulate):
     """step4 with the reproduction settings; rampStepRamp2 with the experiment settings, on the
-    FD301 when `fd301.enabled` takes effect, else on the 6-DOF platform."""
+    FD301 when `fd301.enabled` takes effect, else on the 6-DOF platform. Every simulation is
+    announced before it starts, numbered out of the total, with the time it took after it."""
+    total = 2 * len(ALGS) + 1
+    done = [0]
+
+    def run(what, algorithm, scenario, settings):
+        done[0] += 1
+        log(f"simulation {done[0]}/{total}: {what}")
+        t0 = clock.monotonic()
+        r = simulate(fmu, md, algorithm, scenario, settings)
+        log(f"  done in {clock.monotonic() - t0:.1f} s")
+        return r
+
     step4 = {}
     for a in ALGS:
-        log(f"step4 {a}")
-        step4[a] = simulate(fmu, md, a, "step4", scenarios.reproduction_settings())
-    log("rampStepRamp2 cnsBased with fd301.enabled = true (does the FMU drive the FD301?)")
+        step4[a] = run(f"step4 {a}", a, "step4", scenarios.reproduction_settings())
     try:
-        probe = simulate(fmu, md, "cnsBased", "rampStepRamp2", scenarios.experiment_settings(fd301=True))
+        probe = run("rampStepRamp2 cnsBased with fd301.enabled = true (does the FMU drive the FD301?)",
+                    "cnsBased", "rampStepRamp2", scenarios.experiment_settings(fd301=True))
         on_fd301 = fd301_moves(probe)
     except Exception as e:  # an FMU that refuses the parameter: no FD301
         log(f"  fd301.enabled refused: {e}")
         probe, on_fd301 = None, False
     log(f"  FD301 {'drives' if on_fd301 else 'does not move: running on the 6-DOF platform'}")
     ramp = {}
+    if on_fd301:
+        total -= 1
+        log(f"  the probe is the rampStepRamp2 cnsBased run: {total} simulations in all")
     for a in ALGS:
         if on_fd301 and a == "cnsBased":
             ramp[a] = probe
             continue
-        log(f"rampStepRamp2 {a}")
-        ramp[a] = simulate(fmu, md, a, "rampStepRamp2", scenarios.experiment_settings(fd301=on_fd301))
+        ramp[a] = run(f"rampStepRamp2 {a}", a, "rampStepRamp2", scenarios.experiment_settings(fd301=on_fd301))
     return step4, ramp, on_fd301
 
 
@@ -839,8 +856,10 @@ def main(argv):
     fmu = str(pathlib.Path(args.fmu).resolve())
     out = pathlib.Path(args.out)
 
+    t0 = clock.monotonic()
+
     def log(msg):
-        print(f"demo: {msg}", file=sys.stderr, flush=True)
+        print(f"demo: [{clock.monotonic() - t0:6.1f} s] {msg}", file=sys.stderr, flush=True)
 
     md = read_model_description(fmu)
     step4, ramp, on_fd301 = run_all(fmu, md, log)

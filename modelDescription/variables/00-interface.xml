@@ -61,6 +61,18 @@
         description="Commanded platform pitch Euler-angle rate"/>
   <Real name="platform.velocity.yaw" causality="output" unit="rad/s"
         description="Commanded platform yaw Euler-angle rate"/>
+  <Real name="platform.acceleration.surge" causality="output" unit="m/s2"
+        description="Commanded platform translational acceleration along x, the rate of platform.velocity.surge over the last internal step"/>
+  <Real name="platform.acceleration.sway" causality="output" unit="m/s2"
+        description="Commanded platform translational acceleration along y, the rate of platform.velocity.sway over the last internal step"/>
+  <Real name="platform.acceleration.heave" causality="output" unit="m/s2"
+        description="Commanded platform translational acceleration along z, the rate of platform.velocity.heave over the last internal step"/>
+  <Real name="platform.acceleration.roll" causality="output" unit="rad/s2"
+        description="Commanded platform roll Euler-angle acceleration, the rate of platform.velocity.roll over the last internal step"/>
+  <Real name="platform.acceleration.pitch" causality="output" unit="rad/s2"
+        description="Commanded platform pitch Euler-angle acceleration, the rate of platform.velocity.pitch over the last internal step"/>
+  <Real name="platform.acceleration.yaw" causality="output" unit="rad/s2"
+        description="Commanded platform yaw Euler-angle acceleration, the rate of platform.velocity.yaw over the last internal step"/>
   <!-- Perception of the vehicle motion: CNS observer estimates, head axes of `frame`. -->
   <Real name="perception.vehicle.angularVelocity.x" causality="output" unit="rad/s"
         description="CNS estimate of the angular velocity of the vehicle motion, about head x"/>

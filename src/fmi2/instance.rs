@@ -85,8 +85,9 @@ impl ParamSource for Values {
     fn real(&self, name: &str) -> f64 {
         self.real[declared(name, Slot::Real).vr as usize]
     }
+    /// An Enumeration reads through its Integer alias when that is set (not 0).
     fn integer(&self, name: &str) -> i32 {
-        self.integer[declared(name, Slot::Integer).vr as usize]
+        vars::effective_integer(declared(name, Slot::Integer), &self.integer)
     }
     fn boolean(&self, name: &str) -> bool {
         self.boolean[declared(name, Slot::Boolean).vr as usize]
@@ -127,6 +128,13 @@ pub struct Instance {
 /// checks it against the variable names).
 const PERCEPTION_VRS: std::ops::RangeInclusive<u32> =
     vars::real::PERCEPTION_VEHICLE_ANGULAR_VELOCITY_X..=vars::real::PERCEPTION_ERROR_VOR;
+
+/// The log category of the FMI call trace. `loggingOn = fmi2True` in `fmi2Instantiate`
+/// switches on every category but this one (FMI 2.0 leaves the choice to the FMU), so a
+/// master's "debug logging" is not flooded with one message per call; it is switched on by
+/// naming it (or `logAll`) in `fmi2SetDebugLogging`, or with `nCategories = 0`, which means
+/// all categories.
+pub const CALLS_CATEGORY: &str = "logFmiCalls";
 
 const REL_TIME_TOL: f64 = 1e-8;
 
@@ -180,7 +188,7 @@ impl Instance {
         Some(Instance {
             name: name.to_string(),
             log,
-            enabled: [logging_on; LOG_CATEGORIES.len()],
+            enabled: std::array::from_fn(|i| logging_on && LOG_CATEGORIES[i] != CALLS_CATEGORY),
             state: ModelState::Instantiated,
             values: Values::defaults(),
             perception_pending: false,
@@ -227,7 +235,7 @@ impl Instance {
     pub fn logs_calls(&self) -> bool {
         LOG_CATEGORIES
             .iter()
-            .position(|c| *c == "logFmiCalls")
+            .position(|c| *c == CALLS_CATEGORY)
             .is_some_and(|i| self.enabled[i])
     }
 
@@ -324,11 +332,7 @@ impl Instance {
                 self.publish();
                 self.applied = None;
                 self.state = ModelState::StepComplete;
-                let msg = format!(
-                    "initialised: algorithm {}, frame {}",
-                    self.values.integer[vars::integer::ALGORITHM as usize],
-                    self.values.integer[vars::integer::FRAME as usize]
-                );
+                let msg = format!("initialised: {}", self.enumerations_in_effect().join(", "));
                 self.log(Status::Ok, "logEvents", &msg);
                 Status::Ok
             }
@@ -337,6 +341,29 @@ impl Instance {
                 self.fail(&msg)
             }
         }
+    }
+
+    /// Each Enumeration parameter as it takes effect, `name = item (value)`, with the alias
+    /// named when it decided (model.xml, "Integer aliases").
+    fn enumerations_in_effect(&self) -> Vec<String> {
+        vars::VARIABLES
+            .iter()
+            .filter(|v| v.kind == Kind::Enumeration)
+            .map(|v| {
+                let x = vars::effective_integer(v, &self.values.integer);
+                let item = v
+                    .items
+                    .iter()
+                    .find(|(_, i)| *i == x)
+                    .map_or("?", |(n, _)| n);
+                match vars::alias_of_enumeration(v.vr) {
+                    Some(a) if self.values.integer[a.vr as usize] != 0 => {
+                        format!("{} = {item} ({x}, from {})", v.name, a.name)
+                    }
+                    _ => format!("{} = {item} ({x})", v.name),
+                }
+            })
+            .collect()
     }
 
     /// `fmi2Terminate`.
@@ -514,6 +541,16 @@ impl Instance {
                 let msg = format!("fmi2SetInteger: {} cannot be set now: {why}", var.name);
                 return self.fail(&msg);
             }
+            if !var.items.is_empty() {
+                let accepted =
+                    var.items.iter().any(|(_, v)| *v == x) || (var.alias_of.is_some() && x == 0);
+                if !accepted {
+                    return self.refuse_item(var, x);
+                }
+                self.note_parameter_change(var);
+                self.values.integer[vr as usize] = x;
+                continue;
+            }
             let xf = f64::from(x);
             if var.kind == Kind::Integer && !(xf >= var.min && xf <= var.max) {
                 let msg = format!(
@@ -526,6 +563,32 @@ impl Instance {
             self.values.integer[vr as usize] = x;
         }
         Status::Ok
+    }
+
+    /// Refuses a value that is not an item of the Enumeration `var` (or, for its Integer
+    /// alias, neither 0 nor an item): `fmi2Error`, naming the variable and the items.
+    #[cold]
+    #[inline(never)]
+    fn refuse_item(&mut self, var: &vars::Variable, x: i32) -> Status {
+        let items: Vec<String> = var
+            .items
+            .iter()
+            .map(|(n, v)| format!("{v} ({n})"))
+            .collect();
+        let msg = match var.alias_of.and_then(|e| vars::by_vr(Slot::Integer, e)) {
+            Some(e) => format!(
+                "fmi2SetInteger: {} = {x} refused: it must be 0 (leave the choice to {}) or one of {}",
+                var.name,
+                e.name,
+                items.join(", ")
+            ),
+            None => format!(
+                "fmi2SetInteger: {} = {x} refused: it is not an item of the enumeration; it must be one of {}",
+                var.name,
+                items.join(", ")
+            ),
+        };
+        self.fail(&msg)
     }
 
     /// `fmi2SetBoolean`: any non-zero `fmi2Boolean` is true.
@@ -695,6 +758,26 @@ impl Instance {
                 R::PLATFORM_VELOCITY_YAW,
             ],
             o.platform.attitude_rate,
+        );
+        put3(
+            r,
+            f,
+            [
+                R::PLATFORM_ACCELERATION_SURGE,
+                R::PLATFORM_ACCELERATION_SWAY,
+                R::PLATFORM_ACCELERATION_HEAVE,
+            ],
+            o.platform.acceleration,
+        );
+        put3(
+            r,
+            f,
+            [
+                R::PLATFORM_ACCELERATION_ROLL,
+                R::PLATFORM_ACCELERATION_PITCH,
+                R::PLATFORM_ACCELERATION_YAW,
+            ],
+            o.platform.attitude_acceleration,
         );
         self.values.boolean[vars::boolean::STATUS_LIMITED as usize] = o.limited;
         // The FD301 commands: heave converts like z, roll and pitch like the Euler angles.
@@ -1162,6 +1245,175 @@ mod tests {
         assert_eq!(bits(&out_a), bits(&out_b));
         let err = vars::real::PERCEPTION_ERROR_SPECIFIC_FORCE as usize;
         assert!(out_a[err] > 0.0, "the perception outputs moved");
+    }
+
+    fn initialised(alg: Option<i32>, code: Option<i32>) -> (Instance, String) {
+        let (log, f) = logged();
+        let mut i = Instance::new("a", true, vars::GUID, true, f).unwrap();
+        // set in either order: the rule does not depend on it
+        if let Some(c) = code {
+            assert_eq!(
+                i.set_integer(&[vars::integer::ALGORITHM_CODE], &[c]),
+                Status::Ok
+            );
+        }
+        if let Some(a) = alg {
+            assert_eq!(i.set_integer(&[vars::integer::ALGORITHM], &[a]), Status::Ok);
+        }
+        i.setup_experiment(None, 0.0, None);
+        i.enter_initialization_mode();
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        let text = log.borrow().join("\n");
+        (i, text)
+    }
+
+    #[test]
+    fn the_integer_alias_overrides_the_enumeration_unless_it_is_0() {
+        for (alg, code, want) in [
+            (None, None, "algorithm = cnsBased (4)"),
+            (Some(1), None, "algorithm = classical (1)"),
+            (Some(1), Some(0), "algorithm = classical (1)"),
+            (None, Some(3), "algorithm = optimal (3, from algorithmCode)"),
+            (
+                Some(2),
+                Some(3),
+                "algorithm = optimal (3, from algorithmCode)",
+            ),
+        ] {
+            let (mut i, text) = initialised(alg, code);
+            assert!(text.contains(want), "{alg:?} {code:?}: {text}");
+            // both read back what was set
+            let mut out = [0; 2];
+            let vrs = [vars::integer::ALGORITHM, vars::integer::ALGORITHM_CODE];
+            assert_eq!(i.get_integer(&vrs, &mut out), Status::Ok);
+            assert_eq!(out, [alg.unwrap_or(4), code.unwrap_or(0)]);
+        }
+    }
+
+    #[test]
+    fn every_enumeration_has_an_alias_with_its_items_causality_and_variability() {
+        let enums: Vec<_> = vars::VARIABLES
+            .iter()
+            .filter(|v| v.kind == Kind::Enumeration)
+            .collect();
+        assert!(enums.len() >= 3);
+        for e in enums {
+            let a = vars::alias_of_enumeration(e.vr).unwrap();
+            assert_eq!(a.name, format!("{}Code", e.name));
+            assert_eq!(a.kind, Kind::Integer);
+            assert_eq!((a.causality, a.variability), (e.causality, e.variability));
+            assert_eq!(a.items, e.items);
+            assert_eq!((a.start, a.min), (0.0, 0.0));
+            let max = e.items.iter().map(|(_, v)| *v).max().unwrap();
+            assert_eq!(a.max, f64::from(max));
+        }
+    }
+
+    #[test]
+    fn an_invalid_enumeration_value_is_refused_when_set() {
+        let (log, f) = logged();
+        let mut i = Instance::new("a", true, vars::GUID, false, f).unwrap();
+        for (vr, x, name) in [
+            (vars::integer::ALGORITHM, 99, "algorithm = 99"),
+            (vars::integer::ALGORITHM, 0, "algorithm = 0"),
+            (vars::integer::FRAME, 3, "frame = 3"),
+            (vars::integer::ALGORITHM_CODE, 99, "algorithmCode = 99"),
+            (vars::integer::ALGORITHM_CODE, -1, "algorithmCode = -1"),
+            (
+                vars::integer::VEHICLE_ACCELERATION_KIND_CODE,
+                3,
+                "vehicle.accelerationKindCode = 3",
+            ),
+        ] {
+            assert_eq!(i.set_integer(&[vr], &[x]), Status::Error, "{name}");
+            let last = log.borrow().last().unwrap().clone();
+            assert!(last.contains(name) && last.contains("refused"), "{last}");
+            assert_eq!(i.state(), ModelState::Error);
+            assert_eq!(i.reset(), Status::Ok);
+        }
+        assert!(log.borrow().iter().any(|m| {
+            m.contains("it must be one of 1 (classical), 2 (adaptive), 3 (optimal), 4 (cnsBased)")
+        }));
+        // nothing was stored: the defaults initialise
+        i.setup_experiment(None, 0.0, None);
+        i.enter_initialization_mode();
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    }
+
+    #[test]
+    fn logging_on_at_instantiation_leaves_the_call_trace_off() {
+        let (_, f) = logged();
+        let mut i = Instance::new("a", true, vars::GUID, true, f).unwrap();
+        assert!(!i.logs_calls());
+        assert_eq!(i.set_debug_logging(true, &[CALLS_CATEGORY]), Status::Ok);
+        assert!(i.logs_calls());
+        assert_eq!(i.set_debug_logging(false, &[CALLS_CATEGORY]), Status::Ok);
+        assert!(!i.logs_calls());
+        assert_eq!(i.set_debug_logging(true, &[]), Status::Ok, "all categories");
+        assert!(i.logs_calls());
+        assert_eq!(i.set_debug_logging(false, &[]), Status::Ok);
+        assert_eq!(i.set_debug_logging(true, &["logAll"]), Status::Ok);
+        assert!(i.logs_calls());
+    }
+
+    #[test]
+    fn platform_accelerations_are_the_rate_of_the_platform_velocities() {
+        let (_, f) = logged();
+        let mut i = Instance::new("a", true, vars::GUID, false, f).unwrap();
+        i.set_integer(&[vars::integer::ALGORITHM], &[1]);
+        i.setup_experiment(None, 0.0, None);
+        i.enter_initialization_mode();
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        use vars::real as R;
+        let vel = [
+            R::PLATFORM_VELOCITY_SURGE,
+            R::PLATFORM_VELOCITY_SWAY,
+            R::PLATFORM_VELOCITY_HEAVE,
+            R::PLATFORM_VELOCITY_ROLL,
+            R::PLATFORM_VELOCITY_PITCH,
+            R::PLATFORM_VELOCITY_YAW,
+        ];
+        let acc = [
+            R::PLATFORM_ACCELERATION_SURGE,
+            R::PLATFORM_ACCELERATION_SWAY,
+            R::PLATFORM_ACCELERATION_HEAVE,
+            R::PLATFORM_ACCELERATION_ROLL,
+            R::PLATFORM_ACCELERATION_PITCH,
+            R::PLATFORM_ACCELERATION_YAW,
+        ];
+        let (mut v0, mut v1, mut a) = ([0.0; 6], [0.0; 6], [0.0; 6]);
+        let h = 1e-3; // one internal step per communication step
+        let mut peak = [0.0f64; 6];
+        for k in 0..2000 {
+            let t = k as f64 * h;
+            let u = [
+                2.0 * (3.0 * t).sin(),
+                -1.0,
+                0.3 * t.sin(),
+                0.2 * (5.0 * t).sin(),
+            ];
+            let vrs = [
+                R::VEHICLE_ACCELERATION_X,
+                R::VEHICLE_ACCELERATION_Y,
+                R::VEHICLE_ANGULAR_VELOCITY_X,
+                R::VEHICLE_ANGULAR_VELOCITY_Z,
+            ];
+            assert_eq!(i.set_real(&vrs, &u), Status::Ok);
+            assert_eq!(i.do_step(t, h), Status::Ok);
+            i.get_real(&vel, &mut v1);
+            i.get_real(&acc, &mut a);
+            for j in 0..6 {
+                let fd = (v1[j] - v0[j]) / h;
+                assert!(
+                    (fd - a[j]).abs() <= 1e-9 * (1.0 + a[j].abs()) / h,
+                    "axis {j} step {k}: {fd} vs {}",
+                    a[j]
+                );
+                peak[j] = peak[j].max(a[j].abs());
+            }
+            v0 = v1;
+        }
+        assert!(peak.iter().all(|&p| p > 1e-3), "every axis moved: {peak:?}");
     }
 
     #[test]

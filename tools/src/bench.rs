@@ -320,26 +320,9 @@ fn run_peer(input: &Path, steps: u64, cpu: i64) -> Result<Peer, String> {
     })
 }
 
-pub fn bench(args: &[String]) -> Result<(), String> {
-    let (mut steps, mut rounds): (u64, u64) = (200_000, 3);
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let mut number = |min: u64| {
-            it.next()
-                .and_then(|s| s.parse().ok())
-                .filter(|&n| n >= min)
-                .ok_or(format!("{a} needs a number >= {min}"))
-        };
-        match a.as_str() {
-            "--steps" => steps = number(1000)?,
-            "--rounds" => rounds = number(1)?,
-            other => {
-                return Err(format!(
-                    "bench: unknown argument {other:?} (use --steps N, --rounds R)"
-                ));
-            }
-        }
-    }
+pub fn bench(args: &crate::Args) -> Result<(), String> {
+    let steps = args.number("--steps", 1000, 200_000)?;
+    let rounds = args.number("--rounds", 1, 3)?;
     let fmu = crate::fmu::build()?;
     let dir = root().join("target/bench");
     let unpacked = dir.join("fmu");

@@ -1,5 +1,7 @@
 //! `cargo xtask <task>`: build, pack, test and demo MotionCueing.fmu (the xtask convention:
 //! the project's automation is a Rust binary of the workspace that writes into `target/`).
+//! The tasks and their options are one table, [`TASKS`]: an option not in it is an error
+//! naming it, with the usage (`cargo xtask --help`), for every task.
 //!
 //! - `fmu`  — release build, exported-symbol and GUID checks, then `target/fmu/MotionCueing.fmu`;
 //! - `test` — fmt, clippy, the Rust tests, the FMU, then the fmpy suite in `target/venv`;
@@ -18,19 +20,199 @@ use std::process::{Command, ExitCode};
 /// The Python packages of the test and demo environment, pinned.
 pub const PYTHON_REQUIREMENTS: &str = "tests/python/requirements.txt";
 
+/// A `--name` option of a task, with a value (`metavar` is its placeholder) or without.
+pub struct Opt {
+    pub name: &'static str,
+    pub metavar: Option<&'static str>,
+    pub help: &'static str,
+}
+
+/// A subcommand: its name, what it does, its options, what it passes on after `--` (if
+/// anything), and the function that runs it. A new task is one more row of [`TASKS`].
+pub struct Task {
+    pub name: &'static str,
+    pub about: &'static str,
+    pub opts: &'static [Opt],
+    /// What the arguments after `--` are handed to, or `None` if the task takes none.
+    pub passthrough: Option<&'static str>,
+    pub run: fn(&Args) -> Result<(), String>,
+}
+
+/// The tasks of `cargo xtask`, in the order of the usage text.
+pub const TASKS: &[Task] = &[
+    Task {
+        name: "fmu",
+        about: "release build, exported-symbol and GUID checks, target/fmu/MotionCueing.fmu",
+        opts: &[],
+        passthrough: None,
+        run: |_| fmu::build().map(|p| println!("wrote {}", p.display())),
+    },
+    Task {
+        name: "test",
+        about: "fmt, clippy, the Rust tests, the FMU, then the fmpy suite in target/venv",
+        opts: &[],
+        passthrough: Some("pytest (e.g. `cargo xtask test -- -k alias -x`)"),
+        run: test,
+    },
+    Task {
+        name: "demo",
+        about: "the FMU, then the paper's scenarios through fmpy into target/demo/ and docs/",
+        opts: &[],
+        passthrough: None,
+        run: |_| demo(),
+    },
+    Task {
+        name: "bench",
+        about: "the FMU through its C API, timed, into target/bench/report.md",
+        opts: &[
+            Opt {
+                name: "--steps",
+                metavar: Some("N"),
+                help: "timed steps per configuration (>= 1000; default 200000)",
+            },
+            Opt {
+                name: "--rounds",
+                metavar: Some("R"),
+                help: "rounds (>= 1; default 3)",
+            },
+        ],
+        passthrough: None,
+        run: bench::bench,
+    },
+];
+
+/// The parsed arguments of one task: its options in the order given, and what followed `--`.
+#[derive(Debug, Default, PartialEq)]
+pub struct Args {
+    pub opts: Vec<(&'static str, Option<String>)>,
+    pub rest: Vec<String>,
+}
+
+impl Args {
+    /// Whether the flag `name` was given.
+    pub fn flag(&self, name: &str) -> bool {
+        self.opts.iter().any(|(n, _)| *n == name)
+    }
+
+    /// The value of the last `name VALUE` given, if any.
+    pub fn value(&self, name: &str) -> Option<&str> {
+        self.opts
+            .iter()
+            .rev()
+            .find(|(n, _)| *n == name)
+            .and_then(|(_, v)| v.as_deref())
+    }
+
+    /// The value of `name` as an integer of at least `min`, or `default` if it is absent.
+    pub fn number(&self, name: &str, min: u64, default: u64) -> Result<u64, String> {
+        match self.value(name) {
+            None => Ok(default),
+            Some(s) => s
+                .parse()
+                .ok()
+                .filter(|&n| n >= min)
+                .ok_or(format!("{name} needs a whole number >= {min}, got {s:?}")),
+        }
+    }
+}
+
+/// Parses the arguments of `task` (those after its name). `--name=value` and `--name value`
+/// are both accepted; anything not in the task's table is an error naming it.
+pub fn parse(task: &Task, args: &[String]) -> Result<Args, String> {
+    let mut out = Args::default();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        if a == "--" {
+            if task.passthrough.is_none() {
+                return Err(format!("{}: takes no arguments after --", task.name));
+            }
+            out.rest = it.cloned().collect();
+            break;
+        }
+        let (name, inline) = match a.split_once('=') {
+            Some((n, v)) if n.starts_with("--") => (n, Some(v.to_string())),
+            _ => (a.as_str(), None),
+        };
+        let Some(opt) = task.opts.iter().find(|o| o.name == name) else {
+            let what = if a.starts_with('-') {
+                "unknown option"
+            } else {
+                "unexpected argument"
+            };
+            let hint = if task.passthrough.is_some() {
+                " (arguments for pytest go after --)"
+            } else {
+                ""
+            };
+            return Err(format!("{}: {what} {a:?}{hint}", task.name));
+        };
+        let value = match (opt.metavar, inline) {
+            (None, None) => None,
+            (None, Some(_)) => return Err(format!("{}: {name} takes no value", task.name)),
+            (Some(_), Some(v)) => Some(v),
+            (Some(m), None) => match it.next() {
+                Some(v) => Some(v.clone()),
+                None => return Err(format!("{}: {name} needs a value {m}", task.name)),
+            },
+        };
+        out.opts.push((opt.name, value));
+    }
+    Ok(out)
+}
+
+/// The usage text, from [`TASKS`].
+pub fn usage() -> String {
+    let mut u = String::from("usage: cargo xtask <task> [options]\n\ntasks:\n");
+    for t in TASKS {
+        let mut line = format!("  {}", t.name);
+        for o in t.opts {
+            match o.metavar {
+                Some(m) => line.push_str(&format!(" [{} {m}]", o.name)),
+                None => line.push_str(&format!(" [{}]", o.name)),
+            }
+        }
+        if t.passthrough.is_some() {
+            line.push_str(" [-- ARGS]");
+        }
+        u.push_str(&format!("{line}\n      {}\n", t.about));
+        for o in t.opts {
+            u.push_str(&format!("      {}: {}\n", o.name, o.help));
+        }
+        if let Some(p) = t.passthrough {
+            u.push_str(&format!("      -- ARGS: passed to {p}\n"));
+        }
+    }
+    u
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("fmu") => fmu::build().map(|p| println!("wrote {}", p.display())),
-        Some("test") => test(&args[1..]),
-        Some("demo") => demo(),
-        Some("bench") => bench::bench(&args[1..]),
-        _ => {
-            eprintln!("usage: cargo xtask <fmu | test [pytest args] | demo | bench [--steps N]>");
+    let Some(first) = args.first() else {
+        eprint!("{}", usage());
+        return ExitCode::from(2);
+    };
+    if matches!(first.as_str(), "help" | "-h" | "--help") {
+        print!("{}", usage());
+        return ExitCode::SUCCESS;
+    }
+    let Some(task) = TASKS.iter().find(|t| t.name == first) else {
+        eprintln!("xtask: unknown task {first:?}\n");
+        eprint!("{}", usage());
+        return ExitCode::from(2);
+    };
+    if args[1..].iter().any(|a| a == "-h" || a == "--help") && !args[1..].contains(&"--".into()) {
+        print!("{}", usage());
+        return ExitCode::SUCCESS;
+    }
+    let parsed = match parse(task, &args[1..]) {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("xtask: {e}\n");
+            eprint!("{}", usage());
             return ExitCode::from(2);
         }
     };
-    match result {
+    match (task.run)(&parsed) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("xtask: {e}");
@@ -77,21 +259,31 @@ fn venv() -> Result<PathBuf, String> {
         return Ok(python);
     }
     let base = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    let packages = wanted
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
+        .count();
+    eprintln!(
+        "xtask: setting up target/venv with the {packages} pinned packages of {PYTHON_REQUIREMENTS} (once, and again when that file changes; pip reports each package)"
+    );
     run(Command::new(base).args(["-m", "venv"]).arg(&dir))?;
     run(Command::new(&python).args([
         "-m",
         "pip",
         "install",
-        "--quiet",
+        "--progress-bar",
+        "off",
         "--disable-pip-version-check",
         "-r",
         PYTHON_REQUIREMENTS,
     ]))?;
+    eprintln!("xtask: target/venv is ready");
     std::fs::write(&stamp, wanted).map_err(|e| e.to_string())?;
     Ok(python)
 }
 
-fn test(pytest_args: &[String]) -> Result<(), String> {
+fn test(args: &Args) -> Result<(), String> {
+    let pytest_args = &args.rest;
     run(cargo().args(["fmt", "--all", "--check"]))?;
     run(cargo().args([
         "clippy",
@@ -111,10 +303,65 @@ fn test(pytest_args: &[String]) -> Result<(), String> {
 }
 
 fn demo() -> Result<(), String> {
+    eprintln!("xtask: demo: 1/3 building and packing the FMU");
     let fmu = fmu::build()?;
+    eprintln!("xtask: demo: 2/3 the Python environment");
     let python = venv()?;
+    eprintln!(
+        "xtask: demo: 3/3 the paper's scenarios through fmpy (tools/demo.py reports each simulation)"
+    );
     run(Command::new(python)
         .args(["tools/demo.py", "--fmu"])
         .arg(&fmu)
         .args(["--out", "target/demo", "--docs", "docs"]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn task(name: &str) -> &'static Task {
+        TASKS.iter().find(|t| t.name == name).unwrap()
+    }
+
+    fn args(a: &[&str]) -> Vec<String> {
+        a.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn options_are_read_in_both_spellings_and_the_rest_after_the_separator() {
+        let p = parse(task("bench"), &args(&["--steps", "5000", "--rounds=2"])).unwrap();
+        assert_eq!(p.number("--steps", 1000, 1).unwrap(), 5000);
+        assert_eq!(p.number("--rounds", 1, 3).unwrap(), 2);
+        assert!(p.flag("--steps") && p.rest.is_empty());
+        let p = parse(task("bench"), &[]).unwrap();
+        assert_eq!(p.number("--steps", 1000, 200_000).unwrap(), 200_000);
+        let p = parse(task("test"), &args(&["--", "-k", "alias", "--x"])).unwrap();
+        assert_eq!(p.rest, args(&["-k", "alias", "--x"]));
+        assert!(p.opts.is_empty());
+    }
+
+    #[test]
+    fn anything_not_in_the_table_is_refused_by_name() {
+        for t in TASKS {
+            let e = parse(t, &args(&["--some-unknown-flag"])).unwrap_err();
+            assert!(e.contains("--some-unknown-flag"), "{e}");
+        }
+        let e = parse(task("bench"), &args(&["--steps=1e3"]))
+            .unwrap()
+            .number("--steps", 1000, 1)
+            .unwrap_err();
+        assert!(e.contains("--steps"), "{e}");
+        assert!(parse(task("bench"), &args(&["--rounds"])).is_err());
+        assert!(parse(task("demo"), &args(&["--", "x"])).is_err());
+    }
+
+    #[test]
+    fn task_names_are_unique_and_the_usage_names_them_all() {
+        let u = usage();
+        for (i, t) in TASKS.iter().enumerate() {
+            assert!(TASKS[..i].iter().all(|o| o.name != t.name), "{}", t.name);
+            assert!(u.contains(&format!("  {}", t.name)), "{}", t.name);
+        }
+    }
 }
