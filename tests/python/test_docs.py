@@ -107,7 +107,7 @@ def test_every_relative_link_in_markdown_resolves():
 
 #: `docs/algorithms.md §3.3`, `algorithms.md §9.5`, `docs/fmi-conformance.md §6b`, and the
 #: `source` attribute form without the sign, `docs/algorithms.md 2.1`.
-CITE = re.compile(r"((?:docs/)?(?:[a-z0-9-]+/)?[a-z0-9-]+\.md)(?:\]\([^)]*\))?,?\s+(§\s?)?(\d+[a-z]?(?:\.\d+)*)")
+CITE = re.compile(r"((?:docs/)?(?:[a-z0-9-]+/)?[a-z0-9-]+\.md)(?:\]\(([^)#]*)[^)]*\))?,?\s+(§\s?)?(\d+[a-z]?(?:\.\d+)*)")
 NAMED_CITE = re.compile(r"((?:docs/)?[a-z0-9-]+\.md) §([A-Z][A-Za-z]+)")
 
 
@@ -129,12 +129,12 @@ def test_every_section_cite_resolves():
             continue
         rel = path.relative_to(ROOT)
         for m in CITE.finditer(text):
-            page, sign, number = m.group(1), m.group(2), m.group(3).rstrip(".")
+            page, link, sign, number = m.group(1), m.group(2), m.group(3), m.group(4).rstrip(".")
             if not sign and not page.startswith("docs/"):
                 continue  # "foo.md 3" without § is not a cite unless it names docs/
             if page in {"README.md"} and not sign:
                 continue
-            target = cited_page(path, page)
+            target = (path.parent / link).resolve() if link else cited_page(path, page)
             count += 1
             if not target.exists():
                 bad.append(f"{rel}: cites {page} §{number}: {target.relative_to(ROOT)} does not exist")
