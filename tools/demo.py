@@ -90,7 +90,7 @@ PAPER_TABLE6 = {
 PAPER_VOR_ERROR = {"classical": 46.57, "adaptive": 9.54, "optimal": 23.71, "cnsBased": 8.03}
 
 # --------------------------------------------------------------------------------------------
-# Why our numbers differ, from docs/algorithms.md §9 (the reference simulations of the spec).
+# Why our numbers differ, from docs/algorithms.md §9.
 
 REASONS = {
     "classical": (
@@ -628,8 +628,8 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
     r.p("[P] is the paper *Central Nervous System (CNS) Based Motion Control*; its numbers below "
         "are quoted from its text. Every other number is measured by that command on that FMU; "
         "`tests/python/test_report.py` reruns step4 and checks the committed Table 5 against the "
-        "FMU. The reasons given for differences are those of the project's specification "
-        "(docs/algorithms.md §9, the reproduction notes).")
+        "FMU. The reasons given for differences are those of [algorithms.md](algorithms.md) §9 "
+        "(the reproduction notes); the bibliography is [references.md](references.md).")
 
     # ---- runs
     r.h(2, "Runs")

@@ -148,11 +148,10 @@ def figure():
         ("aerospace", {"x": (1, 0), "y": (0, -1), "z": (0, -1)}, "y right", "z down", -1),
     ]
     for col, (title, d, ylab, zlab, zsign) in enumerate(frames):
-        for row, view in enumerate(("side view (driver looks to +x, right of the picture)",
-                                    "top view")):
+        for row, view in enumerate(("side view, from the right", "top view, from above")):
             ax = axes[row][col]
             ax.set_xlim(-2.2, 2.6)
-            ax.set_ylim(-2.0, 2.0)
+            ax.set_ylim(-2.4, 2.0)
             ax.set_aspect("equal")
             ax.axis("off")
             ax.add_patch(Rectangle((-1.6, -0.5), 3.2, 1.0, fill=False, lw=1.5, color="0.4"))
@@ -172,17 +171,18 @@ def figure():
                     pitch = "+pitch: nose down\n(y points into the page)"
                 else:
                     pitch = "+pitch: nose up\n(y points out of the page)"
-                ax.text(-2.1, -1.6, pitch, fontsize=9)
+                ax.text(0.9, -2.2, pitch, fontsize=9)
             else:
                 arrow(0, d["y"][1], ylab, "tab:green")
                 if zsign > 0:
                     yaw = "+yaw: nose left\n(z points out of the page)"
                 else:
                     yaw = "+yaw: nose right\n(z points into the page)"
-                ax.text(-2.1, -1.6, yaw, fontsize=9)
+                ax.text(0.9, -2.2, yaw, fontsize=9)
             ax.set_title(f"{title}: {view}", fontsize=9)
-    fig.suptitle("Axes of every vector input and output, chosen by `frame` (right-handed; "
-                 "+roll: right side down in both)", fontsize=10)
+    fig.suptitle("The axes of every vector input and output, chosen by the parameter frame\n"
+                 "(both right-handed; the driver looks along +x; +roll: right side down in both)",
+                 fontsize=10)
     fig.tight_layout()
     FIGURE.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(FIGURE, format="svg", metadata={"Date": None})

@@ -134,7 +134,9 @@ def test_every_section_cite_resolves():
                 continue  # "foo.md 3" without § is not a cite unless it names docs/
             if page in {"README.md"} and not sign:
                 continue
-            target = (path.parent / link).resolve() if link else cited_page(path, page)
+            # a markdown link in code (tools/demo.py writes docs/*.md) is relative to docs/
+            base = path.parent if path.suffix == ".md" else DOCS
+            target = (base / link).resolve() if link else cited_page(path, page)
             count += 1
             if not target.exists():
                 bad.append(f"{rel}: cites {page} §{number}: {target.relative_to(ROOT)} does not exist")
