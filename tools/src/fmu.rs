@@ -178,7 +178,7 @@ pub fn build() -> Result<PathBuf, String> {
     )?;
     add(
         "documentation/index.html",
-        documentation(&xml).as_bytes(),
+        documentation(&xml)?.as_bytes(),
         0o644,
     )?;
     for (name, text) in licenses()? {
@@ -199,18 +199,81 @@ fn html_escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// `documentation/index.html`, generated from the variable table of the same build.
-fn documentation(xml: &str) -> String {
+/// The attributes of the `<fmiModelDescription>` element of `xml`, XML-unescaped.
+fn model_attributes(xml: &str) -> Vec<(String, String)> {
+    let mut reader = quick_xml::Reader::from_str(xml);
+    loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Start(e)) | Ok(quick_xml::events::Event::Empty(e))
+                if e.name().as_ref() == "fmiModelDescription" =>
+            {
+                return e
+                    .attributes()
+                    .filter_map(Result::ok)
+                    .filter_map(|a| {
+                        let value = a
+                            .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                            .ok()?
+                            .into_owned();
+                        Some((a.key.as_ref().to_string(), value))
+                    })
+                    .collect();
+            }
+            Ok(quick_xml::events::Event::Eof) | Err(_) => return Vec::new(),
+            _ => {}
+        }
+    }
+}
+
+/// The "Conventions" section of docs/interface.md (between its `conventions begin` and
+/// `conventions end` markers) as HTML, so that the FMU's page and the docs share one text.
+fn conventions() -> Result<String, String> {
+    let path = root().join("docs/interface.md");
+    let page = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let section = page
+        .split("<!-- conventions begin")
+        .nth(1)
+        .and_then(|s| s.split_once("-->"))
+        .map(|(_, s)| s)
+        .and_then(|s| s.split("<!-- conventions end -->").next())
+        .ok_or_else(|| format!("{}: no conventions begin/end markers", path.display()))?;
+    // Links between the docs pages do not exist inside the FMU: keep their text only.
+    let parser = pulldown_cmark::Parser::new_ext(section, pulldown_cmark::Options::ENABLE_TABLES)
+        .filter(|e| {
+            !matches!(
+                e,
+                pulldown_cmark::Event::Start(pulldown_cmark::Tag::Link { .. })
+                    | pulldown_cmark::Event::End(pulldown_cmark::TagEnd::Link)
+            )
+        });
+    let mut html = String::new();
+    pulldown_cmark::html::push_html(&mut html, parser);
+    let figure = root().join("docs/figures/axes.svg");
+    let svg = std::fs::read_to_string(&figure).map_err(|e| format!("{}: {e}", figure.display()))?;
+    let svg = svg
+        .find("<svg")
+        .map(|i| &svg[i..])
+        .ok_or_else(|| format!("{}: not an SVG", figure.display()))?;
+    html.push_str("<figure>");
+    html.push_str(svg);
+    html.push_str("<figcaption>The ISO 8855 and aerospace axes (docs/figures/axes.svg)</figcaption></figure>\n");
+    Ok(html)
+}
+
+/// `documentation/index.html`, generated from the same sources as docs/interface.md: the
+/// variable table of this build (modelDescription/) and the conventions section of the page.
+fn documentation(xml: &str) -> Result<String, String> {
+    let attrs = model_attributes(xml);
     let attr = |k: &str| {
-        xml.split(&format!("{k}=\""))
-            .nth(1)
-            .and_then(|s| s.split('"').next())
-            .unwrap_or("")
-            .to_string()
+        attrs
+            .iter()
+            .find(|(key, _)| key == k)
+            .map(|(_, v)| v.clone())
+            .unwrap_or_default()
     };
     let mut h = String::new();
     h.push_str("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>MotionCueing FMU</title>\n");
-    h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;font-size:90%;vertical-align:top}th{background:#eee}</style></head><body>\n");
+    h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;font-size:90%;vertical-align:top}th{background:#eee}figure svg{max-width:100%;height:auto}</style></head><body>\n");
     h.push_str("<h1>MotionCueing</h1>\n");
     h.push_str(&format!("<p>{}</p>\n", html_escape(&attr("description"))));
     h.push_str(&format!(
@@ -228,6 +291,7 @@ fn documentation(xml: &str) -> String {
          vestibulo-ocular reflex). Vectors are in the axes chosen by <code>frame</code>; angles are in radians on the wire and \
          displayed in degrees.</p>\n",
     );
+    h.push_str(&conventions()?);
     h.push_str("<h2>Variables</h2>\n<table><tr><th>name</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
     for v in VARIABLES.iter() {
         let num = |x: f64| {
@@ -256,7 +320,7 @@ fn documentation(xml: &str) -> String {
         ));
     }
     h.push_str("</table>\n<h2>Licenses</h2><p>See <code>licenses/</code>: the FMU's own license and those of the Rust crates compiled into the binary.</p>\n</body></html>\n");
-    h
+    Ok(h)
 }
 
 /// Our license and the license files of every crate linked into the library.
