@@ -95,22 +95,19 @@ PAPER_VOR_ERROR = {"classical": 46.57, "adaptive": 9.54, "optimal": 23.71, "cnsB
 REASONS = {
     "classical": (
         "docs/algorithms.md §9.1: with [P] Table 3 (ζ = 0.75, ω_n = 1 rad/s), unity scale, the "
-        "Reid–Nahon attitude feedback and the small-angle tilt, the spec's reference simulation "
-        "gives +2.06/−2.11 m surge, +0.18/−0.80 m heave and +24.0/−0.66° pitch. "
-        "[P]'s +24.4/−1.00° and +0.20/−0.81 m are matched by ζ = 0.7 instead (+24.4/−1.08°, "
-        "+0.21/−0.81 m), so [P] probably ran with a damping other than its Table 3 prints; "
-        "we keep Table 3."
+        "Reid–Nahon attitude feedback and the small-angle tilt give the numbers above. "
+        "[P]'s +24.4/−1.00° and +0.20/−0.81 m are matched better by ζ = 0.7 (+24.4/−1.1°, "
+        "+0.21/−0.81 m on this FMU, the variants of docs/algorithms.md §9.0), so [P] probably "
+        "ran with a damping other than its Table 3 prints; we keep Table 3."
     ),
     "adaptive": (
         "docs/algorithms.md §9.2: [P] gives no adaptive weights or initial values; our calibration "
         "(d = 1.5, e = 1, P_λ = 1, P_γ = 2, every W, G, ρ = 1, heave k = (0, 1, 1.5) with λ_z "
-        "frozen) gives +0.184/−0.192 m surge and +0.022/−0.806 m heave in the spec's reference "
-        "simulation."
+        "frozen) gives the numbers above."
     ),
     ("optimal", "pitch"): (
-        "Pitch: the same weights reproduce the surge but give +14.1/−2.3° in the spec's "
-        "reference simulation; the tilt is held long (12° at 20 s), set by the 80 s "
-        "canal-adaptation pole (§9.3)."
+        "Pitch: the same weights reproduce the surge but give about 1° more pitch; the tilt is "
+        "held long, set by the 80 s canal-adaptation pole (§9.3)."
     ),
     ("optimal", "heave"): (
         "Heave: the linear pitch/surge LQ produces none (§9.3). [P]'s +0.35/−0.39 m "
@@ -121,15 +118,15 @@ REASONS = {
     ),
     "optimal": (
         "docs/algorithms.md §9.3: [P] gives no LQ weights; ours are the calibration of §4.3 "
-        "(Q = diag(5, 1), R = diag(1, 3), R_d = diag(0.1, 3, 1), γ = 0.3, K'_OTO = 1), which "
-        "gives +1.21/−1.20 m surge in the spec's reference simulation."
+        "(Q = diag(5, 1), R = diag(1, 3), R_d = diag(0.1, 3, 1), γ = 0.3, K'_OTO = 1), chosen "
+        "to reproduce [P]'s surge."
     ),
     "cnsBased": (
         "docs/algorithms.md §9.4 and §5.2: [P]'s Table 2 (its CNS parameters) is missing, so the "
         "observer gains it used are unknown. With the Merfeld-lab gains (Rader, Oman and "
-        "Merfeld 2009; our default) and the §5.4 wiring, the spec's reference simulation gives "
-        "±0.10 m surge, +0.02/−0.54 m heave and +22.3/−0.11° pitch; the Observer set gives "
-        "±0.12 m and −0.64 m. Neither set reaches [P]'s ±0.07 m and −0.39 m."
+        "Merfeld 2009; our default) and the §5.4 wiring give the numbers above; the MIT Observer "
+        "gains give ±0.11 m surge and −0.64 m heave on this FMU (the variants of "
+        "docs/algorithms.md §9.0). Neither set reaches [P]'s ±0.07 m and −0.39 m."
     ),
 }
 
