@@ -71,6 +71,28 @@ def range_text(var):
     return f"[{lo if lo is not None else '−∞'}, {hi if hi is not None else '+∞'}]"
 
 
+def frame_of(name, causality, kind):
+    """The axes a variable's value is expressed in (docs/interface.md, Conventions)."""
+    if kind != "Real":
+        return ""
+    if name.startswith("vehicle.acceleration.") or name.startswith("vehicle.angularVelocity."):
+        return "vehicle body, `frame`"
+    if name.startswith("vehicle.attitude."):
+        return "Euler 3-2-1, `frame`"
+    if name.startswith("perception.error."):
+        return "norm (no sign)"
+    if name.startswith("perception."):
+        return "head, `frame`"
+    if causality == "output" and (name.startswith("platform.") or name.startswith("fd301.")):
+        leaf = name.rsplit(".", 1)[1]
+        if leaf in ("roll", "pitch", "yaw"):
+            return "Euler 3-2-1, `frame`" if ".velocity." not in name else "Euler rate, `frame`"
+        return "ground, `frame`"
+    if name.startswith("cns.headOffset."):
+        return "platform body, `frame`"
+    return ""
+
+
 def cell(text):
     return (text or "").replace("|", "\\|").replace("\n", " ").strip()
 
@@ -94,11 +116,12 @@ def block():
             else:
                 role = causality
             rows.append(
-                "| `{}` | {} | {} | {} | {} | {} | {} | {} |".format(
+                "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} |".format(
                     var.get("name"),
                     role,
                     var.get("declaredType", kind),
                     cell(var.get("unit", "")),
+                    frame_of(var.get("name"), causality, kind),
                     cell(start_text(var, kind, enums)),
                     cell(range_text(var)),
                     cell(var.get("description")),
@@ -111,13 +134,15 @@ def block():
             "",
             f"From `modelDescription/variables/{path.name}`, {len(rows)} variables.",
             "",
-            "| name | causality | type | unit | start | range | meaning | source |",
-            "|---|---|---|---|---|---|---|---|",
+            "| name | causality | type | unit | axes | start | range | meaning | source |",
+            "|---|---|---|---|---|---|---|---|---|",
             *rows,
             "",
         ]
     out.insert(2, f"{total} variables in all. Units are those on the wire (SI, radians); "
-               "angles show their value in degrees beside it.\n")
+               "angles show their value in degrees beside it. \"axes\" says in which axes a vector "
+               "component is expressed: all of them follow `frame` ([Conventions](#conventions)), "
+               "so their signs are those of the frame table.\n")
     out.append(END)
     return "\n".join(out)
 
