@@ -639,11 +639,13 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
         "Fig. 13 with the release of §9.5 item 8). Reproduction settings of docs/interface.md: "
         f"`frame` = aerospace, every `platform.limit.*` (positions, velocities, accelerations) = "
         f"{rep['platform.limit.surge']:g}, `tilt.rateLimit` = {rep['tilt.rateLimit']:g} rad/s: the "
-        "runs measure the workspace each algorithm needs. All other parameters at their defaults.",
+        "runs measure the workspace each algorithm needs. Every other algorithm parameter is the "
+        "paper's, from the preset `presets/paper.ssv` (an SSP parameter-value file, also in the "
+        "FMU's `resources/`).",
         "**rampStepRamp2**: `vehicle.acceleration.x` 0 until 1 s, linear to 2 m/s² at 2 s, held to "
         "6 s, linear to 0 at 7 s, 20 s (the paper's Fig. 15, the VOR experiment). Settings: "
         "`frame` = aerospace, `tilt.rateLimit` = 100 rad/s (the paper's filters have no rate "
-        "limit), and the platform's own envelope: "
+        "limit), the algorithm parameters of `presets/paper.ssv`, and the platform's own envelope: "
         + ("**on the FD301** (`fd301.enabled` = true, `fd301.limit.*` defaults), as in the paper."
            if on_fd301 else
            "**on the 6-DOF platform** with the default `platform.limit.*`. The paper ran this "

@@ -5,8 +5,12 @@ drive the packed FMU with exactly the same inputs.
 """
 
 import math
+import pathlib
+import sys
 
 import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
 AXES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
@@ -33,10 +37,34 @@ def stop_time(name):
     return SCENARIOS[name][1]
 
 
+#: The paper's parameter values (presets/paper.ssv, an SSP parameter-value file; also packed in
+#: the FMU's resources/): the reproduction applies them, so that it reproduces [P] whatever the
+#: FMU's defaults are.
+PAPER_PRESET = pathlib.Path(__file__).resolve().parents[1] / "presets" / "paper.ssv"
+
+
+def paper_values():
+    """presets/paper.ssv as fmpy start values (Enumerations by their integer)."""
+    import ssp
+
+    values = ssp.read(PAPER_PRESET)
+    enums = {}
+    params = ssp.model_parameters()
+    items = ssp.enumeration_items()
+    for name, v in values.items():
+        p = params.get(name)
+        if p is None:
+            raise KeyError(f"{PAPER_PRESET}: the FMU has no parameter {name!r}")
+        if p["type"] == "Enumeration":
+            enums[name] = {item: value for value, item in items[p["declaredType"]].items()}
+    return ssp.fmi_values(values, enums)
+
+
 def reproduction_settings():
     """docs/interface.md: reproducing Table 5 measures the workspace an algorithm needs, so every
-    platform.limit.* is 100 (m, rad, and their rates) and tilt.rateLimit is 100 rad/s."""
-    values = {"frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0}
+    platform.limit.* is 100 (m, rad, and their rates) and tilt.rateLimit is 100 rad/s; every
+    other algorithm parameter is the paper's (presets/paper.ssv)."""
+    values = {**paper_values(), "frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0}
     for axis in AXES:
         values[f"platform.limit.{axis}"] = 100.0
         values[f"platform.limit.velocity.{axis}"] = 100.0
@@ -59,5 +87,6 @@ def experiment_settings(fd301=False):
     Aerospace axes (the paper's signs) and no tilt-rate limit, as the paper's filters have none
     (docs/algorithms.md §9.1, §9.2), but the platform keeps its own envelope, because the experiment
     ran on a real platform: the FD301 and its `fd301.limit.*` defaults with `fd301=True`, the
-    6-DOF `platform.limit.*` defaults otherwise."""
-    return {"frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0, "fd301.enabled": bool(fd301)}
+    6-DOF `platform.limit.*` defaults otherwise. The algorithm parameters are the paper's
+    (presets/paper.ssv)."""
+    return {**paper_values(), "frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0, "fd301.enabled": bool(fd301)}

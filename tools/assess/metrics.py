@@ -15,6 +15,7 @@ rad, rates in rad/s, specific force in m/s².
 import math
 
 import numpy as np
+import scipy.fft
 
 #: Gravity of the FMU (src/frames.rs), m/s².
 GRAVITY = 9.81
@@ -90,21 +91,34 @@ def vehicle_head_motion(inputs, acceleration_kind="kinematic"):
     return a, w
 
 
-def platform_head_motion(out, dt, head_offset=(0.0, 0.0, 0.0)):
+def gravity_vector(frame="iso8855"):
+    """g_I in the inertial axes of `frame`: (0, 0, −g) in ISO 8855 (z up), (0, 0, g) in
+    aerospace axes (z down)."""
+    return np.array([0.0, 0.0, -GRAVITY if frame == "iso8855" else GRAVITY])
+
+
+def platform_head_motion(out, dt, head_offset=(0.0, 0.0, 0.0), frame="iso8855"):
     """(specific force (N, 3), angular velocity (N, 3)) the platform gives at the head, ISO
     8855 (the FMU run with frame = iso8855), docs/algorithms.md §6:
 
         f = L_ISᵀ (S̈ − g_I) + ω̇ × r + ω × (ω × r),   ω = T⁻¹(β) β̇,
 
     S̈ and β̈ by central differences of platform.velocity.* (np.gradient), r the head offset
-    in platform body axes (cns.headOffset.*)."""
+    in platform body axes (cns.headOffset.*). `frame`: the FMU's `frame` of the run (the
+    equation holds in either right-handed axes, only g_I differs)."""
     pos_rate = np.stack([np.asarray(out[f"platform.velocity.{a}"], float) for a in PLATFORM_AXES[:3]], 1)
     att = np.stack([np.asarray(out[f"platform.{a}"], float) for a in PLATFORM_AXES[3:]], 1)
     att_rate = np.stack([np.asarray(out[f"platform.velocity.{a}"], float) for a in PLATFORM_AXES[3:]], 1)
-    acc = np.gradient(pos_rate, dt, axis=0)
-    L = body_to_inertial(att[:, 0], att[:, 1], att[:, 2])
-    g_i = np.array([0.0, 0.0, -GRAVITY])
-    f = np.einsum("nji,nj->ni", L, acc - g_i)
+    v = np.gradient(pos_rate, dt, axis=0) - gravity_vector(frame)
+    # L_ISᵀ v = R_x(φ)ᵀ R_y(θ)ᵀ R_z(ψ)ᵀ v, one rotation after the other
+    sf, cf = np.sin(att[:, 0]), np.cos(att[:, 0])
+    st, ct = np.sin(att[:, 1]), np.cos(att[:, 1])
+    sp, cp = np.sin(att[:, 2]), np.cos(att[:, 2])
+    x1 = cp * v[:, 0] + sp * v[:, 1]
+    y1 = -sp * v[:, 0] + cp * v[:, 1]
+    x2 = ct * x1 - st * v[:, 2]
+    z2 = st * x1 + ct * v[:, 2]
+    f = np.stack([x2, cf * y1 + sf * z2, -sf * y1 + cf * z2], axis=1)
     w = euler_rates_to_body(att[:, 0], att[:, 1], att_rate)
     r = np.asarray(head_offset, float)
     if np.any(r):
@@ -157,9 +171,9 @@ def delay(vehicle, platform, dt, max_lag=MAX_LAG):
     m = int(round(max_lag / dt))
     n = len(v)
     # full cross-correlation by FFT: c[k] = Σ_t v[t] p[t + k]
-    size = 1 << (2 * n - 1).bit_length()
-    spec = np.fft.rfft(p, size) * np.conj(np.fft.rfft(v, size))
-    c = np.fft.irfft(spec, size)
+    size = scipy.fft.next_fast_len(n + m + 1, real=True)  # no wrap-around within ±m
+    spec = scipy.fft.rfft(p, size) * np.conj(scipy.fft.rfft(v, size))
+    c = scipy.fft.irfft(spec, size)
     lags = np.arange(-m, m + 1)
     # Pearson correlation on the overlap of each lag: v[t] with t in [max(0, −k), n − max(0, k))
     cv = np.concatenate([[0.0], np.cumsum(v * v)])
@@ -187,13 +201,16 @@ def envelope(params, defaults):
     return {a: get(f"platform.limit.{a}") for a in PLATFORM_AXES}
 
 
-def assess_run(inputs, out, dt, limits, head_offset=(0.0, 0.0, 0.0), acceleration_kind="kinematic"):
-    """Every metric of one run (ISO 8855 axes), a flat dict; see METRIC_DOC for the keys."""
+def assess_run(inputs, out, dt, limits, head_offset=(0.0, 0.0, 0.0), acceleration_kind="kinematic", signals=None):
+    """Every metric of one run (ISO 8855 axes), a flat dict; see METRIC_DOC for the keys.
+    `signals`, a dict, receives the smoothed cues (N, 3): force/rate of vehicle/platform."""
     fv, wv = vehicle_head_motion(inputs, acceleration_kind)
     fp, wp = platform_head_motion(out, dt, head_offset)
     rest = np.array([0.0, 0.0, GRAVITY])
     cv, cp = smooth(fv - rest, dt), smooth(fp - rest, dt)
     rv, rp = smooth(wv, dt), smooth(wp, dt)
+    if signals is not None:
+        signals.update({"force.vehicle": cv, "force.platform": cp, "rate.vehicle": rv, "rate.platform": rp})
     m = {}
     fc = false_cues(cv, cp, FORCE_THRESHOLD)
     rc = false_cues(rv, rp, RATE_THRESHOLD)

@@ -181,6 +181,9 @@ pub fn build() -> Result<PathBuf, String> {
         documentation(&xml).as_bytes(),
         0o644,
     )?;
+    for (name, data) in presets()? {
+        add(&format!("resources/{name}"), &data, 0o644)?;
+    }
     for (name, text) in licenses()? {
         add(
             &format!("documentation/licenses/{name}"),
@@ -190,6 +193,29 @@ pub fn build() -> Result<PathBuf, String> {
     }
     zip.finish().map_err(|e| e.to_string())?;
     Ok(path)
+}
+
+/// The parameter presets of `presets/` (SSP parameter-value files, `*.ssv`), sorted by name,
+/// for the FMU's `resources/`: `paper.ssv` (the paper's values) and one per platform tuning.
+fn presets() -> Result<Vec<(String, Vec<u8>)>, String> {
+    let dir = root().join("presets");
+    let mut out = Vec::new();
+    for entry in std::fs::read_dir(&dir).map_err(|e| format!("{}: {e}", dir.display()))? {
+        let path = entry.map_err(|e| e.to_string())?.path();
+        if path.extension().and_then(|e| e.to_str()) == Some("ssv") {
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            let data = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            out.push((name, data));
+        }
+    }
+    out.sort();
+    if !out.iter().any(|(n, _)| n == "paper.ssv") {
+        return Err(format!(
+            "{} has no paper.ssv (python tools/ssp.py paper writes it)",
+            dir.display()
+        ));
+    }
+    Ok(out)
 }
 
 fn html_escape(s: &str) -> String {

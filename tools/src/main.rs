@@ -6,8 +6,10 @@
 //! - `demo` — the FMU, then the paper's scenarios through fmpy into `target/demo/`, and the
 //!   committed copy `docs/reproduction.md` (with `docs/figures/`);
 //! - `bench` — the FMU through its C API: time per step of every algorithm, the Python peer,
-//!   the Riccati design time and the allocation count, into `target/bench/report.md`.
+//!   the Riccati design time and the allocation count, into `target/bench/report.md`;
+//! - `assess`, `tune` — cue quality on the user's platform (`assess.rs`).
 
+mod assess;
 mod bench;
 mod fmu;
 mod png;
@@ -25,8 +27,12 @@ fn main() -> ExitCode {
         Some("test") => test(&args[1..]),
         Some("demo") => demo(),
         Some("bench") => bench::bench(&args[1..]),
+        Some("assess") => assess::assess(&args[1..]),
+        Some("tune") => assess::tune(&args[1..]),
         _ => {
-            eprintln!("usage: cargo xtask <fmu | test [pytest args] | demo | bench [--steps N]>");
+            eprintln!(
+                "usage: cargo xtask <fmu | test [pytest args] | demo | bench [--steps N] | assess [--envelope k=v,...] | tune --algorithm A [--envelope k=v,...] [--out F.ssv] [--budget S]>"
+            );
             return ExitCode::from(2);
         }
     };

@@ -1,0 +1,455 @@
+"""`cargo xtask assess`: every algorithm of the FMU × {default 6-DOF, FD301, a user envelope}
+over the scenario library (scenarios/) and the OMCT, through the packed FMU.
+
+    python tools/assess/assess.py --fmu target/fmu/MotionCueing.fmu --out target/assess \
+        [--docs docs] [--envelope key=value,...] [--workers N] [--no-omct]
+
+Writes OUT/report.md with OUT/figures/*.png (tables of the cue metrics of docs/metrics.md per
+scenario, the worst false cues as traces, the OMCT of docs/omct.md as tables and Bode plots,
+a ranking); with --docs DIR also DIR/assessment.md with DIR/figures/assess_*.png.
+
+--envelope: the user's platform, comma-separated `name=value` pairs of FMU parameters
+(`platform.limit.surge=0.5`, `fd301.enabled=true`, ...) and `scale=F`, which multiplies every
+`platform.limit.*` (positions, velocities, accelerations) by F. Default: scale=0.5 (every
+limit halved). --preset FILE.ssv: parameter values applied to every run (an SSP file of
+presets/).
+"""
+
+import argparse
+import math
+import os
+import pathlib
+import shlex
+import shutil
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(ROOT / "scenarios"))
+sys.path.insert(0, str(ROOT / "tools"))
+
+import generate  # noqa: E402
+import metrics  # noqa: E402
+import omct  # noqa: E402
+import ssp  # noqa: E402
+from runner import Case, Fmu, resample  # noqa: E402
+
+DT = 0.001
+DEFAULT_USER_ENVELOPE = "scale=0.5"
+
+#: The outputs a library run records.
+LIBRARY_OUTPUTS = (
+    [f"platform.{a}" for a in metrics.PLATFORM_AXES]
+    + [f"platform.velocity.{a}" for a in metrics.PLATFORM_AXES]
+    + [f"perception.{s}.{q}.{c}" for s in ("simulator", "vehicle") for q in ("specificForce", "angularVelocity") for c in "xyz"]
+    + ["perception.error.specificForce", "perception.error.angularVelocity", "status.limited"]
+)
+OMCT_OUTPUTS = [f"platform.{a}" for a in metrics.PLATFORM_AXES] + [f"platform.velocity.{a}" for a in metrics.PLATFORM_AXES] + ["status.limited"]
+
+
+def parse_value(fmu, name, text):
+    v = fmu.variables.get(name)
+    if v is None:
+        raise SystemExit(f"--envelope: the FMU has no parameter {name!r}")
+    if v.type == "Boolean":
+        if text.lower() not in ("true", "false", "1", "0"):
+            raise SystemExit(f"--envelope: {name} is Boolean, not {text!r}")
+        return text.lower() in ("true", "1")
+    if v.type in ("Integer", "Enumeration"):
+        try:
+            return int(text)
+        except ValueError:
+            if v.type == "Enumeration" and text in fmu.enumeration(name):
+                return text
+            raise SystemExit(f"--envelope: {name} needs an integer, not {text!r}")
+    try:
+        x = float(text)
+    except ValueError:
+        raise SystemExit(f"--envelope: {name} needs a number in SI units, not {text!r}")
+    if not math.isfinite(x):
+        raise SystemExit(f"--envelope: {name} must be finite, not {text!r}")
+    return x
+
+
+def parse_envelope(fmu, spec):
+    """The parameters of an --envelope specification (module docstring)."""
+    values = {}
+    for item in filter(None, (s.strip() for s in spec.split(","))):
+        if "=" not in item:
+            raise SystemExit(f"--envelope: {item!r} is not name=value")
+        name, text = (s.strip() for s in item.split("=", 1))
+        if name == "scale":
+            try:
+                f = float(text)
+            except ValueError:
+                raise SystemExit(f"--envelope: scale needs a number, not {text!r}")
+            if not (f > 0 and math.isfinite(f)):
+                raise SystemExit(f"--envelope: scale must be positive and finite, not {text!r}")
+            for v in fmu.md.modelVariables:
+                if v.name.startswith("platform.limit."):
+                    values[v.name] = fmu.start(v.name) * f
+        else:
+            values[name] = parse_value(fmu, name, text)
+    return values
+
+
+def envelopes(fmu, user_spec):
+    return {
+        "6-DOF": {},
+        "FD301": {"fd301.enabled": True},
+        "user": parse_envelope(fmu, user_spec),
+    }
+
+
+def library():
+    """name -> inputs on the 1 ms grid, in the order of scenarios/generate.py."""
+    return {name: resample(generate.read_csv(ROOT / "scenarios" / f"{name}.csv"), DT) for name in generate.SCENARIOS}
+
+
+class Progress:
+    def __init__(self, total, label):
+        self.total, self.label, self.t0, self.shown = total, label, time.time(), -1
+
+    def __call__(self, done, total, case):
+        pct = int(100 * done / total)
+        if pct // 10 != self.shown // 10 or done == total:
+            self.shown = pct
+            print(f"  {self.label}: {done}/{total} runs ({pct} %), {time.time() - self.t0:.1f} s", flush=True)
+
+
+def worst_trace(signals, limited, m, window=4.0):
+    """The trace of a run's largest false cue relative to its target: (kind, axis, t, vehicle,
+    platform) on ±window s around it (smoothed cues, docs/metrics.md)."""
+    best = None
+    for c in metrics.AXES3:
+        for kind, target, at in (
+            ("wrongWay", metrics.TARGETS["wrongWay"], "wrongWayAt"),
+            ("spurious", metrics.TARGETS["spurious"], "spuriousAt"),
+            ("angularWrongWay", metrics.TARGETS["angularFalse"], "angularWrongWayAt"),
+            ("angularSpurious", metrics.TARGETS["angularFalse"], "angularSpuriousAt"),
+        ):
+            r = m[f"{kind}.{c}"] / target
+            if best is None or r > best[0]:
+                best = (r, kind, c, m[f"{at}.{c}"])
+    _, kind, c, at = best
+    i = metrics.AXES3.index(c)
+    q = "rate" if kind.startswith("angular") else "force"
+    v, p = signals[f"{q}.vehicle"][:, i], signals[f"{q}.platform"][:, i]
+    k0, k1 = max(0, int((at - window) / DT)), min(len(v), int((at + window) / DT))
+    step = 10
+    t = np.arange(k0, k1, step) * DT
+    return {"kind": kind, "axis": c, "at": at, "t": t, "vehicle": v[k0:k1:step], "platform": p[k0:k1:step],
+            "limited": np.asarray(limited)[k0:k1:step]}
+
+
+def run_library(fmu, algorithms, envs, scen, workers, base=None, traces=True, quiet=False):
+    """{(env, algorithm, scenario): metrics} and the traces {(env, algorithm, scenario): trace}."""
+    keys, cases = [], []
+    for env, params in envs.items():
+        for alg in algorithms:
+            for name, inputs in scen.items():
+                keys.append((env, alg, name))
+                cases.append(Case(inputs=inputs, dt=DT, params={**(base or {}), **params, "algorithm": alg},
+                                  outputs=LIBRARY_OUTPUTS, label=f"{env}/{alg}/{name}"))
+    results, trace = {}, {}
+    progress = Progress(len(cases), "library")
+
+    def done(i, total, case):
+        if not quiet:
+            progress(i, total, case)
+
+    # metrics are computed as runs finish, so that outputs are not all held in memory
+    import concurrent.futures
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
+        futures = {pool.submit(fmu.run, c): k for k, c in zip(keys, cases)}
+        for n, f in enumerate(concurrent.futures.as_completed(futures), 1):
+            key = futures[f]
+            out = f.result()
+            env, alg, name = key
+            params = {**(base or {}), **envs[env]}
+            signals = {}
+            m = metrics.assess_run(scen[name], out, DT, metrics.envelope(params, fmu.start),
+                                   head_offset=[params.get(f"cns.headOffset.{c}", fmu.start(f"cns.headOffset.{c}")) for c in "xyz"],
+                                   signals=signals)
+            results[key] = m
+            if traces:
+                trace[key] = worst_trace(signals, out["status.limited"], m)
+            done(n, len(cases), None)
+    return results, trace
+
+
+def run_omct(fmu, algorithms, envs, workers, base=None):
+    """{(env, algorithm): {test: [(ω, gain, phase, linearity)]}}, and the largest limited share."""
+    specs = omct.cases(DT)
+    keys, cases = [], []
+    for env, params in envs.items():
+        for alg in algorithms:
+            for ch, w, inputs, t, u, settle in specs:
+                keys.append((env, alg, ch, float(w), t, u, settle))
+                cases.append(Case(inputs=inputs, dt=DT, params={**(base or {}), **params, **omct.SETTINGS, "algorithm": alg},
+                                  outputs=OMCT_OUTPUTS, label=f"omct {env}/{alg}/{ch}/{w:.3f}"))
+    outs = {}
+    limited = {}
+    import concurrent.futures
+
+    progress = Progress(len(cases), "OMCT")
+    results = {}
+    grouped = {}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
+        futures = {pool.submit(fmu.run, c): k for k, c in zip(keys, cases)}
+        for n, f in enumerate(concurrent.futures.as_completed(futures), 1):
+            env, alg, ch, w, t, u, settle = futures[f]
+            out = f.result()
+            k0 = int(round(settle / DT))
+            limited[(env, alg)] = max(limited.get((env, alg), 0.0), float(np.mean(out["status.limited"][k0:] > 0.5)))
+            grouped.setdefault((env, alg), {})[(ch, w)] = (t, u, settle, {k: out[k] for k in OMCT_OUTPUTS})
+            if len(grouped[(env, alg)]) == len(omct.CHANNELS) * len(omct.FREQUENCIES):
+                results[(env, alg)] = omct.evaluate(grouped.pop((env, alg)), DT)
+            progress(n, len(cases), None)
+    del outs
+    return results, limited
+
+
+# ---- the report ---------------------------------------------------------------------------------
+
+
+def fmt(x, digits=2):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "–"
+    return f"{x:.{digits}f}"
+
+
+def mark(value, target):
+    return f"**{fmt(value)}**" if value > target else fmt(value)
+
+
+def ranking(results, algorithms, env_names):
+    """Per algorithm: scenarios failing a target (over all envelopes), mean perceived error."""
+    rows = []
+    for alg in algorithms:
+        fails = sum(not results[(e, alg, s)]["pass"] for e in env_names for s in generate.SCENARIOS)
+        err = np.mean([results[(e, alg, s)]["perceivedForceRms"] for e in env_names for s in generate.SCENARIOS])
+        rows.append((fails, err, alg))
+    return sorted(rows)
+
+
+def bode_figure(path, omct_results, env, algorithms):
+    fig, axes = plt.subplots(4, 5, figsize=(17, 10), sharex=True)
+    for n, (name, _, _, _, unit) in omct.TESTS.items():
+        col = (n - 1) % 5
+        row = 2 * ((n - 1) // 5)
+        for alg in algorithms:
+            data = omct_results.get((env, alg))
+            if not data:
+                continue
+            w = [r[0] for r in data[n]]
+            axes[row, col].loglog(w, [max(r[1], 1e-6) for r in data[n]], marker=".", label=alg)
+            axes[row + 1, col].semilogx(w, [r[2] for r in data[n]], marker=".", label=alg)
+        axes[row, col].set_title(f"{n}: {name}", fontsize=9)
+        axes[row, col].set_ylabel(f"gain ({unit})", fontsize=8)
+        axes[row + 1, col].set_ylabel("phase (°)", fontsize=8)
+        axes[row + 1, col].set_ylim(-200, 200)
+        for a in (axes[row, col], axes[row + 1, col]):
+            a.grid(True, which="both", alpha=0.3)
+    for a in axes[-1]:
+        a.set_xlabel("ω (rad/s)")
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle(f"OMCT, {env} envelope (aerospace axes, driver reference point)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+    plt.close(fig)
+
+
+def trace_figure(path, results, traces, env, algorithms):
+    fig, axes = plt.subplots(len(algorithms), 1, figsize=(10, 2.6 * len(algorithms)))
+    axes = np.atleast_1d(axes)
+    for ax, alg in zip(axes, algorithms):
+        # the run of this algorithm with the largest false cue relative to its target
+        worst = max(generate.SCENARIOS, key=lambda s: max(
+            results[(env, alg, s)]["wrongWay"] / metrics.TARGETS["wrongWay"],
+            results[(env, alg, s)]["spurious"] / metrics.TARGETS["spurious"],
+            results[(env, alg, s)]["angularFalse"] / metrics.TARGETS["angularFalse"]))
+        tr = traces[(env, alg, worst)]
+        angular = tr["kind"].startswith("angular")
+        scale = 180 / math.pi if angular else 1.0
+        unit = "°/s" if angular else "m/s²"
+        ax.plot(tr["t"], tr["vehicle"] * scale, label="vehicle (smoothed)")
+        ax.plot(tr["t"], tr["platform"] * scale, label="platform at the head (smoothed)")
+        lim = tr["limited"] > 0.5
+        if lim.any():
+            ax.fill_between(tr["t"], 0, 1, where=lim, transform=ax.get_xaxis_transform(), alpha=0.15, color="red", label="status.limited")
+        ax.axvline(tr["at"], color="k", lw=0.5)
+        ax.set_title(f"{alg}: worst false cue in {worst} — {tr['kind']} {tr['axis']}", fontsize=9)
+        ax.set_ylabel(unit)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+    axes[-1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+    plt.close(fig)
+
+
+def report(results, traces, omct_results, omct_limited, algorithms, envs, user_spec, elapsed, workers, fig_dir, fig_prefix, fig_rel, command, preset):
+    env_names = list(envs)
+    lines = ["# Cue assessment", ""]
+    lines += [
+        f"Written by `{command}` (tools/assess/assess.py): every algorithm of the FMU × three "
+        "envelopes over the scenario library ([scenarios/](../scenarios/README.md)) and the OMCT "
+        "([docs/omct.md](omct.md)), through the packed FMU with the fast runner "
+        "(tools/assess/runner.c). Metrics and targets: [docs/metrics.md](metrics.md).",
+        "",
+        f"This run: {len(results)} library runs and {sum(len(omct.CHANNELS) * len(omct.FREQUENCIES) for _ in omct_results)} "
+        f"OMCT runs in {elapsed:.0f} s of wall time with {workers} worker processes.",
+        "",
+        "Envelopes: **6-DOF** — the FMU's defaults (`platform.limit.*`); **FD301** — "
+        "`fd301.enabled = true` only; **user** — `--envelope " + user_spec + "`"
+        + (" (every `platform.limit.*` halved)" if user_spec == DEFAULT_USER_ENVELOPE else "") + ".",
+        "",
+        "Parameters: the FMU's start values" + (f", then the preset `{preset}`" if preset else "")
+        + ", then the envelope, with `algorithm` set per column.",
+        "",
+        "Targets (issue 12): wrong-way ≤ 0.5 m/s², spurious ≤ 1.5 m/s², angular false cue ≤ 3 °/s, "
+        "limited ≤ 10 % of steps. **Bold**: the target is missed.",
+        "",
+        "## Ranking",
+        "",
+        "Sorted by the number of (scenario, envelope) runs that miss a target, then by the mean "
+        "RMS of `perception.error.specificForce` over all runs.",
+        "",
+        "| rank | algorithm | runs missing a target (of " + str(len(env_names) * len(generate.SCENARIOS)) + ") | mean perceived specific-force error (m/s²) |",
+        "|---|---|---|---|",
+    ]
+    for i, (fails, err, alg) in enumerate(ranking(results, algorithms, env_names), 1):
+        lines.append(f"| {i} | {alg} | {fails} | {err:.3f} |")
+    lines.append("")
+    lines += ["## Summary per envelope", "",
+              "Worst value over the library (its scenario in brackets), the largest limited share, "
+              "the mean perceived specific-force and angular-velocity errors.", ""]
+    for env in env_names:
+        lines += [f"### {env}", "", "| algorithm | wrong-way (m/s²) | spurious (m/s²) | angular false (°/s) | limited (%) | perceived f error (m/s²) | perceived ω error (°/s) | runs passing |",
+                  "|---|---|---|---|---|---|---|---|"]
+        for alg in algorithms:
+            rs = {s: results[(env, alg, s)] for s in generate.SCENARIOS}
+
+            def worst(key, scale=1.0, target=None):
+                s = max(rs, key=lambda k: rs[k][key])
+                v = rs[s][key] * scale
+                return (mark(v, target) if target is not None else fmt(v)) + f" ({s})"
+
+            lines.append(
+                f"| {alg} | {worst('wrongWay', target=metrics.TARGETS['wrongWay'])} | "
+                f"{worst('spurious', target=metrics.TARGETS['spurious'])} | "
+                f"{worst('angularFalse', 180 / math.pi, target=3.0)} | "
+                f"{worst('limitedShare', 100, target=10.0)} | "
+                f"{np.mean([r['perceivedForceRms'] for r in rs.values()]):.3f} | "
+                f"{np.degrees(np.mean([r['perceivedRateRms'] for r in rs.values()])):.2f} | "
+                f"{sum(r['pass'] for r in rs.values())}/{len(rs)} |"
+            )
+        lines += ["", f"![Worst false cue of each algorithm, {env}]({fig_rel}/{fig_prefix}traces_{env.replace('-', '').lower()}.png)", ""]
+    lines += ["## Per scenario", "",
+              "Per run: false cues (m/s², °/s), limited share, perceived errors per axis (RMS, x/y/z), "
+              "delay of the specific-force cue (cross-correlation lag on x/y, s), peak envelope use "
+              "(largest |position| / limit over the six axes, the axis in brackets).", ""]
+    for env in env_names:
+        lines += [f"### {env}", "",
+                  "| algorithm | scenario | wrong-way | spurious | angular (°/s) | limited (%) | perceived f x/y/z (m/s²) | perceived ω x/y/z (°/s) | delay x/y (s) | envelope |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        for alg in algorithms:
+            for s in generate.SCENARIOS:
+                m = results[(env, alg, s)]
+                env_axis = max(metrics.PLATFORM_AXES, key=lambda a: m[f"envelope.{a}"])
+                lines.append(
+                    f"| {alg} | {s} | {mark(m['wrongWay'], 0.5)} | {mark(m['spurious'], 1.5)} | "
+                    f"{mark(math.degrees(m['angularFalse']), 3.0)} | {mark(100 * m['limitedShare'], 10.0)} | "
+                    + "/".join(fmt(m[f"perceivedForceRms.{c}"]) for c in "xyz") + " | "
+                    + "/".join(fmt(math.degrees(m[f"perceivedRateRms.{c}"]), 1) for c in "xyz") + " | "
+                    + "/".join(fmt(m[f"forceDelay.{c}"], 3) for c in "xy") + " | "
+                    + f"{fmt(m[f'envelope.{env_axis}'])} ({env_axis}) |"
+                )
+        lines.append("")
+    if omct_results:
+        lines += ["## OMCT", "",
+                  "Gain and phase (°) of the ten tests at the twelve frequencies (docs/omct.md: inputs, "
+                  "outputs, units and what we chose). Phase in (−180°, 180°]. `status.limited` during the "
+                  "measurement windows: the largest share over the 72 runs of an algorithm is given; "
+                  "above 0 the response is not that of the linear filter alone.", ""]
+        for env in env_names:
+            lines += [f"### {env}", "", f"![OMCT Bode plots, {env}]({fig_rel}/{fig_prefix}omct_{env.replace('-', '').lower()}.png)", ""]
+            for alg in algorithms:
+                data = omct_results.get((env, alg))
+                if not data:
+                    continue
+                lines += [f"**{alg}** (largest limited share in a measurement window: {100 * omct_limited[(env, alg)]:.0f} %)", "",
+                          "| test | unit | " + " | ".join(f"{w:.3g}" for w in omct.FREQUENCIES) + " |",
+                          "|---|---|" + "---|" * len(omct.FREQUENCIES)]
+                for n, (name, _, _, _, unit) in omct.TESTS.items():
+                    cells = []
+                    for w, g, p, lin in data[n]:
+                        cells.append(f"{g:.3g} ∠{p:.0f}" + ("" if lin > 0.95 else "*"))
+                    lines.append(f"| {n} {name} | {unit} | " + " | ".join(cells) + " |")
+                lines += ["", "`*`: less than 95 % of the response's variance is at the input frequency (the response is not linear there).", ""]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "MotionCueing.fmu"))
+    ap.add_argument("--out", default=str(ROOT / "target" / "assess"))
+    ap.add_argument("--docs", help="also write DOCS/assessment.md and DOCS/figures/assess_*.png")
+    ap.add_argument("--envelope", default=DEFAULT_USER_ENVELOPE, help="the user envelope (see the module docstring)")
+    ap.add_argument("--preset", help="an SSV parameter file applied to every run")
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--no-omct", action="store_true", help="skip the OMCT")
+    args = ap.parse_args(argv)
+    t0 = time.time()
+    out = pathlib.Path(args.out)
+    fig_dir = out / "figures"
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    fmu = Fmu(args.fmu, out / "work")
+    algorithms = list(fmu.enumeration("algorithm"))
+    envs = envelopes(fmu, args.envelope)
+    base = ssp.read(args.preset) if args.preset else {}
+    print(f"assess: {len(algorithms)} algorithms ({', '.join(algorithms)}) × {len(envs)} envelopes, "
+          f"{len(generate.SCENARIOS)} scenarios{'' if args.no_omct else ' and the OMCT'}, {args.workers} workers", flush=True)
+    scen = library()
+    results, traces = run_library(fmu, algorithms, envs, scen, args.workers, base)
+    omct_results, omct_limited = ({}, {}) if args.no_omct else run_omct(fmu, algorithms, envs, args.workers, base)
+    elapsed = time.time() - t0
+    command = "cargo xtask assess" + ("" if args.envelope == DEFAULT_USER_ENVELOPE else f" --envelope {shlex.quote(args.envelope)}")
+    targets = [(fig_dir, "", "figures", out / "report.md")]
+    if args.docs:
+        d = pathlib.Path(args.docs)
+        (d / "figures").mkdir(parents=True, exist_ok=True)
+        targets.append((d / "figures", "assess_", "figures", d / "assessment.md"))
+    figures = []
+    for env in envs:
+        key = env.replace("-", "").lower()
+        trace_figure(fig_dir / f"traces_{key}.png", results, traces, env, algorithms)
+        figures.append(f"traces_{key}.png")
+        if omct_results:
+            bode_figure(fig_dir / f"omct_{key}.png", omct_results, env, algorithms)
+            figures.append(f"omct_{key}.png")
+    for fdir, prefix, rel, md in targets:
+        if prefix:
+            for name in figures:
+                shutil.copyfile(fig_dir / name, fdir / f"{prefix}{name}")
+        text = report(results, traces, omct_results, omct_limited, algorithms, envs, args.envelope, elapsed,
+                      args.workers, fdir, prefix, rel, command, args.preset)
+        md.write_text(text, encoding="utf-8")
+        print(f"assess: wrote {md}")
+    print(f"assess: {elapsed:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
