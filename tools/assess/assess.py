@@ -19,6 +19,7 @@ import argparse
 import math
 import os
 import pathlib
+import resource
 import shlex
 import shutil
 import sys
@@ -223,6 +224,12 @@ def run_omct(fmu, algorithms, envs, workers, base=None):
 # ---- the report ---------------------------------------------------------------------------------
 
 
+def cpu_seconds():
+    """User + system CPU time of this process and its finished children, s."""
+    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+
+
 def fmt(x, digits=2):
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return "–"
@@ -309,7 +316,9 @@ def report(results, traces, omct_results, omct_limited, algorithms, envs, user_s
         "(tools/assess/runner.c). Metrics and targets: [docs/metrics.md](metrics.md).",
         "",
         f"This run: {len(results)} library runs and {sum(len(omct.CHANNELS) * len(omct.FREQUENCIES) for _ in omct_results)} "
-        f"OMCT runs in {elapsed:.0f} s of wall time with {workers} worker processes.",
+        f"OMCT runs in {elapsed:.0f} s of wall time with {workers} worker processes, {cpu_seconds():.0f} s of CPU time "
+        f"(user + system of the script and its runner processes; load average {os.getloadavg()[0]:.1f} "
+        f"on {os.cpu_count()} CPUs when the runs ended).",
         "",
         "Envelopes: **6-DOF** — the FMU's defaults (`platform.limit.*`); **FD301** — "
         "`fd301.enabled = true` only; **user** — `--envelope " + user_spec + "`"
@@ -355,6 +364,15 @@ def report(results, traces, omct_results, omct_limited, algorithms, envs, user_s
                 f"{np.degrees(np.mean([r['perceivedRateRms'] for r in rs.values()])):.2f} | "
                 f"{sum(r['pass'] for r in rs.values())}/{len(rs)} |"
             )
+        lines += ["", "Peak envelope use per axis over the library (largest |position| / position limit; "
+                  "on the FD301 surge, sway and yaw are locked):", "",
+                  "| algorithm | " + " | ".join(metrics.PLATFORM_AXES) + " |", "|---|" + "---|" * len(metrics.PLATFORM_AXES)]
+        for alg in algorithms:
+            cells = []
+            for a in metrics.PLATFORM_AXES:
+                v = max(results[(env, alg, s)][f"envelope.{a}"] for s in generate.SCENARIOS)
+                cells.append("locked" if math.isinf(v) or (v == 0.0 and envs[env].get("fd301.enabled") and a in ("surge", "sway", "yaw")) else fmt(v))
+            lines.append(f"| {alg} | " + " | ".join(cells) + " |")
         lines += ["", f"![Worst false cue of each algorithm, {env}]({fig_rel}/{fig_prefix}traces_{env.replace('-', '').lower()}.png)", ""]
     lines += ["## Per scenario", "",
               "Per run: false cues (m/s², °/s), limited share, perceived errors per axis (RMS, x/y/z), "
@@ -447,7 +465,7 @@ def main(argv=None):
                       args.workers, fdir, prefix, rel, command, args.preset)
         md.write_text(text, encoding="utf-8")
         print(f"assess: wrote {md}")
-    print(f"assess: {elapsed:.1f} s")
+    print(f"assess: {elapsed:.1f} s of wall time before the report, {cpu_seconds():.1f} s of CPU in all")
     return 0
 
 

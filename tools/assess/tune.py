@@ -13,8 +13,9 @@ The objective (docs/metrics.md for the metrics), over the scenarios of the libra
 with the four targets of issue 12 (wrong-way 0.5 m/s², spurious 1.5 m/s², angular false cue
 3 °/s, 10 % of steps limited): a penalty that is zero when every target holds, so inside the
 feasible set the search minimises perceived error alone. The optimiser is scipy's bounded
-Nelder–Mead (scipy.optimize.minimize) from the current values, in coordinates scaled to the
-bounds (logarithmic for positive parameters whose range spans more than a decade), stopped
+Nelder–Mead (scipy.optimize.minimize) from the current values (its first simplex spans a
+fifth of each range), in coordinates scaled to the bounds (logarithmic for positive
+parameters whose range spans more than a decade), stopped
 when --budget seconds have passed; the best point found is written. Parameters and bounds:
 --param, or the defaults of TUNED for the algorithm.
 """
@@ -186,9 +187,11 @@ def main(argv=None):
     u0 = space.to_unit(start)
     J0 = f(u0)
     initial = dict(best)
+    # the first simplex spans a fifth of each parameter's (scaled) range from the start point
+    simplex = [u0] + [np.where(np.arange(len(u0)) == i, u0[i] + (0.2 if u0[i] <= 0.8 else -0.2), u0) for i in range(len(u0))]
     try:
         optimize.minimize(f, u0, method="Nelder-Mead", bounds=[(0.0, 1.0)] * len(u0),
-                          options={"maxfev": 100000, "xatol": 1e-3, "fatol": 1e-4, "initial_simplex": None})
+                          options={"maxfev": 100000, "xatol": 1e-3, "fatol": 1e-4, "initial_simplex": np.array(simplex)})
     except Budget:
         pass
     elapsed = time.time() - t0

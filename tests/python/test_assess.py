@@ -1,0 +1,64 @@
+"""The command-line side of `cargo xtask assess` and `tune`: the user envelope is parsed into
+FMU parameters (a scale halves every platform limit; a bad value names the parameter), and a
+short tuning run writes a preset that reads back with its parameters inside their bounds."""
+
+import sys
+
+import pytest
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "tools" / "assess"))
+sys.path.insert(0, str(ROOT / "tools"))
+
+import assess  # noqa: E402
+import metrics  # noqa: E402
+import ssp  # noqa: E402
+import tune  # noqa: E402
+from runner import Fmu  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def fmu(fmu_path, tmp_path_factory):
+    return Fmu(fmu_path, tmp_path_factory.mktemp("work"))
+
+
+def test_scale_halves_every_platform_limit_and_names_are_checked(fmu):
+    env = assess.parse_envelope(fmu, "scale=0.5, platform.limit.yaw=0.1")
+    limits = [v.name for v in fmu.md.modelVariables if v.name.startswith("platform.limit.")]
+    assert len(limits) == 18
+    for name in limits:
+        want = 0.1 if name == "platform.limit.yaw" else fmu.start(name) / 2
+        assert env[name] == pytest.approx(want), name
+    assert assess.parse_envelope(fmu, "fd301.enabled=true") == {"fd301.enabled": True}
+    for bad, msg in [("platform.limit.surge=abc", "platform.limit.surge needs a number"),
+                     ("nothing.here=1", "no parameter 'nothing.here'"),
+                     ("scale=-1", "scale must be positive"),
+                     ("platform.limit.surge", "not name=value"),
+                     ("platform.limit.heave=nan", "must be finite")]:
+        with pytest.raises(SystemExit, match=msg):
+            assess.parse_envelope(fmu, bad)
+    # the algorithms come from the FMU's enumeration, not from a list in the tools
+    assert list(fmu.enumeration("algorithm"))[:4] == ["classical", "adaptive", "optimal", "cnsBased"]
+
+
+def test_objective_is_the_perceived_error_when_every_target_holds():
+    ok = {"perceivedForceRms": 1.2, "pass": True, **{k: t * 0.9 for k, t in metrics.TARGETS.items()}}
+    bad = {**ok, "pass": False, "wrongWay": 1.0}
+    J, err, pen, passing = tune.objective_terms({"a": ok, "b": dict(ok, perceivedForceRms=1.4)})
+    assert (J, pen, passing) == (pytest.approx(1.3), 0.0, 2)
+    J, err, pen, _ = tune.objective_terms({"a": ok, "b": bad})
+    assert pen == pytest.approx(1.0 / 0.5 - 1.0) and J == pytest.approx(err + tune.PENALTY * pen)
+
+
+def test_a_short_tuning_run_writes_a_preset_in_bounds(fmu_path, tmp_path):
+    out = tmp_path / "quick.ssv"
+    rc = tune.main(["--fmu", fmu_path, "--algorithm", "classical", "--scenarios", "hardBrake",
+                    "--param", "classical.translation.omega:0.5:3", "--param", "classical.scaling.specificForce.x.gain:0.2:1",
+                    "--budget", "3", "--out", str(out), "--envelope", "scale=0.5"])
+    assert rc == 0
+    values = ssp.read(out)
+    assert values["algorithm"] == "classical"
+    assert 0.5 <= values["classical.translation.omega"] <= 3.0
+    assert 0.2 <= values["classical.scaling.specificForce.x.gain"] <= 1.0
+    text = out.read_text(encoding="utf-8")
+    assert "--envelope scale=0.5" in text and "evaluations" in text
