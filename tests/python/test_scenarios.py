@@ -22,7 +22,8 @@ NAMES = list(generate.SCENARIOS)
 @pytest.fixture(scope="module")
 def regenerated(tmp_path_factory):
     out = tmp_path_factory.mktemp("scenarios")
-    generate.generate(out)
+    rows = generate.generate(out)
+    (out / "summary.md").write_text(generate.SUMMARY_HEAD + "\n" + "\n".join(rows), encoding="utf-8")
     return out
 
 
@@ -38,8 +39,10 @@ def test_committed_csv_is_what_the_generator_gives(regenerated, name):
         np.testing.assert_allclose(a, b, rtol=2e-6, atol=1e-9, err_msg=f"{name}: {col} drifted")
 
 
-def test_every_scenario_is_described_in_the_readme():
+def test_every_scenario_is_described_in_the_readme(regenerated):
     text = (ROOT / "scenarios" / "README.md").read_text(encoding="utf-8")
+    summary = (regenerated / "summary.md").read_text(encoding="utf-8")
+    assert summary in text, "the summary table of scenarios/README.md is stale: run scenarios/generate.py --readme scenarios/README.md"
     for name in NAMES:
         assert f"| `{name}` |" in text, f"scenarios/README.md has no row for {name}"
     composite = generate.read_csv(ROOT / "scenarios" / "composite.csv")
