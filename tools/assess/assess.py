@@ -316,7 +316,7 @@ def report(results, traces, omct_results, omct_limited, algorithms, envs, user_s
         "(tools/assess/runner.c). Metrics and targets: [docs/metrics.md](metrics.md).",
         "",
         f"This run: {len(results)} library runs and {sum(len(omct.CHANNELS) * len(omct.FREQUENCIES) for _ in omct_results)} "
-        f"OMCT runs in {elapsed:.0f} s of wall time with {workers} worker processes, {cpu_seconds():.0f} s of CPU time "
+        f"OMCT runs and their metrics in {elapsed:.0f} s of wall time (the figures after that) with {workers} worker processes, {cpu_seconds():.0f} s of CPU time "
         f"(user + system of the script and its runner processes; load average {os.getloadavg()[0]:.1f} "
         f"on {os.cpu_count()} CPUs when the runs ended).",
         "",
