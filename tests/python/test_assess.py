@@ -34,7 +34,8 @@ def test_scale_halves_every_platform_limit_and_names_are_checked(fmu):
                      ("nothing.here=1", "no parameter 'nothing.here'"),
                      ("scale=-1", "scale must be positive"),
                      ("platform.limit.surge", "not name=value"),
-                     ("platform.limit.heave=nan", "must be finite")]:
+                     ("platform.limit.heave=nan", "must be finite"),
+                     ("platform.limit.surge=-1", r"platform.limit.surge = -1 is outside its range \[0, 1000\] m")]:
         with pytest.raises(SystemExit, match=msg):
             assess.parse_envelope(fmu, bad)
     # the algorithms come from the FMU's enumeration, not from a list in the tools

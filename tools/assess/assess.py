@@ -42,7 +42,7 @@ import generate  # noqa: E402
 import metrics  # noqa: E402
 import omct  # noqa: E402
 import ssp  # noqa: E402
-from runner import Case, Fmu, resample  # noqa: E402
+from runner import Case, Fmu, RunError, resample  # noqa: E402
 
 DT = 0.001
 DEFAULT_USER_ENVELOPE = "scale=0.5"
@@ -78,6 +78,10 @@ def parse_value(fmu, name, text):
         raise SystemExit(f"--envelope: {name} needs a number in SI units, not {text!r}")
     if not math.isfinite(x):
         raise SystemExit(f"--envelope: {name} must be finite, not {text!r}")
+    lo = float(v.min) if v.min is not None else -math.inf
+    hi = float(v.max) if v.max is not None else math.inf
+    if not lo <= x <= hi:
+        raise SystemExit(f"--envelope: {name} = {x:g} is outside its range [{lo:g}, {hi:g}] {v.unit or ''}".rstrip())
     return x
 
 
@@ -97,7 +101,7 @@ def parse_envelope(fmu, spec):
                 raise SystemExit(f"--envelope: scale must be positive and finite, not {text!r}")
             for v in fmu.md.modelVariables:
                 if v.name.startswith("platform.limit."):
-                    values[v.name] = fmu.start(v.name) * f
+                    values[v.name] = parse_value(fmu, v.name, repr(fmu.start(v.name) * f))
         else:
             values[name] = parse_value(fmu, name, text)
     return values
@@ -440,8 +444,11 @@ def main(argv=None):
     print(f"assess: {len(algorithms)} algorithms ({', '.join(algorithms)}) × {len(envs)} envelopes, "
           f"{len(generate.SCENARIOS)} scenarios{'' if args.no_omct else ' and the OMCT'}, {args.workers} workers", flush=True)
     scen = library()
-    results, traces = run_library(fmu, algorithms, envs, scen, args.workers, base)
-    omct_results, omct_limited = ({}, {}) if args.no_omct else run_omct(fmu, algorithms, envs, args.workers, base)
+    try:
+        results, traces = run_library(fmu, algorithms, envs, scen, args.workers, base)
+        omct_results, omct_limited = ({}, {}) if args.no_omct else run_omct(fmu, algorithms, envs, args.workers, base)
+    except RunError as e:
+        raise SystemExit(f"assess: the FMU refused a run: {e}")
     elapsed = time.time() - t0
     command = "cargo xtask assess" + ("" if args.envelope == DEFAULT_USER_ENVELOPE else f" --envelope {shlex.quote(args.envelope)}")
     targets = [(fig_dir, "", "figures", out / "report.md")]

@@ -40,7 +40,7 @@ import assess  # noqa: E402
 import generate  # noqa: E402
 import metrics  # noqa: E402
 import ssp  # noqa: E402
-from runner import Fmu  # noqa: E402
+from runner import Fmu, RunError  # noqa: E402
 
 PENALTY = 10.0  # m/s² per unit of relative violation
 
@@ -174,7 +174,12 @@ def main(argv=None):
         if time.time() - t0 > args.budget and evaluations:
             raise Budget()
         values = space.to_values(u)
-        results = evaluate(values)
+        try:
+            results = evaluate(values)
+        except RunError as e:  # the FMU refused these values: the worst objective, go on
+            print(f"  eval {len(evaluations) + 1:3d}: refused by the FMU ({e})", flush=True)
+            evaluations.append(math.inf)
+            return 1e6
         J, err, pen, passing = objective_terms(results)
         evaluations.append(J)
         if J < best["J"]:
@@ -186,6 +191,8 @@ def main(argv=None):
     print(f"tune: {args.algorithm}, {len(space.names)} parameters, {len(scen)} scenarios, budget {args.budget:.0f} s", flush=True)
     u0 = space.to_unit(start)
     J0 = f(u0)
+    if not math.isfinite(best["J"]):
+        raise SystemExit("tune: the FMU refused the start values; see the message above")
     initial = dict(best)
     # the first simplex spans a fifth of each parameter's (scaled) range from the start point
     simplex = [u0] + [np.where(np.arange(len(u0)) == i, u0[i] + (0.2 if u0[i] <= 0.8 else -0.2), u0) for i in range(len(u0))]
