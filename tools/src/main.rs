@@ -8,8 +8,10 @@
 //! - `demo` — the FMU, then the paper's scenarios through fmpy into `target/demo/`, and the
 //!   committed copy `docs/reproduction.md` (with `docs/figures/`);
 //! - `bench` — the FMU through its C API: time per step of every algorithm, the Python peer,
-//!   the Riccati design time and the allocation count, into `target/bench/report.md`.
+//!   the Riccati design time and the allocation count, into `target/bench/report.md`;
+//! - `assess`, `tune` — cue quality on the user's platform (`assess.rs`).
 
+mod assess;
 mod bench;
 mod fmu;
 mod png;
@@ -79,6 +81,83 @@ pub const TASKS: &[Task] = &[
         passthrough: None,
         run: bench::bench,
     },
+    Task {
+        name: "assess",
+        about: "every algorithm x {6-DOF, FD301, a user envelope} over scenarios/ and the OMCT, \
+                into target/assess/report.md and docs/assessment.md",
+        opts: &[
+            Opt {
+                name: "--envelope",
+                metavar: Some("K=V,..."),
+                help: "the user envelope: parameter=value pairs or scale=F (default scale=0.5)",
+            },
+            Opt {
+                name: "--preset",
+                metavar: Some("FILE"),
+                help: "an SSP parameter-value file (.ssv) applied to every run",
+            },
+            Opt {
+                name: "--workers",
+                metavar: Some("N"),
+                help: "parallel runs (default: the number of CPUs)",
+            },
+            Opt {
+                name: "--no-omct",
+                metavar: None,
+                help: "skip the Objective Motion Cueing Test",
+            },
+        ],
+        passthrough: None,
+        run: assess::assess,
+    },
+    Task {
+        name: "tune",
+        about: "search an algorithm's parameters for an envelope over scenarios/, write a preset",
+        opts: &[
+            Opt {
+                name: "--algorithm",
+                metavar: Some("A"),
+                help: "the algorithm to tune (required)",
+            },
+            Opt {
+                name: "--envelope",
+                metavar: Some("K=V,..."),
+                help: "as for assess (default: the FMU's 6-DOF envelope)",
+            },
+            Opt {
+                name: "--preset",
+                metavar: Some("FILE"),
+                help: "start from the values of this .ssv file",
+            },
+            Opt {
+                name: "--param",
+                metavar: Some("NAME:LOW:HIGH"),
+                help: "a parameter to search and its range (repeatable)",
+            },
+            Opt {
+                name: "--scenarios",
+                metavar: Some("A,B,..."),
+                help: "a subset of the library",
+            },
+            Opt {
+                name: "--budget",
+                metavar: Some("SECONDS"),
+                help: "seconds of search (default 300)",
+            },
+            Opt {
+                name: "--out",
+                metavar: Some("FILE"),
+                help: "the preset to write (default target/tune/<algorithm>.ssv)",
+            },
+            Opt {
+                name: "--workers",
+                metavar: Some("N"),
+                help: "parallel runs (default: the number of CPUs)",
+            },
+        ],
+        passthrough: None,
+        run: assess::tune,
+    },
 ];
 
 /// The parsed arguments of one task: its options in the order given, and what followed `--`.
@@ -101,6 +180,17 @@ impl Args {
             .rev()
             .find(|(n, _)| *n == name)
             .and_then(|(_, v)| v.as_deref())
+    }
+
+    /// The options again as command-line words (`--name value`), in the order given: for a
+    /// task that hands them on to a Python tool.
+    pub fn forward(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for (name, value) in &self.opts {
+            out.push(name.to_string());
+            out.extend(value.clone());
+        }
+        out
     }
 
     /// The value of `name` as an integer of at least `min`, or `default` if it is absent.
