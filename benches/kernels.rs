@@ -84,6 +84,7 @@ fn inputs() -> Vec<Inputs> {
                 ),
                 roll: 0.02 * ph.sin(),
                 pitch: 0.03 * ph.sin(),
+                ..Default::default()
             }
         })
         .collect()

@@ -63,6 +63,31 @@
         <Item name="specificForce" value="2" description="Specific force, what an accelerometer reads (gravity included)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="VehicleMotionKind" description="Which input carries the vehicle's linear motion (docs/vehicle.md)">
+      <Enumeration>
+        <Item name="acceleration" value="1" description="vehicle.acceleration.*, body axes"/>
+        <Item name="bodyVelocity" value="2" description="vehicle.velocity.* in body axes; acceleration = derivative + angular velocity x velocity"/>
+        <Item name="inertialVelocity" value="3" description="vehicle.velocity.* in inertial axes; acceleration = derivative rotated to body axes"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AngularRateKind" description="Which input carries the vehicle's angular rate">
+      <Enumeration>
+        <Item name="bodyRates" value="1" description="vehicle.angularVelocity.*, body axes"/>
+        <Item name="eulerRates" value="2" description="vehicle.eulerRate.*, 3-2-1 Euler-angle rates"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AttitudeKind" description="Which input carries the vehicle's attitude">
+      <Enumeration>
+        <Item name="eulerAngles" value="1" description="vehicle.attitude.roll, pitch (and yaw), 3-2-1"/>
+        <Item name="quaternion" value="2" description="vehicle.attitude.quaternion.*, body to inertial"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AngularAccelerationKind" description="Where the angular acceleration of the head-offset term comes from">
+      <Enumeration>
+        <Item name="derived" value="1" description="Derived from the body rates by the derivative filter"/>
+        <Item name="input" value="2" description="vehicle.angularAcceleration.*, body axes"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialisation, reconfiguration and other events"/>

@@ -13,4 +13,5 @@ pub mod perception;
 pub mod pipeline;
 pub mod snapshot;
 pub mod variables;
+pub mod vehicle;
 pub mod washout;

@@ -36,6 +36,8 @@ pub struct Inputs {
     pub roll: f64,
     /// `vehicle.attitude.pitch`, rad.
     pub pitch: f64,
+    /// What a vehicle model may give instead, converted by [`crate::vehicle::Converter`].
+    pub vehicle: crate::vehicle::OtherInputs,
 }
 
 /// What `vehicle.acceleration` contains (enumeration `AccelerationKind`).
@@ -90,6 +92,8 @@ pub struct Pipeline {
     frame: Frame,
     kind: AccelerationKind,
     max_step: f64,
+    /// The vehicle's inputs → the motion at the head (crate::vehicle), run first.
+    vehicle: crate::vehicle::Converter,
     /// Offset of the driver's head from the platform's motion reference point, body
     /// aerospace axes, m (`cns.headOffset.*`).
     head_offset: Vector3<f64>,
@@ -138,6 +142,7 @@ impl Pipeline {
             frame,
             kind,
             max_step: positive(src, "solver.maxStep")?,
+            vehicle: crate::vehicle::Converter::new(src)?,
             head_offset: head_offset(src)?,
             algorithm,
             vehicle_observer: observer.clone(),
@@ -155,6 +160,7 @@ impl Pipeline {
     /// inputs at initialisation and the platform at neutral — so that a vehicle that starts
     /// on a slope does not feel a transient (Observer::reset_to).
     pub fn initialise(&mut self, u: &Inputs) {
+        let u = &self.vehicle.initialise(u);
         let vehicle = self.vehicle_motion(u);
         self.vehicle_observer.reset_to(&vehicle);
         let neutral = head_motion(&self.stage.motion(), self.head_offset);
@@ -244,6 +250,7 @@ impl Pipeline {
     /// [`Pipeline::outputs`] computes when they are asked for (the same values: they depend
     /// only on the state the step ends in).
     pub fn advance(&mut self, u: &Inputs, h: f64) {
+        let u = &self.vehicle.convert(u, h);
         let vehicle = self.vehicle_motion(u);
         let n = (h / self.max_step - 1e-9).ceil().max(1.0);
         let dt = h / n;
@@ -318,6 +325,7 @@ mod state_visit {
                 frame: _,
                 kind: _,
                 max_step: _,
+                vehicle,
                 head_offset: _,
                 algorithm,
                 vehicle_observer,
@@ -333,6 +341,7 @@ mod state_visit {
                 Algorithm::Optimal(_) => 3,
                 Algorithm::CnsBased(_) => 4,
             };
+            vehicle.visit_state(v);
             v.tag("algorithm", tag);
             match algorithm {
                 Algorithm::Classical(a) => a.visit_state(v),

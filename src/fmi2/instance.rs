@@ -643,6 +643,30 @@ impl Instance {
             ),
             roll: g(R::VEHICLE_ATTITUDE_ROLL),
             pitch: g(R::VEHICLE_ATTITUDE_PITCH),
+            vehicle: crate::vehicle::OtherInputs {
+                velocity: Vector3::new(
+                    g(R::VEHICLE_VELOCITY_X),
+                    g(R::VEHICLE_VELOCITY_Y),
+                    g(R::VEHICLE_VELOCITY_Z),
+                ),
+                yaw: g(R::VEHICLE_ATTITUDE_YAW),
+                quaternion: [
+                    g(R::VEHICLE_ATTITUDE_QUATERNION_W),
+                    g(R::VEHICLE_ATTITUDE_QUATERNION_X),
+                    g(R::VEHICLE_ATTITUDE_QUATERNION_Y),
+                    g(R::VEHICLE_ATTITUDE_QUATERNION_Z),
+                ],
+                euler_rates: Vector3::new(
+                    g(R::VEHICLE_EULER_RATE_ROLL),
+                    g(R::VEHICLE_EULER_RATE_PITCH),
+                    g(R::VEHICLE_EULER_RATE_YAW),
+                ),
+                angular_acceleration: Vector3::new(
+                    g(R::VEHICLE_ANGULAR_ACCELERATION_X),
+                    g(R::VEHICLE_ANGULAR_ACCELERATION_Y),
+                    g(R::VEHICLE_ANGULAR_ACCELERATION_Z),
+                ),
+            },
         }
     }
 
