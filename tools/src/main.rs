@@ -2,13 +2,16 @@
 //! the project's automation is a Rust binary of the workspace that writes into `target/`).
 //!
 //! - `fmu`  — release build, exported-symbol and GUID checks, then `target/fmu/MotionCueing.fmu`;
-//! - `test` — fmt, clippy, the Rust tests, the FMU, then the fmpy suite in `target/venv`;
+//! - `examples` — the FMU, the example vehicle FMU and the co-simulations of `examples/`
+//!   (SSP for fmpy, OspSystemStructure.xml for libcosim) into `target/examples/`;
+//! - `test` — fmt, clippy, the Rust tests, the FMU and the examples, then the fmpy suite in `target/venv`;
 //! - `demo` — the FMU, then the paper's scenarios through fmpy into `target/demo/`, and the
 //!   committed copy `docs/reproduction.md` (with `docs/figures/`);
 //! - `bench` — the FMU through its C API: time per step of every algorithm, the Python peer,
 //!   the Riccati design time and the allocation count, into `target/bench/report.md`.
 
 mod bench;
+mod examples;
 mod fmu;
 mod png;
 
@@ -25,8 +28,11 @@ fn main() -> ExitCode {
         Some("test") => test(&args[1..]),
         Some("demo") => demo(),
         Some("bench") => bench::bench(&args[1..]),
+        Some("examples") => examples::build().map(|p| println!("wrote {}", p.display())),
         _ => {
-            eprintln!("usage: cargo xtask <fmu | test [pytest args] | demo | bench [--steps N]>");
+            eprintln!(
+                "usage: cargo xtask <fmu | examples | test [pytest args] | demo | bench [--steps N]>"
+            );
             return ExitCode::from(2);
         }
     };
@@ -103,10 +109,12 @@ fn test(pytest_args: &[String]) -> Result<(), String> {
     ]))?;
     run(cargo().args(["test", "--workspace"]))?;
     let fmu = fmu::build()?;
+    let examples = examples::build()?;
     let python = venv()?;
     run(Command::new(python)
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("MOTION_CUEING_FMU", &fmu)
+        .env("MOTION_CUEING_EXAMPLES", &examples)
         .args(pytest_args))
 }
 
