@@ -129,7 +129,7 @@ pub enum AngularAccelerationKind {
 /// 3. **Discretisation**: exact for the input held over the step (ZOH), for any h, with
 ///    `Φ = e^{−ω_c h} [1 + ω_c h, h; −ω_c² h, 1 − ω_c h]` acting on the deviation from the
 ///    equilibrium `[x, 0]`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct Differentiator {
     /// ω_c, rad/s.
     omega: f64,
@@ -143,6 +143,9 @@ pub struct Differentiator {
     last: Vector3<f64>,
     /// Sum of the increments taken as discontinuities.
     offset: Vector3<f64>,
+    /// Cache, not state: the step h of `decay` = e^{−ω_c h} (NaN before the first step).
+    cached_step: f64,
+    decay: f64,
 }
 
 impl Differentiator {
@@ -156,6 +159,8 @@ impl Differentiator {
             rate: Vector3::zeros(),
             last: Vector3::zeros(),
             offset: Vector3::zeros(),
+            cached_step: f64::NAN,
+            decay: f64::NAN,
         }
     }
 
@@ -176,7 +181,11 @@ impl Differentiator {
         let accepted = du.map(|d| d.clamp(-limit, limit));
         self.offset += du - accepted;
         let x = u - self.offset;
-        let (w, e) = (self.omega, (-self.omega * h).exp());
+        if h != self.cached_step {
+            self.cached_step = h;
+            self.decay = (-self.omega * h).exp();
+        }
+        let (w, e) = (self.omega, self.decay);
         let d0 = self.value - x;
         let d1 = self.rate;
         self.value = x + (d0 * (1.0 + w * h) + d1 * h) * e;
@@ -199,6 +208,8 @@ impl VisitState for Differentiator {
             rate,
             last,
             offset,
+            cached_step: _,
+            decay: _,
         } = self;
         value.visit_state(v);
         rate.visit_state(v);
@@ -209,7 +220,7 @@ impl VisitState for Differentiator {
 
 /// The configured conversion and its state (the two differentiators and the last good
 /// attitude).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct Converter {
     motion: MotionKind,
     rates: RateKind,
@@ -342,8 +353,16 @@ impl Converter {
     pub fn convert(&mut self, u: &Inputs, h: f64) -> Inputs {
         let attitude = self.attitude(u);
         let omega = self.body_rates(u, attitude);
-        self.velocity.step(u.vehicle.velocity, h);
-        self.angular.step(omega, h);
+        // Each differentiator runs only where its output is used (a skipped one stays at
+        // rest; the result is the same).
+        if self.motion != MotionKind::Acceleration {
+            self.velocity.step(u.vehicle.velocity, h);
+        }
+        if self.angular_acceleration == AngularAccelerationKind::Derived
+            && self.head != Vector3::zeros()
+        {
+            self.angular.step(omega, h);
+        }
         self.head_inputs(u, attitude, omega)
     }
 

@@ -142,7 +142,9 @@ def lib(unzipdir):
 @pytest.fixture(scope="session")
 def io(model_description):
     md = model_description
-    ins = [v.valueReference for v in md.modelVariables if v.causality == "input"]
+    # The 8 head-motion inputs of 00-interface.xml (inputs(k) gives 8 values), not the vehicle
+    # model's alternatives of 05-vehicle.xml.
+    ins = [v.valueReference for v in md.modelVariables if v.causality == "input"][:8]
     outs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
     return ins, outs
 

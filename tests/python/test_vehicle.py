@@ -175,3 +175,44 @@ def test_a_derived_acceleration_with_a_specific_force_input_is_refused_by_name(u
     with pytest.raises(Exception):
         s.exitInitializationMode()
     s.freeInstance()
+
+
+def test_the_derivative_filters_are_part_of_the_fmu_state(unzipdir, model_description):
+    """A serialised state taken mid-run, with both derivative filters moving and a jump recorded,
+    continues exactly as the run did."""
+    md = model_description
+    h = 0.002
+    other = evtol_like(2000, h)
+    s = slave(unzipdir, md, name="state")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.setInteger(
+        [vr(md, n) for n in ["vehicle.motionKind", "vehicle.attitudeKind", "vehicle.angularRateKind"]], [3, 2, 2]
+    )
+    s.setReal([vr(md, f"vehicle.headPosition.{a}") for a in "xyz"], [0.5, -0.3, 0.4])
+    vrs = [vr(md, n) for n in OTHER_INPUTS]
+    out = [vr(md, n) for n in PLATFORM]
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    t = 0.0
+
+    def steps(k0, n):
+        nonlocal t
+        rows = []
+        for k in range(k0, k0 + n):
+            s.setReal(vrs, list(other[k]))
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            t += h
+            rows.append(s.getReal(out))
+        return np.array(rows)
+
+    steps(0, 1010)  # past the jump at t = 2 s
+    blob = s.serializeFMUstate(s.getFMUstate())
+    t_saved = t
+    first = steps(1010, 300)
+    s.setFMUstate(s.deSerializeFMUstate(blob))
+    t = t_saved
+    again = steps(1010, 300)
+    assert np.array_equal(first, again)
+    s.terminate()
+    s.freeInstance()
