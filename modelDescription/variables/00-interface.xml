@@ -1,13 +1,14 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The public interface of docs/interface.md: inputs, the parameters every user may set, outputs. -->
 <Variables>
-  <!-- Inputs: vehicle motion at the driver's head, in the axes chosen by `frame`. -->
+  <!-- Inputs: vehicle motion at the driver's head (or at the reference point of vehicle.headPosition,
+       05-vehicle.xml), in the axes chosen by `frame`. -->
   <Real name="vehicle.acceleration.x" causality="input" unit="m/s2" start="0" min="-200" max="200"
-        description="Linear acceleration of the driver head point along vehicle body x (see vehicle.accelerationKind)"/>
+        description="Linear acceleration along vehicle body x of the driver head point, or of the vehicle reference point when vehicle.headPosition is set (see vehicle.accelerationKind, vehicle.motionKind)"/>
   <Real name="vehicle.acceleration.y" causality="input" unit="m/s2" start="0" min="-200" max="200"
-        description="Linear acceleration of the driver head point along vehicle body y (see vehicle.accelerationKind)"/>
+        description="Linear acceleration along vehicle body y of the driver head point, or of the vehicle reference point when vehicle.headPosition is set (see vehicle.accelerationKind, vehicle.motionKind)"/>
   <Real name="vehicle.acceleration.z" causality="input" unit="m/s2" start="0" min="-200" max="200"
-        description="Linear acceleration of the driver head point along vehicle body z (see vehicle.accelerationKind)"/>
+        description="Linear acceleration along vehicle body z of the driver head point, or of the vehicle reference point when vehicle.headPosition is set (see vehicle.accelerationKind, vehicle.motionKind)"/>
   <Real name="vehicle.angularVelocity.x" causality="input" unit="rad/s" start="0" min="-50" max="50"
         description="Vehicle body angular velocity about x"/>
   <Real name="vehicle.angularVelocity.y" causality="input" unit="rad/s" start="0" min="-50" max="50"

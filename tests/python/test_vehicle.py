@@ -152,13 +152,19 @@ def test_a_five_metre_per_second_velocity_jump_in_one_sample_does_not_jolt_the_p
 
     def surge_acceleration(params):
         p = run(unzipdir, model_description, params, OTHER_INPUTS[:3], inputs, h, integers=kinds)
-        return np.diff(p[:, 6]) / h
+        return np.diff(p[:, 6]) / h, np.max(np.abs(p[:, 0]))
 
-    guarded = surge_acceleration({})
+    guarded, excursion = surge_acceleration({})
     bound = 20.0 * h * 2 * math.pi * 10.0 / math.e
     assert np.max(np.abs(guarded)) < bound
     jerk = np.max(np.abs(np.diff(guarded))) / h
-    open_guard = surge_acceleration({"vehicle.velocity.maxAcceleration": 1000.0})
+    open_guard, open_excursion = surge_acceleration({"vehicle.velocity.maxAcceleration": 1000.0})
+    # docs/vehicle.md quotes these (pytest -s prints them).
+    for name, a, x in [("guarded", guarded, excursion), ("open guard", open_guard, open_excursion)]:
+        print(
+            f"{name}: peak surge acceleration {np.max(np.abs(a)):.3f} m/s2, "
+            f"peak jerk {np.max(np.abs(np.diff(a))) / h:.0f} m/s3, peak surge {x:.4f} m"
+        )
     assert np.max(np.abs(open_guard)) > 5 * np.max(np.abs(guarded))
     assert jerk < 0.1 * np.max(np.abs(np.diff(open_guard))) / h
 
