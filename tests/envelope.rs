@@ -526,7 +526,9 @@ fn reals(causality: Causality) -> Vec<&'static vars::Variable> {
 #[test]
 fn every_input_has_finite_physical_bounds_and_refuses_what_lies_beyond() {
     let inputs = reals(Causality::Input);
-    assert_eq!(inputs.len(), 8);
+    // 8 head-motion inputs (00-interface.xml) and 14 alternatives of a vehicle model
+    // (05-vehicle.xml).
+    assert_eq!(inputs.len(), 8 + 14);
     let (mut i, log) = instance(4, false);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     for v in &inputs {
