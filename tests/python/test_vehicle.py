@@ -8,7 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from conftest import slave, vr
+from fmpy.fmi1 import FMICallException
+
+from conftest import Logged, slave, vr
 from test_cosim import derivative
 
 AXES = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
@@ -170,16 +172,18 @@ def test_a_five_metre_per_second_velocity_jump_in_one_sample_does_not_jolt_the_p
 
 
 def test_a_derived_acceleration_with_a_specific_force_input_is_refused_by_name(unzipdir, model_description):
+    log = Logged()
     s = slave(unzipdir, model_description, name="refused")
-    s.instantiate()
+    s.instantiate(callbacks=log.callbacks)
     s.setupExperiment(startTime=0.0)
     s.setInteger(
         [vr(model_description, "vehicle.motionKind"), vr(model_description, "vehicle.accelerationKind")],
         [2, 2],
     )
     s.enterInitializationMode()
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         s.exitInitializationMode()
+    assert "vehicle.motionKind, vehicle.accelerationKind" in log.text()
     s.freeInstance()
 
 
