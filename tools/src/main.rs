@@ -4,7 +4,9 @@
 //! naming it, with the usage (`cargo xtask --help`), for every task.
 //!
 //! - `fmu`  — release build, exported-symbol and GUID checks, then `target/fmu/MotionCueing.fmu`;
-//! - `test` — fmt, clippy, the Rust tests, the FMU, then the fmpy suite in `target/venv`;
+//! - `examples` — the FMU, the example vehicle FMU and the co-simulations of `examples/`
+//!   (SSP for fmpy, OspSystemStructure.xml for libcosim) into `target/examples/`;
+//! - `test` — fmt, clippy, the Rust tests, the FMU and the examples, then the fmpy suite in `target/venv`;
 //! - `demo` — the FMU, then the paper's scenarios through fmpy into `target/demo/`, and the
 //!   committed copy `docs/reproduction.md` (with `docs/figures/`);
 //! - `bench` — the FMU through its C API: time per step of every algorithm, the Python peer,
@@ -13,6 +15,7 @@
 
 mod assess;
 mod bench;
+mod examples;
 mod fmu;
 mod png;
 
@@ -48,6 +51,13 @@ pub const TASKS: &[Task] = &[
         opts: &[],
         passthrough: None,
         run: |_| fmu::build().map(|p| println!("wrote {}", p.display())),
+    },
+    Task {
+        name: "examples",
+        about: "the FMU, the example vehicle FMU and the co-simulations of examples/ into target/examples/",
+        opts: &[],
+        passthrough: None,
+        run: |_| examples::build().map(|p| println!("wrote {}", p.display())),
     },
     Task {
         name: "test",
@@ -385,10 +395,12 @@ fn test(args: &Args) -> Result<(), String> {
     ]))?;
     run(cargo().args(["test", "--workspace"]))?;
     let fmu = fmu::build()?;
+    let examples = examples::build()?;
     let python = venv()?;
     run(Command::new(python)
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("MOTION_CUEING_FMU", &fmu)
+        .env("MOTION_CUEING_EXAMPLES", &examples)
         .args(pytest_args))
 }
 
