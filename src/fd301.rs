@@ -47,7 +47,7 @@
 
 use crate::limits::Envelope;
 use crate::motion::{PlatformDemand, PlatformMotion};
-use crate::params::{ParamError, ParamSource, positive};
+use crate::params::{ParamError, ParamSource, non_negative};
 use nalgebra::Vector3;
 
 /// The FD301's axes, as indices of [`crate::limits::AXES`]: heave, roll, pitch.
@@ -68,9 +68,9 @@ pub fn envelope(src: &dyn ParamSource) -> Result<Envelope, ParamError> {
     };
     for i in AXES {
         let axis = crate::limits::AXES[i];
-        e.position[i] = positive(src, &format!("fd301.limit.{axis}"))?;
-        e.velocity[i] = positive(src, &format!("fd301.limit.velocity.{axis}"))?;
-        e.acceleration[i] = positive(src, &format!("fd301.limit.acceleration.{axis}"))?;
+        e.position[i] = non_negative(src, &format!("fd301.limit.{axis}"))?;
+        e.velocity[i] = non_negative(src, &format!("fd301.limit.velocity.{axis}"))?;
+        e.acceleration[i] = non_negative(src, &format!("fd301.limit.acceleration.{axis}"))?;
     }
     Ok(e)
 }
@@ -138,16 +138,20 @@ mod tests {
     }
 
     #[test]
-    fn a_bad_limit_is_refused_by_name() {
+    fn a_bad_limit_is_refused_by_name_and_zero_is_a_lock() {
         for name in [
             "fd301.limit.heave",
             "fd301.limit.velocity.roll",
             "fd301.limit.acceleration.pitch",
         ] {
-            for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            for bad in [-1.0, f64::NAN, f64::INFINITY] {
                 let err = envelope(&Defaults::new().with(name, bad)).unwrap_err();
                 assert_eq!(err.name, name);
             }
+            assert!(
+                envelope(&Defaults::new().with(name, 0.0)).is_ok(),
+                "{name} = 0"
+            );
         }
     }
 

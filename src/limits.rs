@@ -8,17 +8,31 @@
 //!    `sign(p_d)·(a + zL·tanh((|p_d| − a)/(zL)))` beyond, so |p*| < L and p* is continuous
 //!    with a continuous slope (C¹); its rate is `v* = soft'(p_d)·v_d`. z is
 //!    `platform.softZone` (fraction of the limit L).
-//! 2. **Tracking.** The commanded state (p, v) follows (p*, v*) with acceleration
-//!    `a = (v*_k − v*_{k−1})/dt + ω_t²(p* − p) + 2ω_t(v* − v)` (feed-forward plus a critically
-//!    damped correction at ω_t = 2π·`platform.trackingBandwidth`). A demand that the
-//!    envelope allows — reachable from the current state with |a| ≤ A, |v| ≤ V and the
-//!    braking bound — is passed through exactly instead, so far from the limits the stage is
-//!    transparent, and after a limit has acted the tracker converges back to the demand.
-//! 3. **Envelope.** `|a| ≤ A`, then `|v| ≤ V`, then the braking bound: moving towards a limit,
-//!    `|v| ≤ √(2A(L − |p|))`, the speed from which the platform can still stop at L with the
-//!    acceleration A. Position is integrated with the trapezoidal rule and, as a last guard,
-//!    clamped to ±L (from inside it can act only by discretisation and rounding amounts,
-//!    ≤ A·dt²). The soft zone's own rounding is guarded too: |p*| ≤ L exactly.
+//! 2. **Tracking.** A demand that the envelope and the plan allow — reachable from the
+//!    current state with |a| ≤ A, within A_p of the demand's own acceleration
+//!    `a_d = (v_d,k − v_d,k−1)/dt`, with |v| ≤ V and inside the planned braking bound — is
+//!    passed through exactly, so far from the limits the stage is transparent. Otherwise the
+//!    commanded state (p, v) follows (p*, v*) with
+//!    `a = a_d + clamp(2ω_t(r* − (v − v*)), ±A_p)`, `r* = −sign(e)·min(ω_t|e|/2, √(A_p|e|), V_p)`,
+//!    `e = p − p*`: the demand's own acceleration plus a correction of at most A_p (m/s² or
+//!    rad/s², `platform.planning.acceleration.translation|rotation`) at a relative speed of at
+//!    most V_p (`platform.planning.speed.*`), critically damped at ω_t =
+//!    2π·`platform.trackingBandwidth` near the target. After a limit acted the stage rejoins
+//!    the demand gently, never at the full A.
+//! 3. **Envelope.** `|a| ≤ A`, then `|v| ≤ V`, then two braking bounds. The **planned** one:
+//!    moving towards a limit, `|v| ≤ √(2·A_plan·(L − |p|))` with
+//!    `A_plan = min(A, A_p + max(0, the demand's deceleration towards that limit))` — the stop
+//!    at L is planned from afar so that it never decelerates more than A_p beyond what the
+//!    demand itself asks (by default 0.4 m/s² and 5 °/s², below a wrong-way cue of 0.5 m/s²
+//!    and an angular false cue of 3 °/s), and the soft zone's bend is not a brake of its own (the pass-through
+//!    test above). The **hard** one: `|v| ≤ √(2A(L − |p|))`, the speed from which the platform
+//!    can still stop at L with the acceleration A. The speed is the planned one nearest the
+//!    tracker's where a step within A reaches it; a demand that outruns the plan (a jump, a
+//!    violent input) is braked at up to A towards it, always inside the hard bound, so the
+//!    envelope holds under any input as before. Position is integrated with the trapezoidal
+//!    rule and, as a last guard, clamped to ±L (from inside it can act only by
+//!    discretisation and rounding amounts, ≤ A·dt²). The soft zone's own rounding is guarded
+//!    too: |p*| ≤ L exactly.
 //!
 //! The result is continuous in position and velocity, bounded in all three, and returns to
 //! neutral when the demand does. Rates and accelerations reported are those of the commanded
@@ -42,11 +56,19 @@
 //!   `status.limited` is true throughout the recovery.
 //!
 //! A state that satisfies the envelope in force keeps satisfying it: there is no recovery
-//! without a reduction. An axis with all three limits 0 is **locked** at neutral (the FD301's
-//! surge, sway and yaw, [`crate::fd301`]); `platform.limit.*` themselves must be positive.
+//! without a reduction. The recovery runs at the full rates (A, V), not at the planned ones.
+//!
+//! # A limit of 0 locks the axis
+//!
+//! An axis whose position, velocity or acceleration limit is 0 is **locked** at neutral: its
+//! demand is ignored (like the FD301's surge, sway and yaw, [`crate::fd301`]; not reported in
+//! `status.limited`, as the user asked for it). A lock set during a run, with the axis away
+//! from neutral, first brings it back to neutral as a recovery at the last positive velocity
+//! and acceleration limits of that axis (the limits of 0 cannot move it), without overshoot,
+//! then holds it at exactly 0.
 
 use crate::motion::{PlatformDemand, PlatformMotion};
-use crate::params::{ParamError, ParamSource, positive};
+use crate::params::{ParamError, ParamSource, non_negative, positive};
 use nalgebra::Vector3;
 
 /// The six axes in the order of [`Envelope`] arrays: surge, sway, heave, roll, pitch, yaw.
@@ -65,6 +87,13 @@ pub struct Envelope {
     pub soft_zone: f64,
     /// Tracking bandwidth, Hz.
     pub bandwidth: f64,
+    /// Planning acceleration A_p beyond the demand's own, translations (m/s²) and
+    /// rotations (rad/s²): the deceleration that plans every stop at a position limit and
+    /// the largest correction with which the stage rejoins the demand.
+    pub planning_acceleration: [f64; 2],
+    /// Largest rejoin speed V_p relative to the demand, translations (m/s) and rotations
+    /// (rad/s).
+    pub planning_speed: [f64; 2],
 }
 
 impl Envelope {
@@ -78,11 +107,19 @@ impl Envelope {
             acceleration: [0.0; 6],
             soft_zone: 0.0,
             bandwidth: 0.0,
+            planning_acceleration: [0.0; 2],
+            planning_speed: [0.0; 2],
         };
         for (i, axis) in AXES.iter().enumerate() {
-            e.position[i] = positive(src, &format!("platform.limit.{axis}"))?;
-            e.velocity[i] = positive(src, &format!("platform.limit.velocity.{axis}"))?;
-            e.acceleration[i] = positive(src, &format!("platform.limit.acceleration.{axis}"))?;
+            // A limit of 0 is valid: it locks the axis at neutral (module documentation).
+            e.position[i] = non_negative(src, &format!("platform.limit.{axis}"))?;
+            e.velocity[i] = non_negative(src, &format!("platform.limit.velocity.{axis}"))?;
+            e.acceleration[i] = non_negative(src, &format!("platform.limit.acceleration.{axis}"))?;
+        }
+        for (j, kind) in ["translation", "rotation"].iter().enumerate() {
+            e.planning_acceleration[j] =
+                positive(src, &format!("platform.planning.acceleration.{kind}"))?;
+            e.planning_speed[j] = positive(src, &format!("platform.planning.speed.{kind}"))?;
         }
         e.soft_zone = positive(src, "platform.softZone")?;
         if e.soft_zone >= 1.0 {
@@ -112,78 +149,119 @@ pub fn soft_clip(x: f64, l: f64, z: f64) -> (f64, f64) {
     }
 }
 
-/// One axis of the output stage: the commanded position and velocity, and the previous
-/// target rate (for the feed-forward acceleration).
+/// One axis of the output stage: the commanded position, velocity and acceleration, and the
+/// demand's rate of the previous step (for the demand's own acceleration).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct Axis {
     p: f64,
     v: f64,
     a: f64,
-    target_v: f64,
+    demand_v: f64,
+}
+
+/// The limits one axis runs with for one step (module documentation).
+#[derive(Clone, Copy, Debug)]
+struct AxisLimits {
+    /// Position L, velocity V, acceleration A.
+    l: f64,
+    vmax: f64,
+    amax: f64,
+    /// Planning acceleration A_p and rejoin speed V_p.
+    ap: f64,
+    vp: f64,
+    /// Soft zone fraction z and tracking bandwidth ω_t (rad/s).
+    z: f64,
+    w: f64,
+}
+
+/// The largest speed v' at the end of a step from which a stop within `room` is possible
+/// with the deceleration `acc` (trapezoidal position update; module documentation, step 3).
+#[inline]
+fn stopping_speed(acc: f64, room: f64, dt: f64) -> f64 {
+    0.5 * (-acc * dt + (acc * acc * dt * dt + 8.0 * acc * room.max(0.0)).sqrt())
 }
 
 impl Axis {
     /// Advances one step towards demand (pd, vd); returns whether a limit shaped it.
-    #[allow(clippy::too_many_arguments)]
-    fn step(
-        &mut self,
-        pd: f64,
-        vd: f64,
-        l: f64,
-        vmax: f64,
-        amax: f64,
-        z: f64,
-        w: f64,
-        dt: f64,
-    ) -> bool {
-        let (target, slope) = soft_clip(pd, l, z);
+    fn step(&mut self, pd: f64, vd: f64, k: &AxisLimits, dt: f64) -> bool {
+        let (l, vmax, amax) = (k.l, k.vmax, k.amax);
+        let (target, slope) = soft_clip(pd, l, k.z);
         let target_v = slope * vd;
         let mut limited = target != pd;
-        let bound = |room: f64| {
-            0.5 * (-amax * dt + (amax * amax * dt * dt + 8.0 * amax * room.max(0.0)).sqrt())
-        };
-        let hi = bound(l - self.p - 0.5 * self.v * dt);
-        let lo = -bound(l + self.p + 0.5 * self.v * dt);
+        // The demand's own acceleration (of the raw demand, not of its soft-zone image).
+        let a_d = (vd - self.demand_v) / dt;
+        self.demand_v = vd;
+        let ap = k.ap.min(amax);
+        let room_hi = l - self.p - 0.5 * self.v * dt;
+        let room_lo = l + self.p + 0.5 * self.v * dt;
+        // Hard braking bound (deceleration A) and planned one (A_p beyond the demand's own
+        // deceleration towards that limit, at most A).
+        let hi = stopping_speed(amax, room_hi, dt);
+        let lo = -stopping_speed(amax, room_lo, dt);
+        let plan_hi = stopping_speed((ap + (-a_d).max(0.0)).min(amax), room_hi, dt);
+        let plan_lo = -stopping_speed((ap + a_d.max(0.0)).min(amax), room_lo, dt);
         // Pass-through: a demand that the envelope allows is reproduced exactly, provided the
-        // step from the current state to it is one that an acceleration within A makes.
+        // step from the current state to it is one that an acceleration within A makes, and
+        // within A_p of the demand's own acceleration (so the soft zone's bend does not
+        // brake harder than planned).
         let jump = target - (self.p + 0.5 * (self.v + target_v) * dt);
+        let a_pass = (target_v - self.v) / dt;
         if jump.abs() <= 0.5 * amax * dt * dt
             && (target_v - self.v).abs() <= amax * dt
+            && (a_pass - a_d).abs() <= ap
             && target_v.abs() <= vmax
-            && (lo..=hi).contains(&target_v)
+            && (plan_lo..=plan_hi).contains(&target_v)
         {
-            self.a = (target_v - self.v) / dt;
+            self.a = a_pass;
             self.p = target;
             self.v = target_v;
-            self.target_v = target_v;
             return limited;
         }
-        let a_ff = (target_v - self.target_v) / dt;
-        self.target_v = target_v;
         let outside = self.p.abs() > l;
         let a_des = if outside {
             // Recovery after the limits were reduced below the state (module documentation):
             // head inwards at the full speed; the bounds below shape the approach.
             (-vmax.copysign(self.p) - self.v) / dt
         } else {
-            a_ff + w * w * (target - self.p) + 2.0 * w * (target_v - self.v)
+            // Rejoin: the demand's own acceleration plus a correction of at most A_p, aimed
+            // at a relative speed r* that is linear (ω_t/2) near the target, at most
+            // √(A_p·|e|) (a stop at A_p/2) and at most V_p.
+            let e = self.p - target;
+            let r = self.v - target_v;
+            let r_des = -(0.5 * k.w * e.abs())
+                .min((ap * e.abs()).sqrt())
+                .min(k.vp)
+                .copysign(e);
+            a_d + (2.0 * k.w * (r_des - r)).clamp(-ap, ap)
         };
         let a = a_des.clamp(-amax, amax);
         limited |= outside || a != a_des;
         let v_track = self.v + a * dt;
         // The speeds the envelope allows at the end of the step, F = [-V, V] ∩ [lo, hi]
-        // (never empty: it contains 0), and those an acceleration within A reaches,
-        // W = v ± A·dt. Braking bound on both sides (hi, lo above), evaluated at the end of
-        // the step: with the trapezoidal position update p' = p + (v + v')dt/2, the largest
-        // v' that still allows a stop at ±L with deceleration A solves
-        // v'² + A·dt·v' = 2A(L ∓ p − v·dt/2). A state that satisfied the bound keeps
-        // satisfying it with |a| ≤ A, so F ∩ W is empty only after a reduction of the
-        // limits; then the acceleration bound wins and the stage brakes at A towards F.
+        // (never empty: it contains 0), the planned ones G = [-V, V] ∩ [plan_lo, plan_hi]
+        // ⊆ F, and those an acceleration within A reaches, W = v ± A·dt. Braking bound on
+        // both sides, evaluated at the end of the step: with the trapezoidal position update
+        // p' = p + (v + v')dt/2, the largest v' that still allows a stop at ±L with
+        // deceleration A solves v'² + A·dt·v' = 2A(L ∓ p − v·dt/2). A state that satisfied
+        // the bound keeps satisfying it with |a| ≤ A, so F ∩ W is empty only after a
+        // reduction of the limits; then the acceleration bound wins and the stage brakes
+        // at A towards F. Otherwise the speed is that of G nearest the tracker's, or if W
+        // does not reach G, the speed of W nearest G (braking at A towards the plan, which
+        // only a demand the plan did not foresee needs), always in F.
         let (f_lo, f_hi) = (lo.max(-vmax), hi.min(vmax));
+        // (A recovery from outside runs at the full rates: G = F then.)
+        let (g_lo, g_hi) = if outside {
+            (f_lo, f_hi)
+        } else {
+            (plan_lo.max(-vmax), plan_hi.min(vmax))
+        };
         let (w_lo, w_hi) = (self.v - amax * dt, self.v + amax * dt);
         let feasible = w_lo <= f_hi && f_lo <= w_hi;
         let v = if feasible {
-            v_track.clamp(f_lo, f_hi)
+            v_track
+                .clamp(g_lo, g_hi)
+                .clamp(w_lo, w_hi)
+                .clamp(f_lo, f_hi)
         } else if w_hi < f_lo {
             w_hi
         } else {
@@ -210,21 +288,32 @@ impl Axis {
 pub struct OutputStage {
     envelope: Envelope,
     axes: [Axis; 6],
+    /// Per axis, the last positive velocity and acceleration limits: the rates at which an
+    /// axis locked during a run (a limit set to 0) returns to neutral.
+    release: [(f64, f64); 6],
 }
 
 impl OutputStage {
     /// A stage at neutral.
     pub fn new(envelope: Envelope) -> Self {
-        OutputStage {
+        let mut st = OutputStage {
             envelope,
             axes: [Axis::default(); 6],
-        }
+            release: [(0.0, 0.0); 6],
+        };
+        st.set_envelope(envelope);
+        st
     }
 
     /// Changes the limits (a tunable change), keeping the state. The next steps bring the
     /// platform inside the new envelope at the allowed rates.
     pub fn set_envelope(&mut self, envelope: Envelope) {
         self.envelope = envelope;
+        for (i, r) in self.release.iter_mut().enumerate() {
+            if envelope.velocity[i] > 0.0 && envelope.acceleration[i] > 0.0 {
+                *r = (envelope.velocity[i], envelope.acceleration[i]);
+            }
+        }
     }
 
     /// The limits in force.
@@ -250,18 +339,70 @@ impl OutputStage {
             } else {
                 (0.0, 0.0)
             };
-            limited |= self.axes[i].step(
-                pd,
-                vd,
-                e.position[i],
-                e.velocity[i],
-                e.acceleration[i],
-                e.soft_zone,
+            let kind = usize::from(i >= 3);
+            let mut k = AxisLimits {
+                l: e.position[i],
+                vmax: e.velocity[i],
+                amax: e.acceleration[i],
+                ap: e.planning_acceleration[kind],
+                vp: e.planning_speed[kind],
+                z: e.soft_zone,
                 w,
-                dt,
-            );
+            };
+            let ax = &mut self.axes[i];
+            if k.l == 0.0 || k.vmax == 0.0 || k.amax == 0.0 {
+                // Locked: the demand is neutral; a state away from neutral (the lock came
+                // during the run) returns at the last positive rates, then stays.
+                if ax.p == 0.0 && ax.v == 0.0 {
+                    *ax = Axis::default();
+                    continue;
+                }
+                (k.vmax, k.amax) = self.release[i];
+                k.l = 0.0;
+                if k.vmax == 0.0 || k.amax == 0.0 {
+                    // Unreachable (no positive rates ever, so never moved); neutral anyway.
+                    *ax = Axis::default();
+                    continue;
+                }
+                limited |= ax.step(0.0, 0.0, &k, dt);
+                if ax.p.abs() <= k.amax * dt * dt && ax.v.abs() <= k.amax * dt {
+                    // At neutral to within one step's reach: stop there.
+                    *ax = Axis {
+                        a: -ax.v / dt,
+                        ..Axis::default()
+                    };
+                }
+                continue;
+            }
+            limited |= ax.step(pd, vd, &k, dt);
         }
         (self.motion(), limited)
+    }
+
+    /// The axes (surge, sway, heave, roll, pitch, yaw) on which the last step commanded
+    /// another position or rate than `demand` asked for, locked axes excepted: those on which
+    /// an algorithm re-bases its state (anti-windup, `crate::pipeline`).
+    pub fn shaped_axes(&self, demand: &PlatformDemand) -> [bool; 6] {
+        let e = &self.envelope;
+        std::array::from_fn(|i| {
+            let (pd, vd) = if i < 3 {
+                (demand.position[i], demand.velocity[i])
+            } else {
+                (demand.attitude[i - 3], demand.attitude_rate[i - 3])
+            };
+            let locked = e.position[i] == 0.0 || e.velocity[i] == 0.0 || e.acceleration[i] == 0.0;
+            let ax = &self.axes[i];
+            !locked && (ax.p != pd || ax.v != vd)
+        })
+    }
+
+    /// After the algorithm re-based on the commanded motion on `axes`: the demand's rate of
+    /// this step, from which the next step's demand acceleration is taken, is the commanded
+    /// one.
+    pub fn follow_rebased(&mut self, axes: [bool; 6]) {
+        for (ax, _) in self.axes.iter_mut().zip(axes).filter(|(_, a)| *a) {
+            ax.demand_v = ax.v;
+        }
     }
 
     /// The commanded motion of the last step.
@@ -285,22 +426,30 @@ mod state_visit {
     use super::{Axis, OutputStage};
     use crate::snapshot::{StateVisitor, VisitState};
 
-    /// The dynamic state: position, velocity, acceleration and previous target rate of each axis
-    /// (the envelope follows from the parameters).
+    /// The dynamic state: position, velocity, acceleration and previous demand rate of each
+    /// axis, and the release rates of a lock (the envelope follows from the parameters).
     impl VisitState for OutputStage {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-            let OutputStage { envelope: _, axes } = self;
+            let OutputStage {
+                envelope: _,
+                axes,
+                release,
+            } = self;
             for Axis {
                 p,
                 v: vel,
                 a,
-                target_v,
+                demand_v,
             } in axes.iter_mut()
             {
                 v.f64(p);
                 v.f64(vel);
                 v.f64(a);
-                v.f64(target_v);
+                v.f64(demand_v);
+            }
+            for (rv, ra) in release.iter_mut() {
+                v.f64(rv);
+                v.f64(ra);
             }
         }
     }
@@ -317,6 +466,18 @@ mod tests {
             acceleration: [a; 6],
             soft_zone: 0.2,
             bandwidth: 5.0,
+            planning_acceleration: [0.4, 0.0873],
+            planning_speed: [0.2, 0.0349],
+        }
+    }
+
+    /// `env` whose planning acceleration and rejoin speed are as large as the limits: the
+    /// stage of the recovery tests, which rejoin at the full rates.
+    fn env_full(l: f64, v: f64, a: f64) -> Envelope {
+        Envelope {
+            planning_acceleration: [a; 2],
+            planning_speed: [v; 2],
+            ..env(l, v, a)
         }
     }
 
@@ -474,13 +635,13 @@ mod tests {
     fn a_reduced_position_limit_is_reached_in_minimum_time_without_a_jump() {
         let dt = 1e-3;
         let (v_lim, a_lim) = (1.0, 6.0);
-        let mut st = OutputStage::new(env(2.0, 10.0, 100.0));
+        let mut st = OutputStage::new(env_full(2.0, 10.0, 100.0));
         ramp(&mut st, 0.5, 1.8, dt);
         let m0 = st.motion();
         assert!((m0.position.x - 0.9).abs() < 1e-9 && (m0.velocity.x - 0.5).abs() < 1e-9);
         // The limit drops below the state, while the platform moves outwards at 0.5 m/s and
         // the demand keeps growing.
-        st.set_envelope(env(0.3, v_lim, a_lim));
+        st.set_envelope(env_full(0.3, v_lim, a_lim));
         let (p0, v0) = (m0.position.x, m0.velocity.x);
         // Bang-bang minimum time: brake and reverse at A up to −V, then cruise to L.
         let t1 = (v0 + v_lim) / a_lim;
@@ -494,7 +655,11 @@ mod tests {
             assert!(a.abs() <= a_lim * (1.0 + 1e-12), "k={k} a={a}");
             assert!(p <= p0 + v0 * v0 / (2.0 * a_lim) + 1e-9, "k={k} p={p}");
             assert!(
-                (p - prev.position.x).abs() <= 0.5 * (v.abs() + prev.velocity.x.abs()) * dt + 1e-15
+                // (the pass-through admits a step that an acceleration within A makes)
+                (p - prev.position.x).abs()
+                    <= 0.5 * (v.abs() + prev.velocity.x.abs()) * dt + 0.5 * a_lim * dt * dt,
+                "k={k} p={p} v={v} prev={:?}",
+                (prev.position.x, prev.velocity.x)
             );
             match inside_at {
                 None if p <= 0.3 => inside_at = Some(k as f64 * dt),
@@ -515,10 +680,10 @@ mod tests {
     #[test]
     fn reduced_rate_limits_shed_the_excess_at_the_new_acceleration() {
         let dt = 1e-3;
-        let mut st = OutputStage::new(env(10.0, 10.0, 100.0));
+        let mut st = OutputStage::new(env_full(10.0, 10.0, 100.0));
         ramp(&mut st, 0.9, 1.0, dt);
         assert!((st.motion().velocity.x - 0.9).abs() < 1e-9);
-        st.set_envelope(env(10.0, 0.2, 0.5));
+        st.set_envelope(env_full(10.0, 0.2, 0.5));
         let mut v_prev = 0.9;
         let mut within = None;
         for k in 1..=5000 {
@@ -648,5 +813,122 @@ mod tests {
         }
         let (_, limited) = st.step(&demand_x(0.0, 0.0), 1e-3);
         assert!(!limited, "no demand on the locked axis, nothing limited");
+    }
+
+    /// A demand that runs into the limit at 0.8 m/s (and on to 3 m) is stopped by the plan:
+    /// the stage never accelerates more than A_p = 0.4 m/s² beyond the demand's own
+    /// acceleration, though A = 6 m/s² would allow a late, hard stop, and stays inside.
+    #[test]
+    fn the_stop_at_a_limit_is_planned_at_the_planning_acceleration() {
+        let dt = 1e-3;
+        let e = env(1.0, 1.0, 6.0);
+        let ap = e.planning_acceleration[0];
+        let mut st = OutputStage::new(e);
+        let (mut p, mut v_prev) = (0.0, 0.0);
+        let (mut worst, mut limited_any): (f64, bool) = (0.0, false);
+        for k in 1..=10_000 {
+            let t = k as f64 * dt;
+            // 1.6 m/s² for 0.5 s, then 0.8 m/s up to 3 m, then held
+            let v = if p >= 3.0 {
+                0.0
+            } else {
+                0.8 * (t / 0.5).min(1.0)
+            };
+            p += 0.5 * (v + v_prev) * dt;
+            let a_d = (v - v_prev) / dt;
+            v_prev = v;
+            let (m, lim) = st.step(&demand_x(p, v), dt);
+            limited_any |= lim;
+            if p < 3.0 {
+                worst = worst.max((m.acceleration.x - a_d).abs());
+            }
+            assert!(
+                m.position.x.abs() <= 1.0 && m.velocity.x.abs() <= 1.0,
+                "k={k}"
+            );
+        }
+        assert!(limited_any);
+        // the plan acted, and within A_p of the demand until the demand's own stop at 3 m
+        assert!(worst > ap * 0.9 && worst <= ap * (1.0 + 1e-9), "{worst}");
+        let m = st.motion();
+        assert!(m.position.x > 0.95 && m.velocity.x.abs() < 1e-3, "{m:?}");
+    }
+
+    /// Up to the demand's own stop the planned stop holds: |a − a_d| ≤ A_p at every step.
+    #[test]
+    fn no_step_of_a_planned_stop_exceeds_the_planning_acceleration() {
+        let dt = 1e-3;
+        let e = env(1.0, 1.0, 6.0);
+        let ap = e.planning_acceleration[0];
+        let mut st = OutputStage::new(e);
+        let (mut p, mut v_prev) = (0.0, 0.0);
+        for k in 1..=8000 {
+            let t = k as f64 * dt;
+            let v = 0.8 * (t / 0.5).min(1.0);
+            p += 0.5 * (v + v_prev) * dt;
+            let a_d = (v - v_prev) / dt;
+            v_prev = v;
+            let (m, _) = st.step(&demand_x(p, v), dt);
+            assert!(
+                (m.acceleration.x - a_d).abs() <= ap * (1.0 + 1e-9),
+                "k={k}: a={} a_d={a_d}",
+                m.acceleration.x
+            );
+            assert!(m.position.x <= 1.0);
+        }
+    }
+
+    /// A limit set to 0 during a run locks the axis: the platform returns to neutral at the
+    /// last positive rates, without a jump, and stays there exactly.
+    #[test]
+    fn a_limit_set_to_zero_during_a_run_returns_the_axis_to_neutral_and_locks_it() {
+        let dt = 1e-3;
+        let e = env(1.0, 1.0, 6.0);
+        for which in 0..3 {
+            let mut st = OutputStage::new(e);
+            let (mut p, mut v_prev) = (0.0, 0.0);
+            for k in 1..=1500 {
+                let v = 0.5 * (k as f64 * dt / 0.5).min(1.0);
+                p += 0.5 * (v + v_prev) * dt;
+                v_prev = v;
+                st.step(&demand_x(p, v), dt);
+            }
+            let m0 = st.motion();
+            assert!(m0.position.x > 0.5 && m0.velocity.x > 0.4);
+            let mut locked = e;
+            match which {
+                0 => locked.position[0] = 0.0,
+                1 => locked.velocity[0] = 0.0,
+                _ => locked.acceleration[0] = 0.0,
+            }
+            st.set_envelope(locked);
+            let mut prev = m0;
+            let mut at_neutral = None;
+            for k in 1..=5000 {
+                let (m, _) = st.step(&demand_x(3.0, 0.5), dt);
+                let (p, v, a) = (m.position.x, m.velocity.x, m.acceleration.x);
+                assert!(a.abs() <= 6.0 * (1.0 + 1e-12), "{which} k={k}: a={a}");
+                assert!(v.abs() <= 1.0 + 1e-12, "{which} k={k}: v={v}");
+                assert!((p - prev.position.x).abs() <= 1.0 * dt + 6.0 * dt * dt);
+                assert!(
+                    p >= -1e-9,
+                    "{which} k={k}: no overshoot through neutral, p={p}"
+                );
+                if (p, v) == (0.0, 0.0) {
+                    at_neutral.get_or_insert(k);
+                } else {
+                    assert!(at_neutral.is_none(), "{which} k={k}: left neutral");
+                }
+                prev = m;
+            }
+            // braking from 0.5 m/s at 6 m/s², then back at up to 1 m/s: well under 2 s
+            let k = at_neutral.expect("back at neutral");
+            assert!(k < 2000, "{which}: {k}");
+            let m = st.motion();
+            assert_eq!(
+                (m.position.x, m.velocity.x, m.acceleration.x),
+                (0.0, 0.0, 0.0)
+            );
+        }
     }
 }

@@ -61,4 +61,16 @@
   <Real name="platform.trackingBandwidth" causality="parameter" variability="tunable" unit="Hz" start="5" min="0.1" max="100"
         description="Bandwidth of the critically damped tracking of the demand by the output stage"
         source="our choice (inference); must stay well below 1/(2 pi solver.maxStep)"/>
+  <Real name="platform.planning.acceleration.translation" causality="parameter" variability="tunable" unit="m/s2" start="0.4" min="0.001" max="10000"
+        description="Planned stop of the output stage, surge, sway and heave: the deceleration beyond the demand's own with which it plans every stop at a position limit, and the largest correction with which it rejoins the demand after a limit acted (capped at the acceleration limit)"
+        source="our choice: below a wrong-way cue of 0.5 m/s2 (inference)"/>
+  <Real name="platform.planning.acceleration.rotation" causality="parameter" variability="tunable" unit="rad/s2" start="0.08726646259971647" min="0.001" max="10000"
+        description="Planned stop of the output stage, roll, pitch and yaw: as platform.planning.acceleration.translation, angular (5 deg/s2)"
+        source="our choice (inference)"/>
+  <Real name="platform.planning.speed.translation" causality="parameter" variability="tunable" unit="m/s" start="0.2" min="0.001" max="1000"
+        description="Largest speed, relative to the demand, with which the output stage rejoins the demand after a limit acted, surge, sway and heave"
+        source="our choice (inference)"/>
+  <Real name="platform.planning.speed.rotation" causality="parameter" variability="tunable" unit="rad/s" start="0.03490658503988659" min="0.001" max="1000"
+        description="Largest angular rate, relative to the demand, with which the output stage rejoins the demand after a limit acted, roll, pitch and yaw (2 deg/s, below the 3 deg/s angular false-cue bound)"
+        source="our choice (inference)"/>
 </Variables>
