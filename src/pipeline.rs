@@ -9,6 +9,14 @@
 //!   ──► motion at the driver's head ──► CNS observer (simulator stream) ──► perception.simulator.*
 //! ```
 //!
+//! **Anti-windup.** Wherever the output stage commanded another motion than the algorithm
+//! demanded (a limit, the soft zone, the planned stop, a rejoin), the algorithm's own state
+//! is re-based on the commanded motion (`rebase` of each washout), so it never runs away
+//! from what the platform does: when the input allows, the platform returns to the vehicle's
+//! steady state as quickly as the algorithm's own dynamics would from there. Locked axes
+//! (a limit of 0, the FD301's surge, sway and yaw) are not re-based: their demand is
+//! discarded by the user's choice of platform, not shaped.
+//!
 //! A communication step of h seconds is split into n = ⌈h / solver.maxStep⌉ equal internal
 //! steps with the inputs held (the FMI co-simulation convention), so results do not depend
 //! on the communication step beyond that split.
@@ -265,6 +273,15 @@ impl Pipeline {
             };
             let (motion, lim) = self.stage.step(&demand, dt);
             limited |= lim;
+            let axes = self.stage.shaped_axes(&demand);
+            if axes.iter().any(|&a| a) {
+                match &mut self.algorithm {
+                    Algorithm::Classical(a) => a.rebase(&motion, axes),
+                    Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.rebase(&motion, axes),
+                    Algorithm::Optimal(a) => a.rebase(&motion, axes),
+                }
+                self.stage.follow_rebased(axes);
+            }
             self.simulator_observer
                 .advance(&head_motion(&motion, self.head_offset), dt);
         }

@@ -71,7 +71,7 @@
 //! the [`VehicleMotion`]; they have the same form and magnitude as the vehicle signals.
 
 use crate::frames::{EulerTrig, GRAVITY_INERTIAL};
-use crate::motion::{PlatformDemand, VehicleMotion};
+use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
 use nalgebra::Vector3;
 
@@ -427,6 +427,31 @@ impl Adaptive {
             attitude_rate: rates,
         };
         self.last
+    }
+
+    /// Anti-windup ([`crate::pipeline`]): re-bases the motion states on the motion the
+    /// output stage commanded, on the axes of `axes` (surge, sway, heave, roll, pitch, yaw):
+    /// positions, velocities and angles become the commanded ones (the tilt clipped to its
+    /// bound), so the washout and its adaptation continue from what the platform does. The
+    /// adaptive parameters and sensitivities are kept.
+    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6]) {
+        let slots = [(S, V, 0), (Y + S, Y + V, 1), (SZ, VZ, 2)];
+        for (s, v, i) in slots {
+            if axes[i] {
+                self.x[s] = to.position[i];
+                self.x[v] = to.velocity[i];
+                self.last.position[i] = to.position[i];
+                self.last.velocity[i] = to.velocity[i];
+            }
+        }
+        for (slot, j) in [(Y + ANG, 0), (ANG, 1), (PSI, 2)] {
+            if axes[3 + j] {
+                self.x[slot] = to.attitude[j];
+                self.last.attitude[j] = to.attitude[j];
+                self.last.attitude_rate[j] = to.attitude_rate[j];
+            }
+        }
+        self.project();
     }
 
     /// Number of RK4 sub-steps for this step: κ·h ≤ [`KAPPA_H`] with κ an estimate of the

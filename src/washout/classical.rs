@@ -36,7 +36,7 @@ use nalgebra::{Matrix3, SMatrix, Vector2, Vector3};
 
 use crate::filters::{Discrete, StateSpace, high_pass_1, high_pass_2, low_pass_2};
 use crate::frames::{GRAVITY, GRAVITY_INERTIAL, body_rates_to_euler_rates, body_to_inertial};
-use crate::motion::{PlatformDemand, VehicleMotion};
+use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
 
 /// Parameter names (declared in `modelDescription/variables/10-classical.xml`).
@@ -451,6 +451,34 @@ impl Classical {
             attitude_rate: rate_h + Vector3::new(tilt_rate.x, tilt_rate.y, 0.0),
         };
         self.demand
+    }
+
+    /// Anti-windup ([`crate::pipeline`]): re-bases the state on the motion the output
+    /// stage commanded, on the axes of `axes` (surge, sway, heave, roll, pitch, yaw), so the
+    /// filters continue from what the platform does, not from a demand it could not follow.
+    /// Translations: the HP_TR position and velocity states become the commanded ones. Roll
+    /// and pitch: the rate-limited tilt β_SL takes the difference (the sustained part, which
+    /// is what would wind up); yaw: the HP_RO state β_SH. The β_S fed back into L_IS and T_S
+    /// is the commanded attitude.
+    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6]) {
+        for i in 0..3 {
+            if axes[i] {
+                self.tr[(1, i)] = to.position[i];
+                self.tr[(2, i)] = to.velocity[i];
+                self.demand.position[i] = to.position[i];
+                self.demand.velocity[i] = to.velocity[i];
+            }
+            if axes[3 + i] {
+                let d = to.attitude[i] - self.demand.attitude[i];
+                if i < 2 {
+                    self.tilt[i] += d;
+                } else {
+                    self.ro[2] += d;
+                }
+                self.demand.attitude[i] = to.attitude[i];
+                self.demand.attitude_rate[i] = to.attitude_rate[i];
+            }
+        }
     }
 
     /// The demand of the last step (all zero before the first): what the outputs show at a

@@ -67,7 +67,7 @@
 use super::riccati::{self, CareError, CareSolution};
 use crate::filters::{Discrete, StateSpace};
 use crate::frames::GRAVITY;
-use crate::motion::{PlatformDemand, VehicleMotion};
+use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource};
 use crate::perception::vestibular::{Canal, Otolith};
 use nalgebra::{DMatrix, SMatrix, SVector, Vector3};
@@ -79,6 +79,8 @@ const SINGLE_N: usize = 5;
 
 /// Index of the platform position in a tilt channel's state (x_d = [∫x, x, ẋ] at 6..9).
 const TILT_POS: usize = 7;
+/// Index of the tilt error θ_S − θ_A in a tilt channel's state (x_e = canal 0..3, tilt 3).
+const TILT_ERROR: usize = 3;
 const TILT_VEL: usize = 8;
 const TILT_ANGLE: usize = 9;
 /// Yaw: x_d = [∫ψ, ψ] at 3..5.
@@ -195,6 +197,41 @@ impl Optimal {
     /// design and is `fixed`, so there is nothing to apply: the state is kept as it is.
     pub fn retune(&mut self, _src: &dyn ParamSource) -> Result<(), ParamError> {
         Ok(())
+    }
+
+    /// Anti-windup ([`crate::pipeline`]): re-bases the plant state of each channel on the
+    /// motion the output stage commanded, on the axes of `axes` (surge, sway, heave, roll,
+    /// pitch, yaw). Tilt channels: position and velocity of x_d, the platform angle, and the
+    /// tilt error θ_S − θ_A of x_e by the same shift as the angle; yaw: ψ of x_d; heave: z,
+    /// ż of x_d. Without it the filter integrates a demand the platform never followed (the
+    /// pitch parked at its limit while the vehicle stands still, issue #12).
+    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6]) {
+        for (ch, i, j) in [(&mut self.pitch, 0, 1), (&mut self.roll, 1, 0)] {
+            if axes[i] {
+                ch.state[TILT_POS] = to.position[i];
+                ch.state[TILT_VEL] = to.velocity[i];
+                self.demand.position[i] = to.position[i];
+                self.demand.velocity[i] = to.velocity[i];
+            }
+            if axes[3 + j] {
+                let d = to.attitude[j] - ch.state[TILT_ANGLE];
+                ch.state[TILT_ANGLE] = to.attitude[j];
+                ch.state[TILT_ERROR] += d;
+                self.demand.attitude[j] = to.attitude[j];
+                self.demand.attitude_rate[j] = to.attitude_rate[j];
+            }
+        }
+        if axes[5] {
+            self.yaw.state[YAW_ANGLE] = to.attitude.z;
+            self.demand.attitude.z = to.attitude.z;
+            self.demand.attitude_rate.z = to.attitude_rate.z;
+        }
+        if axes[2] {
+            self.heave.state[HEAVE_POS] = to.position.z;
+            self.heave.state[HEAVE_VEL] = to.velocity.z;
+            self.demand.position.z = to.position.z;
+            self.demand.velocity.z = to.velocity.z;
+        }
     }
 
     /// Design diagnostics of the channels, in the order pitch/surge, roll/sway, yaw, heave.
