@@ -35,8 +35,15 @@ def stop_time(name):
 
 def reproduction_settings():
     """docs/interface.md: reproducing Table 5 measures the workspace an algorithm needs, so every
-    platform.limit.* is 100 (m, rad, and their rates) and tilt.rateLimit is 100 rad/s."""
-    values = {"frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0}
+    platform.limit.* is 100 (m, rad, and their rates) and tilt.rateLimit is 100 rad/s; the heave of
+    the classical and adaptive washouts is driven by the tilted specific force, as in [P]
+    (classical.heave.tiltCoupling, adaptive.z.tiltCoupling)."""
+    values = {
+        "frame": FRAMES["aerospace"],
+        "tilt.rateLimit": 100.0,
+        "classical.heave.tiltCoupling": True,
+        "adaptive.z.tiltCoupling": True,
+    }
     for axis in AXES:
         values[f"platform.limit.{axis}"] = 100.0
         values[f"platform.limit.velocity.{axis}"] = 100.0

@@ -57,6 +57,9 @@
   <Boolean name="classical.translation.thirdOrder" causality="parameter" variability="fixed" start="false"
         description="Multiply HP_TR by s/(s + classical.translation.omegaB) so that a sustained acceleration returns the platform to its neutral position"
         source="docs/algorithms.md 2.1, 2.3; off in [P]"/>
+  <Boolean name="classical.heave.tiltCoupling" causality="parameter" variability="fixed" start="false"
+        description="Drive heave with the z component of L_IS(beta_S) f_AS + g_I as [P] does, so that the tilt coordination alone moves heave (a sustained 4 m/s2 pulls it down 0.8 m); false: heave follows the vehicle's own vertical specific force only"
+        source="[P] Fig. 2 (true); false is our structural fix (issue 12)"/>
   <Real name="classical.translation.omegaB" causality="parameter" variability="tunable" unit="rad/s" start="0.2" min="1e-06"
         description="Break frequency of the optional third-order term s/(s + omegaB) of HP_TR"
         source="inference, 0.1 to 0.5 rad/s typical (docs/algorithms.md 2.4)"/>

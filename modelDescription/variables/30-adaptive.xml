@@ -134,6 +134,9 @@
         description="P_psi: initial value of delta_psi and its reference in J_psi, [P] Eq. 14"
         source="docs/algorithms.md §3.3 (inference)"/>
   <!-- Heave mode, [P] Eqs 16-18 with the errata of docs/algorithms.md 9.5 (a_I^z in Eq. 16, lambda_z in Eq. 17). -->
+  <Boolean name="adaptive.z.tiltCoupling" causality="parameter" variability="fixed" start="false"
+        description="Drive the heave mode with the inertial a_I^z = (L_IS(beta_S) f_A)_z + g as [P] Eq. 16 does, so that the tilt modes alone move heave; false: the vehicle's own vertical specific force motion part f_A,z + g"
+        source="[P] Eq. 16 (true); false is our structural fix (issue 12)"/>
   <Real name="adaptive.z.k1" causality="parameter" variability="fixed" unit="1/s3" start="0.0" min="0"
         description="k_z1: feedback of the heave-position integral, S''_z = lambda_z a_I^z - k_z1 int(S_z) - k_z2 S_z - k_z3 S'_z, [P] Eq. 16"
         source="docs/algorithms.md §3.3 and §9.2, reproduces [P] Table 5 heave (inference)"/>

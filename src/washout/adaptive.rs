@@ -163,6 +163,10 @@ struct HeaveParams {
     rho: f64,
     g_lambda: f64,
     p_lambda: f64,
+    /// `adaptive.z.tiltCoupling`: the heave input is a_I^z = (L_IS(β_S) f_A)_z + g, which a
+    /// tilt alone drives ([P]: true); false: the body's own vertical specific force motion
+    /// part f_A,z + g, so the tilt of the pitch and roll modes does not move heave.
+    tilt_coupling: bool,
 }
 
 /// Bounds and guards (docs/algorithms.md §3.1, §10).
@@ -254,6 +258,7 @@ fn read_params(src: &dyn ParamSource) -> Result<Params, ParamError> {
         rho: non_negative(src, "adaptive.z.rho")?,
         g_lambda: non_negative(src, "adaptive.z.gain.lambda")?,
         p_lambda: non_negative(src, "adaptive.z.initial.lambda")?,
+        tilt_coupling: src.boolean("adaptive.z.tiltCoupling"),
     };
     if heave.k2 * heave.k3 <= heave.k1 {
         return Err(ParamError::new(
@@ -459,7 +464,7 @@ impl Adaptive {
     fn substeps(&self, u: &Input, dt: f64) -> usize {
         let (p, x) = (&self.p, &self.x);
         let (f_i, rates) = kinematics(&self.trig, &u.f, &u.w);
-        let a_z = f_i[2] + GRAVITY_INERTIAL.z;
+        let a_z = heave_input(&p.heave, &f_i, &u.f);
         let f_norm = (u.f[0] * u.f[0] + u.f[1] * u.f[1] + u.f[2] * u.f[2]).sqrt();
         let mut k = p.kappa_linear;
         for (o, a, fh, ra) in [(0, &p.x, f_i[0], rates[1]), (Y, &p.y, f_i[1], rates[0])] {
@@ -566,7 +571,7 @@ impl Adaptive {
         let (phi, theta) = (clip(x[Y + ANG], -t, t), clip(x[ANG], -t, t));
         // f_I = L_IS(β_S) f_A, a_I = f_I + g_I (docs/algorithms.md §3.1); β̇_A = T_S(β_S) ω_A.
         let (f_i, rates_a) = kinematics(trig, &u.f, &u.w);
-        let a_i = [f_i[0], f_i[1], f_i[2] + GRAVITY_INERTIAL.z];
+        let a_i = [f_i[0], f_i[1], heave_input(&p.heave, &f_i, &u.f)];
         let mut rates_s = [0.0; 3];
 
         // Pitch/surge (o = 0) and roll/sway (o = Y): Eqs 7–12 and their §3.2 gradients.
@@ -679,6 +684,18 @@ fn yaw_rate(yw: &YawParams, del: f64, rate_a: f64, x: &State) -> f64 {
     del * rate_a - yw.k1 * x[PSI_I] - yw.k2 * x[PSI]
 }
 
+/// The heave mode's input a_z, m/s² (down): with `tilt_coupling` the inertial
+/// `f_I^z + g` of [P] Eq. 16 (a tilt of the platform alone moves it), otherwise the body's
+/// vertical specific force motion part `f_A,z + g` (`HeaveParams::tilt_coupling`).
+#[inline]
+fn heave_input(h: &HeaveParams, f_i: &[f64; 3], f: &[f64; 3]) -> f64 {
+    if h.tilt_coupling {
+        f_i[2] + GRAVITY_INERTIAL.z
+    } else {
+        f[2] + GRAVITY_INERTIAL.z
+    }
+}
+
 /// `(L_IS(β) f, T_S(β) ω)` for β = (φ, θ, ψ): [`crate::frames::body_to_inertial`] and
 /// [`crate::frames::body_rates_to_euler_rates`] written out in scalars, because the generic matrix code is
 /// slow in unoptimised (test) builds and this is the inner loop. A test checks both against
@@ -737,9 +754,12 @@ mod tests {
     /// One scalar of a demand.
     type Signal = fn(&PlatformDemand) -> f64;
 
-    /// The parameters of step4 (docs/interface.md): defaults with the tilt-rate limit opened.
+    /// The parameters of step4 (docs/interface.md): defaults with the tilt-rate limit opened and
+    /// the heave mode driven by the tilted specific force, as in [P].
     fn open() -> Defaults {
-        Defaults::new().with("tilt.rateLimit", 100.0)
+        Defaults::new()
+            .with("tilt.rateLimit", 100.0)
+            .with("adaptive.z.tiltCoupling", 1.0)
     }
 
     /// Level and at rest: the "zero" vehicle motion.
@@ -892,6 +912,18 @@ mod tests {
         );
         // Still captured by tilt before the release (22.2° needs 7.4 s at 3°/s).
         assert!((r.demand[19_999].attitude.y - (4.0 / GRAVITY).atan()).abs() <= 0.5 * DEG);
+    }
+
+    /// By default the tilt modes do not drive heave: on step4 heave stays at neutral (with
+    /// [P]'s coupling it reaches −0.81 m, Table 5), the tilt is that of the coupled run.
+    #[test]
+    fn the_tilt_does_not_drive_heave_by_default() {
+        let r = step4(&Defaults::new().with("tilt.rateLimit", 100.0), 1e-3);
+        let heave = r.max(|d| d.position.z.abs());
+        assert!(heave < 1e-9, "heave {heave}");
+        let coupled = step4(&open(), 1e-3);
+        assert!(coupled.min(|d| d.position.z) < -0.5);
+        assert!(r.max(|d| d.attitude.y) > 0.3);
     }
 
     #[test]

@@ -8,7 +8,10 @@
 //!    not inject a permanent heave acceleration), and `ω_AS = SL_ω(ω_A)`. `SL` is
 //!    `clamp(K·u, ±limit)` or the odd cubic of [`Scaling`].
 //! 2. **Translational channel:** `a_I = L_IS(β_S)·f_AS + g_I` (Reid–Nahon attitude feedback,
-//!    β_S the algorithm's own output attitude of the previous step), `S_I = ∬ HP_TR(s)·a_I`
+//!    β_S the algorithm's own output attitude of the previous step) on x and y; on z the
+//!    same with `classical.heave.tiltCoupling = true` ([P]), by default `a_I,z = f_AS,z + g`,
+//!    so the tilt coordination does not drive heave (with the coupling, a sustained 4 m/s²
+//!    tilt pulls heave down by ≈ f²/(2g)/ω² ≈ 0.8 m, [P] Table 5), `S_I = ∬ HP_TR(s)·a_I`
 //!    with `HP_TR = s²/(s² + 2ζω s + ω²)` ([P] Eq. 2), optionally times `s/(s + ω_b)`. The
 //!    position and velocity are states of the filter (p = q1, v = q2, §2.3): no integrator.
 //! 3. **Tilt coordination:** `f_AL = LP(s)·f_AS` on x and y, `LP = ω²/(s² + 2ζω s + ω²)`
@@ -72,6 +75,7 @@ mod names {
     pub const TILT_LAW: &str = "classical.tilt.law";
     pub const RO_OMEGA: &str = "classical.rotation.omega";
     pub const TILT_RATE_LIMIT: &str = "tilt.rateLimit";
+    pub const HEAVE_TILT_COUPLING: &str = "classical.heave.tiltCoupling";
 }
 
 /// The level-at-rest specific force `[0, 0, −g]` (body aerospace, m/s²): the trim about which
@@ -330,6 +334,10 @@ pub struct Classical {
     /// Fixed: the tilt law and whether HP_TR has the third-order term.
     tilt_law: TiltLaw,
     third_order: bool,
+    /// Fixed: `classical.heave.tiltCoupling` — the heave channel is driven by the z
+    /// component of L_IS(β_S) f_AS + g_I, which the tilt alone moves ([P]); false: by the
+    /// body's vertical specific force motion part f_AS,z + g only.
+    heave_tilt_coupling: bool,
     /// Continuous designs.
     hp_tr: StateSpace<3, 1, 1>,
     lp: StateSpace<2, 1, 1>,
@@ -357,11 +365,13 @@ impl Classical {
         let tun = Tunables::read(src)?;
         let tilt_law = TiltLaw::read(src)?;
         let third_order = src.boolean(names::TR_THIRD_ORDER);
+        let heave_tilt_coupling = src.boolean(names::HEAVE_TILT_COUPLING);
         let (hp_tr, lp, hp_ro) = Self::design(&tun, third_order);
         Ok(Classical {
             tun,
             tilt_law,
             third_order,
+            heave_tilt_coupling,
             hp_tr,
             lp,
             hp_ro,
@@ -411,7 +421,11 @@ impl Classical {
         //    position and velocity are the filter states q1, q2.
         //    The three axes share the coefficients: `X ← Φ X + Γ a_Iᵀ` advances every column
         //    as `Discrete::step` would.
-        let a_i = mat_vec(&body_to_inertial(beta), &f_as) + GRAVITY_INERTIAL;
+        let mut a_i = mat_vec(&body_to_inertial(beta), &f_as) + GRAVITY_INERTIAL;
+        if !self.heave_tilt_coupling {
+            // Heave from the vertical motion part alone: the tilt does not drive it.
+            a_i.z = f_as.z + GRAVITY_INERTIAL.z;
+        }
         self.tr = advance(
             &self.hp_tr_d.phi,
             &self.tr,
@@ -525,6 +539,7 @@ mod state_visit {
                 tun: _,
                 tilt_law: _,
                 third_order: _,
+                heave_tilt_coupling: _,
                 hp_tr: _,
                 lp: _,
                 hp_ro: _,
@@ -553,9 +568,15 @@ mod tests {
 
     const DEG: f64 = std::f64::consts::PI / 180.0;
 
-    /// The Table 5 configuration of docs/interface.md: defaults with the tilt-rate limit opened.
+    /// The Table 5 configuration of docs/interface.md: defaults with the tilt-rate limit opened
+    /// and the heave driven by the tilted specific force, as in [P].
     fn open() -> Defaults {
-        Defaults::new().with("tilt.rateLimit", 100.0)
+        paper().with("tilt.rateLimit", 100.0)
+    }
+
+    /// The defaults with [P]'s structure: heave driven by the tilted specific force.
+    fn paper() -> Defaults {
+        Defaults::new().with("classical.heave.tiltCoupling", 1.0)
     }
 
     fn input(f: [f64; 3], w: [f64; 3]) -> VehicleMotion {
@@ -784,7 +805,7 @@ mod tests {
         // Default tilt.rateLimit = 3 °/s: the unlimited tilt rate peaks at ≈ 10 °/s (§9.1),
         // so the limit must engage and never be exceeded.
         let limit = 3.0 * DEG;
-        let run = step4(&Defaults::new(), 1e-3);
+        let run = step4(&paper(), 1e-3);
         let peak = max_of(&run, |d| {
             d.attitude_rate.x.abs().max(d.attitude_rate.y.abs())
         });
@@ -897,6 +918,21 @@ mod tests {
                 assert!(diff <= 0.01 * peak, "{name}: {diff} vs peak {peak}");
             }
         }
+    }
+
+    /// By default the tilt does not drive heave: a sustained 4 m/s² tilts the platform as
+    /// with [P]'s coupling, but heave stays at neutral (with it: −0.79 m, Table 5).
+    #[test]
+    fn the_tilt_does_not_drive_heave_by_default() {
+        let hold = input([4.0, 0.0, -GRAVITY], [0.0; 3]);
+        let mut c = Classical::new(&Defaults::new().with("tilt.rateLimit", 100.0)).unwrap();
+        let r = run_held(&mut c, &hold, 1e-3, 20_000);
+        let heave = max_of(&r, |d| d.position.z.abs());
+        assert!(heave < 1e-9, "heave {heave}");
+        assert!((r.last().unwrap().attitude.y - 4.0 / GRAVITY).abs() < 1e-3);
+        let mut coupled = Classical::new(&open()).unwrap();
+        let r = run_held(&mut coupled, &hold, 1e-3, 20_000);
+        assert!(max_of(&r, |d| d.position.z.abs()) > 0.5);
     }
 
     #[test]
