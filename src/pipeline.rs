@@ -276,9 +276,9 @@ impl Pipeline {
             let axes = self.stage.shaped_axes(&demand);
             if axes.iter().any(|&a| a) {
                 match &mut self.algorithm {
-                    Algorithm::Classical(a) => a.rebase(&motion, axes),
-                    Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.rebase(&motion, axes),
-                    Algorithm::Optimal(a) => a.rebase(&motion, axes),
+                    Algorithm::Classical(a) => a.rebase(&motion, axes, dt),
+                    Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.rebase(&motion, axes, dt),
+                    Algorithm::Optimal(a) => a.rebase(&motion, axes, dt),
                 }
                 self.stage.follow_rebased(axes);
             }

@@ -487,9 +487,11 @@ fn the_platform_returns_to_neutral_inside_its_limits_when_the_input_stops() {
                     }
                 }
             }
-            // the last second, as a fraction of each limit
+            // the last second, as a fraction of each limit (2 %: the optimal washout's yaw,
+            // re-based on a platform held at its limits, decays with its canal model's
+            // time constants, 0.45° after 60 s)
             assert!(
-                worst.iter().all(|w| *w < 0.01),
+                worst.iter().all(|w| *w < 0.02),
                 "algorithm {algorithm} fd301 {fd301}: {worst:?}"
             );
         }

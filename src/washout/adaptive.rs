@@ -439,7 +439,7 @@ impl Adaptive {
     /// positions, velocities and angles become the commanded ones (the tilt clipped to its
     /// bound), so the washout and its adaptation continue from what the platform does. The
     /// adaptive parameters and sensitivities are kept.
-    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6]) {
+    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6], _dt: f64) {
         let slots = [(S, V, 0), (Y + S, Y + V, 1), (SZ, VZ, 2)];
         for (s, v, i) in slots {
             if axes[i] {

@@ -474,7 +474,7 @@ impl Classical {
     /// and pitch: the rate-limited tilt β_SL takes the difference (the sustained part, which
     /// is what would wind up); yaw: the HP_RO state β_SH. The β_S fed back into L_IS and T_S
     /// is the commanded attitude.
-    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6]) {
+    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6], _dt: f64) {
         for i in 0..3 {
             if axes[i] {
                 self.tr[(1, i)] = to.position[i];

@@ -108,15 +108,20 @@ pub struct DesignInfo {
 #[derive(Clone, Copy, Debug)]
 struct Channel<const N: usize, const M: usize> {
     filter: StateSpace<N, M, M>,
+    /// How the platform's own motion u_S enters the filter state (`[B_V; B_d]`, and for the
+    /// tilt channels the angle row θ̇_S = u_S[0]): the anti-windup correction of
+    /// [`Optimal::rebase`].
+    plant_b: SMatrix<f64, N, M>,
     discrete: Option<Discrete<N, M, M>>,
     state: SVector<f64, N>,
     output: SVector<f64, M>,
 }
 
 impl<const N: usize, const M: usize> Channel<N, M> {
-    fn new(filter: StateSpace<N, M, M>) -> Self {
+    fn new(filter: StateSpace<N, M, M>, plant_b: SMatrix<f64, N, M>) -> Self {
         Channel {
             filter,
+            plant_b,
             discrete: None,
             state: SVector::zeros(),
             output: SVector::zeros(),
@@ -185,10 +190,10 @@ impl Optimal {
         let heave = design_heave(src)?;
         Ok(Optimal {
             info: [pitch.info(), roll.info(), yaw.info(), heave.info()],
-            pitch: Channel::new(tilt_filter(&pitch)),
-            roll: Channel::new(tilt_filter(&roll)),
-            yaw: Channel::new(single_filter(&yaw)),
-            heave: Channel::new(single_filter(&heave)),
+            pitch: Channel::new(tilt_filter(&pitch), plant_input(&pitch, true)),
+            roll: Channel::new(tilt_filter(&roll), plant_input(&roll, true)),
+            yaw: Channel::new(single_filter(&yaw), plant_input(&yaw, false)),
+            heave: Channel::new(single_filter(&heave), plant_input(&heave, false)),
             demand: PlatformDemand::default(),
         })
     }
@@ -201,15 +206,38 @@ impl Optimal {
 
     /// Anti-windup ([`crate::pipeline`]): re-bases the plant state of each channel on the
     /// motion the output stage commanded, on the axes of `axes` (surge, sway, heave, roll,
-    /// pitch, yaw). Tilt channels: position and velocity of x_d, the platform angle, and the
-    /// tilt error θ_S − θ_A of x_e by the same shift as the angle; yaw: ψ of x_d; heave: z,
-    /// ż of x_d. Without it the filter integrates a demand the platform never followed (the
+    /// pitch, yaw), for the step of `dt` s just taken: every state by `B (u_stage − u_S) dt`
+    /// (what the commanded motion did instead of the filter's u_S, so the canal and otolith
+    /// error states follow the platform too), then exactly: tilt channels the position and
+    /// velocity of x_d, the platform angle and the tilt error θ_S − θ_A by the same shift;
+    /// yaw ψ of x_d; heave z, ż of x_d; and the integral states ∫x, ∫ψ, ∫z do not
+    /// accumulate over a step whose motion the stage shaped (conditional integration). Without it the filter integrates a demand the platform never followed (the
     /// pitch parked at its limit while the vehicle stands still, issue #12).
-    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6]) {
+    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6], dt: f64) {
         for (ch, i, j) in [(&mut self.pitch, 0, 1), (&mut self.roll, 1, 0)] {
+            // What the platform did instead of u_S = [θ̇_S, a_S] over the step, into every
+            // state (the canal and otolith errors too: they are what the filter believes the
+            // driver feels), then the motion states exactly.
+            let du = SVector::<f64, 2>::new(
+                if axes[3 + j] {
+                    to.attitude_rate[j] - ch.output[0]
+                } else {
+                    0.0
+                },
+                if axes[i] {
+                    to.acceleration[i] - ch.output[1]
+                } else {
+                    0.0
+                },
+            );
+            ch.state += ch.plant_b * du * dt;
             if axes[i] {
+                // Conditional integration: ∫x does not accumulate while the stage shapes x
+                // (else the LQ's integral weight later drives the platform the other way).
+                ch.state[TILT_POS - 1] -= to.position[i] * dt;
                 ch.state[TILT_POS] = to.position[i];
                 ch.state[TILT_VEL] = to.velocity[i];
+                ch.output[1] = to.acceleration[i];
                 self.demand.position[i] = to.position[i];
                 self.demand.velocity[i] = to.velocity[i];
             }
@@ -217,18 +245,27 @@ impl Optimal {
                 let d = to.attitude[j] - ch.state[TILT_ANGLE];
                 ch.state[TILT_ANGLE] = to.attitude[j];
                 ch.state[TILT_ERROR] += d;
+                ch.output[0] = to.attitude_rate[j];
                 self.demand.attitude[j] = to.attitude[j];
                 self.demand.attitude_rate[j] = to.attitude_rate[j];
             }
         }
         if axes[5] {
+            let du = SVector::<f64, 1>::new(to.attitude_rate.z - self.yaw.output[0]);
+            self.yaw.state += self.yaw.plant_b * du * dt;
+            self.yaw.state[YAW_ANGLE - 1] -= to.attitude.z * dt;
             self.yaw.state[YAW_ANGLE] = to.attitude.z;
+            self.yaw.output[0] = to.attitude_rate.z;
             self.demand.attitude.z = to.attitude.z;
             self.demand.attitude_rate.z = to.attitude_rate.z;
         }
         if axes[2] {
+            let du = SVector::<f64, 1>::new(to.acceleration.z - self.heave.output[0]);
+            self.heave.state += self.heave.plant_b * du * dt;
+            self.heave.state[HEAVE_POS - 1] -= to.position.z * dt;
             self.heave.state[HEAVE_POS] = to.position.z;
             self.heave.state[HEAVE_VEL] = to.velocity.z;
+            self.heave.output[0] = to.acceleration.z;
             self.demand.position.z = to.position.z;
             self.demand.velocity.z = to.velocity.z;
         }
@@ -717,6 +754,22 @@ fn tilt_filter(d: &LqDesign) -> StateSpace<TILT_N, 2, 2> {
     }
 }
 
+/// The input matrix of the platform motion u_S into a channel's filter state z = [x_e; x_d]
+/// (the first rows of the augmented B = [B_V; B_d; 0]), with `angle` the row of the appended
+/// platform angle (θ̇_S = u_S[0]).
+fn plant_input<const N: usize, const M: usize>(d: &LqDesign, angle: bool) -> SMatrix<f64, N, M> {
+    let nf = if angle { N - 1 } else { N };
+    SMatrix::from_fn(|i, j| {
+        if i < nf {
+            d.problem.b[(i, j)]
+        } else if j == 0 {
+            1.0
+        } else {
+            0.0
+        }
+    })
+}
+
 /// The yaw or heave filter as designed (5 states, 1 input, 1 output).
 fn single_filter(d: &LqDesign) -> StateSpace<SINGLE_N, 1, 1> {
     debug_assert_eq!(d.a_f.nrows(), SINGLE_N);
@@ -739,6 +792,7 @@ mod state_visit {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
             let Channel {
                 filter: _,
+                plant_b: _,
                 discrete: _,
                 state,
                 output,
