@@ -364,13 +364,14 @@ impl OutputStage {
                     *ax = Axis::default();
                     continue;
                 }
-                limited |= ax.step(0.0, 0.0, &k, dt);
                 if ax.p.abs() <= k.amax * dt * dt && ax.v.abs() <= k.amax * dt {
-                    // At neutral to within one step's reach: stop there.
+                    // At neutral to within one step's reach: stop there (|a| ≤ A).
                     *ax = Axis {
                         a: -ax.v / dt,
                         ..Axis::default()
                     };
+                } else {
+                    limited |= ax.step(0.0, 0.0, &k, dt);
                 }
                 continue;
             }

@@ -210,8 +210,10 @@ impl Optimal {
     /// (what the commanded motion did instead of the filter's u_S, so the canal and otolith
     /// error states follow the platform too), then exactly: tilt channels the position and
     /// velocity of x_d, the platform angle and the tilt error θ_S − θ_A by the same shift;
-    /// yaw ψ of x_d; heave z, ż of x_d; and the integral states ∫x, ∫ψ, ∫z do not
-    /// accumulate over a step whose motion the stage shaped (conditional integration). Without it the filter integrates a demand the platform never followed (the
+    /// yaw ψ of x_d; heave z, ż of x_d; and the integral states ∫ψ, ∫z do not accumulate
+    /// over a step whose motion the stage shaped (conditional integration: else the LQ's
+    /// integral weight later drives the platform the other way; for ∫x of the tilt channels
+    /// it measured slower, so ∫x integrates the commanded x). Without it the filter integrates a demand the platform never followed (the
     /// pitch parked at its limit while the vehicle stands still, issue #12).
     pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6], dt: f64) {
         for (ch, i, j) in [(&mut self.pitch, 0, 1), (&mut self.roll, 1, 0)] {
@@ -232,9 +234,6 @@ impl Optimal {
             );
             ch.state += ch.plant_b * du * dt;
             if axes[i] {
-                // Conditional integration: ∫x does not accumulate while the stage shapes x
-                // (else the LQ's integral weight later drives the platform the other way).
-                ch.state[TILT_POS - 1] -= to.position[i] * dt;
                 ch.state[TILT_POS] = to.position[i];
                 ch.state[TILT_VEL] = to.velocity[i];
                 ch.output[1] = to.acceleration[i];
@@ -253,6 +252,7 @@ impl Optimal {
         if axes[5] {
             let du = SVector::<f64, 1>::new(to.attitude_rate.z - self.yaw.output[0]);
             self.yaw.state += self.yaw.plant_b * du * dt;
+            // conditional integration of ∫ψ (see above)
             self.yaw.state[YAW_ANGLE - 1] -= to.attitude.z * dt;
             self.yaw.state[YAW_ANGLE] = to.attitude.z;
             self.yaw.output[0] = to.attitude_rate.z;
