@@ -15,7 +15,9 @@
 //! from what the platform does: when the input allows, the platform returns to the vehicle's
 //! steady state as quickly as the algorithm's own dynamics would from there. Locked axes
 //! (a limit of 0, the FD301's surge, sway and yaw) are not re-based: their demand is
-//! discarded by the user's choice of platform, not shaped.
+//! discarded by the user's choice of platform, not shaped. `platform.antiWindup = false` turns
+//! this off ([P]'s filters run open loop; the reproduction settings do, so that the stage's
+//! acceleration limit on a filter's rate step does not change Table 5).
 //!
 //! A communication step of h seconds is split into n = ⌈h / solver.maxStep⌉ equal internal
 //! steps with the inputs held (the FMI co-simulation convention), so results do not depend
@@ -109,6 +111,9 @@ pub struct Pipeline {
     /// `fd301.enabled`: the demand is projected on heave, roll and pitch and `stage` runs
     /// with the FD301 envelope (crate::fd301).
     fd301: bool,
+    /// `platform.antiWindup`: the algorithm re-bases on the commanded motion (module
+    /// documentation).
+    anti_windup: bool,
     /// Derived, not state: the perception fields of `outputs` (vehicle, simulator, the
     /// errors) are not yet computed for the current observer states. [`Pipeline::advance`]
     /// leaves them to [`Pipeline::outputs`] (a platform loop reads only the platform
@@ -153,6 +158,7 @@ impl Pipeline {
             stage: OutputStage::new(envelope(src, fd301)?),
             outputs: Outputs::default(),
             fd301,
+            anti_windup: src.boolean("platform.antiWindup"),
             perception_stale: false,
         };
         p.publish(false);
@@ -274,7 +280,7 @@ impl Pipeline {
             let (motion, lim) = self.stage.step(&demand, dt);
             limited |= lim;
             let axes = self.stage.shaped_axes(&demand);
-            if axes.iter().any(|&a| a) {
+            if self.anti_windup && axes.iter().any(|&a| a) {
                 match &mut self.algorithm {
                     Algorithm::Classical(a) => a.rebase(&motion, axes, dt),
                     Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.rebase(&motion, axes, dt),
@@ -342,6 +348,7 @@ mod state_visit {
                 stage,
                 outputs,
                 fd301: _,
+                anti_windup: _,
                 perception_stale,
             } = self;
             let tag = match algorithm {

@@ -33,21 +33,45 @@ def stop_time(name):
     return SCENARIOS[name][1]
 
 
+#: [P]'s settings: its classical washout (Table 3 and our calibration of docs/algorithms.md §9.1), which the
+#: defaults replaced by values tuned for the default envelope (issue 12): unit gains, no scaling
+#: limit, HP_TR and LP at ζ = 0.75, ω = 1 rad/s, HP_RO at 1 rad/s, no third-order term, no fit
+#: to the envelope, heave driven by the tilted specific force, and the algorithms open loop
+#: (platform.antiWindup false: [P]'s filters know nothing of the output stage).
+PAPER = {
+    **{f"classical.scaling.specificForce.{a}.gain": 1.0 for a in "xyz"},
+    **{f"classical.scaling.specificForce.{a}.limit": 1000.0 for a in "xy"},
+    **{f"classical.scaling.angularRate.{a}.gain": 1.0 for a in ("roll", "pitch", "yaw")},
+    "classical.translation.zeta": 0.75,
+    "classical.translation.omega": 1.0,
+    "classical.translation.thirdOrder": False,
+    "classical.tilt.zeta": 0.75,
+    "classical.tilt.omega": 1.0,
+    "classical.rotation.omega": 1.0,
+    "classical.fitToEnvelope": False,
+    "classical.heave.tiltCoupling": True,
+    "adaptive.z.tiltCoupling": True,
+    "platform.antiWindup": False,
+    # the output stage rejoins a demand it limited at its full rates, as before the planned
+    # stop (issue 12): the paper's filters step their tilt rate at the onset
+    **{f"platform.planning.acceleration.{k}": 10000.0 for k in ("translation", "rotation")},
+    **{f"platform.planning.speed.{k}": 1000.0 for k in ("translation", "rotation")},
+}
+
+
 def reproduction_settings():
     """docs/interface.md: reproducing Table 5 measures the workspace an algorithm needs, so every
-    platform.limit.* is 100 (m, rad, and their rates) and tilt.rateLimit is 100 rad/s; the heave of
-    the classical and adaptive washouts is driven by the tilted specific force, as in [P]
-    (classical.heave.tiltCoupling, adaptive.z.tiltCoupling)."""
-    values = {
-        "frame": FRAMES["aerospace"],
-        "tilt.rateLimit": 100.0,
-        "classical.heave.tiltCoupling": True,
-        "adaptive.z.tiltCoupling": True,
-    }
+    platform.limit.* is 100 (m, rad, and their rates; 10⁴ for the accelerations) and tilt.rateLimit
+    is 100 rad/s, with the
+    paper's parameters (PAPER: its classical washout, and the heave of the classical and
+    adaptive washouts driven by the tilted specific force)."""
+    values = {"frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0, **PAPER}
     for axis in AXES:
         values[f"platform.limit.{axis}"] = 100.0
         values[f"platform.limit.velocity.{axis}"] = 100.0
-        values[f"platform.limit.acceleration.{axis}"] = 100.0
+        # 10⁴ (the declared maximum): the paper's filters step their tilt rate at the onset
+        # (about 1.5 rad/s within one 1 ms step), which an acceleration limit of 100 shapes
+        values[f"platform.limit.acceleration.{axis}"] = 1e4
     return values
 
 
@@ -66,5 +90,5 @@ def experiment_settings(fd301=False):
     Aerospace axes (the paper's signs) and no tilt-rate limit, as the paper's filters have none
     (docs/algorithms.md §9.1, §9.2), but the platform keeps its own envelope, because the experiment
     ran on a real platform: the FD301 and its `fd301.limit.*` defaults with `fd301=True`, the
-    6-DOF `platform.limit.*` defaults otherwise."""
-    return {"frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0, "fd301.enabled": bool(fd301)}
+    6-DOF `platform.limit.*` defaults otherwise; the paper's parameters (PAPER)."""
+    return {"frame": FRAMES["aerospace"], "tilt.rateLimit": 100.0, "fd301.enabled": bool(fd301), **PAPER}

@@ -19,7 +19,7 @@
   <Real name="vehicle.attitude.pitch" causality="input" unit="rad" start="0" min="-1.5" max="1.5"
         description="Vehicle pitch to the horizontal (road grade); adds gravity when vehicle.accelerationKind = kinematic"/>
   <!-- Parameters every user may set. -->
-  <Enumeration name="algorithm" declaredType="Algorithm" causality="parameter" variability="fixed" start="4"
+  <Enumeration name="algorithm" declaredType="Algorithm" causality="parameter" variability="fixed" start="1"
         description="Motion-cueing algorithm: classical (1), adaptive (2), optimal (3), cnsBased (4)"/>
   <Enumeration name="frame" declaredType="Frame" causality="parameter" variability="fixed" start="1"
         description="Axes of every vector input and output: iso8855 (1, x forward, y left, z up) or aerospace (2, x forward, y right, z down)"/>

@@ -61,6 +61,9 @@
   <Real name="platform.trackingBandwidth" causality="parameter" variability="tunable" unit="Hz" start="5" min="0.1" max="100"
         description="Bandwidth of the critically damped tracking of the demand by the output stage"
         source="our choice (inference); must stay well below 1/(2 pi solver.maxStep)"/>
+  <Boolean name="platform.antiWindup" causality="parameter" variability="fixed" start="true"
+        description="Re-base the algorithm's state on the motion the output stage commanded wherever the stage shaped the demand, so no algorithm winds up against a limit; false: the algorithm runs open loop, as in [P]"
+        source="our design (issue 12); false reproduces [P]"/>
   <Real name="platform.planning.acceleration.translation" causality="parameter" variability="tunable" unit="m/s2" start="0.4" min="0.001" max="10000"
         description="Planned stop of the output stage, surge, sway and heave: the deceleration beyond the demand's own with which it plans every stop at a position limit, and the largest correction with which it rejoins the demand after a limit acted (capped at the acceleration limit)"
         source="our choice: below a wrong-way cue of 0.5 m/s2 (inference)"/>

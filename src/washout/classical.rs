@@ -22,6 +22,17 @@
 //!    `HP_RO = s/(s + ω)` ([P] Eq. 5), `β_SH = ∫β̇_SH` = the HP1 state (§2.3).
 //! 5. **Output:** `β_S = β_SL + β_SH` ([P] Eq. 6; yaw has no tilt), `β̇_S = β̇_SL + β̇_SH`.
 //!
+//! **Fitted to the envelope** (`classical.fitToEnvelope`, default true). The defaults are tuned
+//! for the default 6-DOF envelope (surge, sway ±1 m, heave ±0.5 m, rotations ±30°); on the
+//! envelope the user states, the cues are scaled so that the same manoeuvre uses the same
+//! share of it: the translational channel's input a_I on axis i by `min(1, L_i/L_ref,i)`, the
+//! tilt and the roll/pitch rates by `min(1, L_roll/30°, L_pitch/30°)`, the yaw rate by
+//! `min(1, L_yaw/30°)`, L the position limits in force (`fd301.limit.*` with the FD301, whose
+//! locked surge, sway and yaw give 0). The filters are linear, so position, velocity and
+//! acceleration of the demand scale alike and a halved envelope (positions, rates and
+//! accelerations halved) sees the same limiting as the default one. Larger envelopes are not
+//! scaled up (factor at most 1); the reproduction settings (every limit 100) are unaffected.
+//!
 //! **Integration.** The LTI blocks (HP_TR, LP, HP_RO) are discretised exactly (ZOH, via
 //! [`crate::filters`]) for the step `dt`, re-discretised only when `dt` changes. Their inputs
 //! are held over the step. The nonlinear parts — the L_IS and T_S feedback of the previous
@@ -36,6 +47,7 @@
 //! third-order term. With `tilt.rateLimit` opened up these reproduce [P] Table 5.
 
 use nalgebra::{Matrix3, SMatrix, Vector2, Vector3};
+use std::f64::consts::FRAC_PI_6;
 
 use crate::filters::{Discrete, StateSpace, high_pass_1, high_pass_2, low_pass_2};
 use crate::frames::{GRAVITY, GRAVITY_INERTIAL, body_rates_to_euler_rates, body_to_inertial};
@@ -76,6 +88,7 @@ mod names {
     pub const RO_OMEGA: &str = "classical.rotation.omega";
     pub const TILT_RATE_LIMIT: &str = "tilt.rateLimit";
     pub const HEAVE_TILT_COUPLING: &str = "classical.heave.tiltCoupling";
+    pub const FIT_TO_ENVELOPE: &str = "classical.fitToEnvelope";
 }
 
 /// The level-at-rest specific force `[0, 0, −g]` (body aerospace, m/s²): the trim about which
@@ -218,6 +231,55 @@ struct Tunables {
     ro_omega: f64,
     /// Tilt-rate limit, rad/s.
     tilt_rate_limit: f64,
+    /// The envelope fit (`classical.fitToEnvelope`): factors on the translational channel's
+    /// input per inertial axis x, y, z, on the tilt and the roll/pitch rates, and on the yaw
+    /// rate, each `min(1, L / L_ref)` for the limit L in force (1 without the fit).
+    fit: EnvelopeFit,
+}
+
+/// The reference envelope the defaults are tuned for: the default 6-DOF position limits
+/// (surge, sway 1 m, heave 0.5 m, rotations 30°).
+const REFERENCE_LIMITS: [f64; 6] = [1.0, 1.0, 0.5, FRAC_PI_6, FRAC_PI_6, FRAC_PI_6];
+
+/// The cue scaling that fits the classical washout to the envelope in force (module
+/// documentation, "Fitted to the envelope").
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct EnvelopeFit {
+    translation: [f64; 3],
+    tilt: f64,
+    yaw: f64,
+}
+
+impl EnvelopeFit {
+    const NONE: EnvelopeFit = EnvelopeFit {
+        translation: [1.0; 3],
+        tilt: 1.0,
+        yaw: 1.0,
+    };
+
+    /// From the position limits in force (`fd301.limit.*` with `fd301.enabled`, surge, sway
+    /// and yaw then 0; `platform.limit.*` otherwise), when `classical.fitToEnvelope`.
+    fn read(src: &dyn ParamSource) -> Result<Self, ParamError> {
+        if !src.boolean(names::FIT_TO_ENVELOPE) {
+            return Ok(Self::NONE);
+        }
+        let fd301 = src.boolean("fd301.enabled");
+        let mut l = [0.0; 6];
+        for (i, axis) in crate::limits::AXES.iter().enumerate() {
+            let on_fd301 = crate::fd301::AXES.contains(&i);
+            l[i] = match (fd301, on_fd301) {
+                (true, false) => 0.0,
+                (true, true) => non_negative(src, &format!("fd301.limit.{axis}"))?,
+                (false, _) => non_negative(src, &format!("platform.limit.{axis}"))?,
+            };
+        }
+        let f = |i: usize| (l[i] / REFERENCE_LIMITS[i]).min(1.0);
+        Ok(EnvelopeFit {
+            translation: [f(0), f(1), f(2)],
+            tilt: f(3).min(f(4)),
+            yaw: f(5),
+        })
+    }
 }
 
 impl Tunables {
@@ -250,6 +312,7 @@ impl Tunables {
             lp_omega: positive(src, names::LP_OMEGA)?,
             ro_omega: positive(src, names::RO_OMEGA)?,
             tilt_rate_limit: non_negative(src, names::TILT_RATE_LIMIT)?,
+            fit: EnvelopeFit::read(src)?,
         })
     }
 }
@@ -415,7 +478,9 @@ impl Classical {
         // 1. Scale and limit (§2.5): the specific force about the level-at-rest trim.
         let motion = input.specific_force - TRIM;
         let f_as = TRIM + Vector3::from_fn(|i, _| t.specific_force[i].apply(motion[i]));
-        let w_as = Vector3::from_fn(|i, _| t.angular_rate[i].apply(input.angular_velocity[i]));
+        let fit = [t.fit.tilt, t.fit.tilt, t.fit.yaw];
+        let w_as =
+            Vector3::from_fn(|i, _| fit[i] * t.angular_rate[i].apply(input.angular_velocity[i]));
 
         // 2. Translational channel: a_I = L_IS(β_S) f_AS + g_I (inertial, m/s²), then HP_TR;
         //    position and velocity are the filter states q1, q2.
@@ -426,6 +491,7 @@ impl Classical {
             // Heave from the vertical motion part alone: the tilt does not drive it.
             a_i.z = f_as.z + GRAVITY_INERTIAL.z;
         }
+        let a_i = a_i.component_mul(&Vector3::from(t.fit.translation));
         self.tr = advance(
             &self.hp_tr_d.phi,
             &self.tr,
@@ -440,6 +506,7 @@ impl Classical {
         self.lp_state = advance(&lp.phi, &self.lp_state, &lp.gamma, &[f_as.x, f_as.y]);
         let f_al = |j: usize| lp.c[0] * self.lp_state[(0, j)] + lp.c[1] * self.lp_state[(1, j)]; // D = 0
         let (phi_c, theta_c) = self.tilt_law.tilt(f_al(0), f_al(1));
+        let (phi_c, theta_c) = (t.fit.tilt * phi_c, t.fit.tilt * theta_c);
         let max_step = t.tilt_rate_limit * dt;
         let increment = Vector2::new(
             (phi_c - self.tilt.x).clamp(-max_step, max_step),
@@ -574,9 +641,32 @@ mod tests {
         paper().with("tilt.rateLimit", 100.0)
     }
 
-    /// The defaults with [P]'s structure: heave driven by the tilted specific force.
+    /// [P]'s classical washout (Table 3, docs/algorithms.md §9.1), which the defaults replaced
+    /// by values tuned for the default envelope: unit gains, no scaling limit, ζ = 0.75 and
+    /// ω = 1 rad/s, no third-order term, no envelope fit, heave driven by the tilted specific
+    /// force (the same as `PAPER` of tools/scenarios.py).
     fn paper() -> Defaults {
-        Defaults::new().with("classical.heave.tiltCoupling", 1.0)
+        let mut d = Defaults::new();
+        for a in ["x", "y", "z"] {
+            d = d.with(&format!("classical.scaling.specificForce.{a}.gain"), 1.0);
+        }
+        for a in ["x", "y"] {
+            d = d.with(
+                &format!("classical.scaling.specificForce.{a}.limit"),
+                1000.0,
+            );
+        }
+        for a in ["roll", "pitch", "yaw"] {
+            d = d.with(&format!("classical.scaling.angularRate.{a}.gain"), 1.0);
+        }
+        d.with("classical.translation.zeta", 0.75)
+            .with("classical.translation.omega", 1.0)
+            .with("classical.translation.thirdOrder", 0.0)
+            .with("classical.tilt.zeta", 0.75)
+            .with("classical.tilt.omega", 1.0)
+            .with("classical.rotation.omega", 1.0)
+            .with("classical.fitToEnvelope", 0.0)
+            .with("classical.heave.tiltCoupling", 1.0)
     }
 
     fn input(f: [f64; 3], w: [f64; 3]) -> VehicleMotion {
@@ -920,12 +1010,14 @@ mod tests {
         }
     }
 
-    /// By default the tilt does not drive heave: a sustained 4 m/s² tilts the platform as
-    /// with [P]'s coupling, but heave stays at neutral (with it: −0.79 m, Table 5).
+    /// Without the coupling (the default) the tilt does not drive heave: with [P]'s other
+    /// parameters a sustained 4 m/s² tilts the platform as with the coupling, but heave stays
+    /// at neutral (with it: −0.79 m, Table 5).
     #[test]
     fn the_tilt_does_not_drive_heave_by_default() {
         let hold = input([4.0, 0.0, -GRAVITY], [0.0; 3]);
-        let mut c = Classical::new(&Defaults::new().with("tilt.rateLimit", 100.0)).unwrap();
+        let decoupled = open().with("classical.heave.tiltCoupling", 0.0);
+        let mut c = Classical::new(&decoupled).unwrap();
         let r = run_held(&mut c, &hold, 1e-3, 20_000);
         let heave = max_of(&r, |d| d.position.z.abs());
         assert!(heave < 1e-9, "heave {heave}");

@@ -109,7 +109,9 @@ def test_the_fd301_envelope_shapes_a_larger_cue(fmu_path):
 
 @pytest.mark.parametrize("algorithm", list(scenarios.ALGORITHMS))
 def test_disabled_port_stays_neutral(fmu_path, algorithm):
-    r = simulate(fmu_path, algorithm, "step4", reproduction=False, outputs=PLATFORM + FD301)
+    # the paper's parameters (the tuned defaults stay inside the default envelope on step4)
+    r = simulate(fmu_path, algorithm, "step4", reproduction=False, start_values=scenarios.PAPER,
+                 outputs=PLATFORM + FD301)
     assert r["status.limited"].any(), "the 6-DOF limits act on step4 with the default envelope"
     for name in ("fd301.heave", "fd301.roll", "fd301.pitch"):
         assert np.all(r[name] == 0.0), name

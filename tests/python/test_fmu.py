@@ -65,7 +65,8 @@ def test_description_declares_the_interface(model_description):
     assert names["frame"].declaredType.name == "Frame"
     assert names["vehicle.accelerationKind"].declaredType.name == "AccelerationKind"
     assert names["algorithm"].declaredType.name == "Algorithm"
-    assert int(names["algorithm"].start) == 4  # cnsBased, docs/interface.md
+    # classical: the default chosen on the scenario library (issue 12; tests/python/test_cue_targets.py)
+    assert int(names["algorithm"].start) == 1
     limits = {"surge": 1.0, "sway": 1.0, "heave": 0.5, "roll": np.radians(30), "pitch": np.radians(30), "yaw": np.radians(30)}
     for axis, want in limits.items():
         assert float(names[f"platform.limit.{axis}"].start) == pytest.approx(want)

@@ -13,6 +13,9 @@ washout's own state follows what the platform did (src/pipeline.rs, "Anti-windup
 of a demand the output stage never let through — before that, the optimal washout parked its
 pitch at the +30° stop while the vehicle stood still.
 
+Each algorithm runs with its defaults and with the paper's parameters (scenarios.PAPER;
+the tuned classical defaults stay inside the envelope on this input, the paper's do not).
+
 Runs use the fast C runner of the assessment (tools/assess/runner.py) at the FMU's 1 ms step.
 """
 
@@ -25,6 +28,7 @@ from conftest import FMU, ROOT
 sys.path.insert(0, str(ROOT / "tools" / "assess"))
 
 import runner  # noqa: E402
+import scenarios  # noqa: E402
 
 DT = 1e-3
 HOLD_END = 61.0  # the sustained input ramps up over 1 s, holds to 61 s
@@ -79,26 +83,31 @@ def fmu(tmp_path_factory):
 def runs(fmu):
     keys, cases = [], []
     for algorithm in ALGORITHMS:
-        for fd301 in (False, True):
-            for parked in (False, True):
-                for windup, bounded in ((True, True), (False, True), (True, False)):
-                    params = {"algorithm": algorithm, "fd301.enabled": fd301}
-                    if not bounded:
-                        params.update(open_envelope(fd301))
-                    keys.append((algorithm, fd301, parked, windup, bounded))
-                    cases.append(runner.Case(inputs=inputs(windup, parked), dt=DT, params=params,
-                                             outputs=tuple(f"platform.{a}" for a in AXES) + ("status.limited",),
-                                             label=f"{algorithm} fd301={fd301} parked={parked} windup={windup} bounded={bounded}"))
+        for preset in ("defaults", "paper"):
+            for fd301 in (False, True):
+                for parked in (False, True):
+                    for windup, bounded in ((True, True), (False, True), (True, False)):
+                        params = {"algorithm": algorithm, "fd301.enabled": fd301}
+                        if preset == "paper":
+                            # the paper's algorithm parameters, with this project's output stage
+                            params.update({k: v for k, v in scenarios.PAPER.items() if not k.startswith("platform.")})
+                        if not bounded:
+                            params.update(open_envelope(fd301))
+                        keys.append((algorithm, preset, fd301, parked, windup, bounded))
+                        cases.append(runner.Case(inputs=inputs(windup, parked), dt=DT, params=params,
+                                                 outputs=tuple(f"platform.{a}" for a in AXES) + ("status.limited",),
+                                                 label=f"{algorithm} {preset} fd301={fd301} parked={parked} windup={windup} bounded={bounded}"))
     return dict(zip(keys, fmu.run_many(cases, workers=2)))
 
 
 @pytest.mark.parametrize("parked", [False, True], ids=["level", "parked"])
 @pytest.mark.parametrize("fd301", [False, True], ids=["6dof", "fd301"])
+@pytest.mark.parametrize("preset", ["defaults", "paper"])
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
-def test_the_platform_returns_to_the_steady_state_after_a_minute_at_its_limits(runs, algorithm, fd301, parked):
-    r, ref = runs[(algorithm, fd301, parked, True, True)], runs[(algorithm, fd301, parked, False, True)]
-    unbounded = runs[(algorithm, fd301, parked, True, False)]
-    if not fd301:
+def test_the_platform_returns_to_the_steady_state_after_a_minute_at_its_limits(runs, algorithm, preset, fd301, parked):
+    r, ref = runs[(algorithm, preset, fd301, parked, True, True)], runs[(algorithm, preset, fd301, parked, False, True)]
+    unbounded = runs[(algorithm, preset, fd301, parked, True, False)]
+    if not fd301 and (preset == "paper" or algorithm != "classical"):
         assert r["status.limited"].any(), "the run drives the 6-DOF stage into its limits"
     after = r["time"] >= SETTLED + CHECK
     for axis in AXES:
