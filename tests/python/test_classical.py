@@ -32,7 +32,9 @@ def test_frames_iso8855_mirrors_aerospace(fmu_path, step4):
 
 
 def test_default_envelope_is_kept_and_reported(fmu_path):
-    r = simulate(fmu_path, "classical", "step4", reproduction=False,
+    # the paper's classical parameters on the default envelope (the tuned defaults stay inside it)
+    paper = {k: v for k, v in scenarios.PAPER.items() if k.startswith("classical.")}
+    r = simulate(fmu_path, "classical", "step4", reproduction=False, start_values=paper,
                  outputs=PLATFORM + [f"platform.velocity.{a}" for a in scenarios.AXES] + ["status.limited"])
     limits = {"surge": 1.0, "sway": 1.0, "heave": 0.5, "roll": np.radians(30), "pitch": np.radians(30), "yaw": np.radians(30)}
     for axis, lim in limits.items():

@@ -33,13 +33,18 @@ def limit_names(fd301, axis):
     return [f"{prefix}.limit.{axis}", f"{prefix}.limit.velocity.{axis}", f"{prefix}.limit.acceleration.{axis}"]
 
 
-def start(model_description, unzipdir, algorithm, fd301, log=None):
+def start(model_description, unzipdir, algorithm, fd301, log=None, params=None):
     s = slave(unzipdir, model_description)
     s.instantiate(callbacks=log.callbacks if log else None)
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     s.setInteger([vr(model_description, "algorithm")], [scenarios.ALGORITHMS[algorithm]])
     s.setBoolean([vr(model_description, "fd301.enabled")], [fd301])
+    for name, value in (params or {}).items():
+        if isinstance(value, bool):
+            s.setBoolean([vr(model_description, name)], [value])
+        else:
+            s.setReal([vr(model_description, name)], [value])
     s.exitInitializationMode()
     return s
 
@@ -165,8 +170,10 @@ def test_nan_input_is_refused_and_outputs_stay_finite(unzipdir, model_descriptio
 def test_a_reduced_limit_brings_the_platform_back_without_a_jump(unzipdir, model_description):
     """Mid-run, platform.limit.surge drops from 1.0 m to 0.3 m while the classical washout holds
     the platform beyond it: the surge comes back at the acceleration and velocity limits (no
-    jump), then stays inside the new limit."""
-    s = start(model_description, unzipdir, "classical", False)
+    jump), then stays inside the new limit. The paper's classical parameters (the tuned defaults
+    keep the surge well inside 1 m on this input)."""
+    paper = {k: v for k, v in scenarios.PAPER.items() if k.startswith("classical.")}
+    s = start(model_description, unzipdir, "classical", False, params=paper)
     ax = vr(model_description, "vehicle.acceleration.x")
     surge, vsurge = vr(model_description, "platform.surge"), vr(model_description, "platform.velocity.surge")
     lim = vr(model_description, "platform.limit.surge")
@@ -184,7 +191,9 @@ def test_a_reduced_limit_brings_the_platform_back_without_a_jump(unzipdir, model
         t += H
         p, v = s.getReal([surge, vsurge])
         assert abs(v - prev_v) / H <= 6.0 * (1 + 1e-9), "platform.limit.acceleration.surge holds"
-        assert abs(p - prev_p) <= 0.5 * (abs(v) + abs(prev_v)) * H + 1e-12, "no jump"
+        # no jump: trapezoidal, up to what one step at the acceleration limit adds (the stage
+        # passes a reachable demand through exactly, src/limits.rs)
+        assert abs(p - prev_p) <= 0.5 * (abs(v) + abs(prev_v)) * H + 0.5 * 6.0 * H * H, "no jump"
         if inside_at is None and abs(p) <= 0.3:
             inside_at = k * H
         if inside_at is not None:
