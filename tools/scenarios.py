@@ -60,6 +60,15 @@ def paper_values():
     return ssp.fmi_values(values, enums)
 
 
+#: [P]'s settings as fmpy start values (presets/paper.ssv): its classical washout (Table 3 and
+#: our calibration of docs/algorithms.md §9.1), the heave of the classical and adaptive
+#: washouts driven by the tilted specific force, no fit to the envelope, and the algorithms
+#: open loop (platform.antiWindup false, the output stage rejoining at its full rates: [P]'s
+#: filters know nothing of the output stage). The defaults replaced them by values tuned for
+#: the platform (issue 12, docs/assessment.md).
+PAPER = paper_values()
+
+
 def reproduction_settings():
     """docs/interface.md: reproducing Table 5 measures the workspace an algorithm needs, so every
     platform.limit.* is 100 (m, rad, and their rates) and tilt.rateLimit is 100 rad/s; every
@@ -68,7 +77,9 @@ def reproduction_settings():
     for axis in AXES:
         values[f"platform.limit.{axis}"] = 100.0
         values[f"platform.limit.velocity.{axis}"] = 100.0
-        values[f"platform.limit.acceleration.{axis}"] = 100.0
+        # 10⁴ (the declared maximum): the paper's filters step their tilt rate at the onset
+        # (about 1.5 rad/s within one 1 ms step), which an acceleration limit of 100 shapes
+        values[f"platform.limit.acceleration.{axis}"] = 1e4
     return values
 
 

@@ -35,7 +35,17 @@ ET.register_namespace("ssc", SSC)
 #: fd301.enabled, solver.maxStep) and the head position on the platform (cns.headOffset.*)
 #: are the user's, not a preset's.
 ALGORITHM_FILES = ("10-classical.xml", "20-cns.xml", "30-adaptive.xml", "40-optimal.xml")
-ALGORITHM_EXTRA = ("tilt.rateLimit", "cns.targetDistance")
+ALGORITHM_EXTRA = (
+    "tilt.rateLimit",
+    "cns.targetDistance",
+    # how the algorithm meets the output stage: [P]'s filters run open loop (no anti-windup)
+    # and its stage rejoins a limited demand at its full rates
+    "platform.antiWindup",
+    "platform.planning.acceleration.translation",
+    "platform.planning.acceleration.rotation",
+    "platform.planning.speed.translation",
+    "platform.planning.speed.rotation",
+)
 EXCLUDED_PREFIXES = ("cns.headOffset.",)
 
 TYPES = ("Real", "Integer", "Boolean", "Enumeration", "String")

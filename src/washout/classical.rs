@@ -8,7 +8,10 @@
 //!    not inject a permanent heave acceleration), and `ω_AS = SL_ω(ω_A)`. `SL` is
 //!    `clamp(K·u, ±limit)` or the odd cubic of [`Scaling`].
 //! 2. **Translational channel:** `a_I = L_IS(β_S)·f_AS + g_I` (Reid–Nahon attitude feedback,
-//!    β_S the algorithm's own output attitude of the previous step), `S_I = ∬ HP_TR(s)·a_I`
+//!    β_S the algorithm's own output attitude of the previous step) on x and y; on z the
+//!    same with `classical.heave.tiltCoupling = true` ([P]), by default `a_I,z = f_AS,z + g`,
+//!    so the tilt coordination does not drive heave (with the coupling, a sustained 4 m/s²
+//!    tilt pulls heave down by ≈ f²/(2g)/ω² ≈ 0.8 m, [P] Table 5), `S_I = ∬ HP_TR(s)·a_I`
 //!    with `HP_TR = s²/(s² + 2ζω s + ω²)` ([P] Eq. 2), optionally times `s/(s + ω_b)`. The
 //!    position and velocity are states of the filter (p = q1, v = q2, §2.3): no integrator.
 //! 3. **Tilt coordination:** `f_AL = LP(s)·f_AS` on x and y, `LP = ω²/(s² + 2ζω s + ω²)`
@@ -18,6 +21,17 @@
 //! 4. **Rotational channel:** `β̇_A = T_S(β_S)·ω_AS`, `β̇_SH = HP_RO(s)·β̇_A` with
 //!    `HP_RO = s/(s + ω)` ([P] Eq. 5), `β_SH = ∫β̇_SH` = the HP1 state (§2.3).
 //! 5. **Output:** `β_S = β_SL + β_SH` ([P] Eq. 6; yaw has no tilt), `β̇_S = β̇_SL + β̇_SH`.
+//!
+//! **Fitted to the envelope** (`classical.fitToEnvelope`, default true). The defaults are tuned
+//! for the default 6-DOF envelope (surge, sway ±1 m, heave ±0.5 m, rotations ±30°); on the
+//! envelope the user states, the cues are scaled so that the same manoeuvre uses the same
+//! share of it: the translational channel's input a_I on axis i by `min(1, L_i/L_ref,i)`, the
+//! tilt and the roll/pitch rates by `min(1, L_roll/30°, L_pitch/30°)`, the yaw rate by
+//! `min(1, L_yaw/30°)`, L the position limits in force (`fd301.limit.*` with the FD301, whose
+//! locked surge, sway and yaw give 0). The filters are linear, so position, velocity and
+//! acceleration of the demand scale alike and a halved envelope (positions, rates and
+//! accelerations halved) sees the same limiting as the default one. Larger envelopes are not
+//! scaled up (factor at most 1); the reproduction settings (every limit 100) are unaffected.
 //!
 //! **Integration.** The LTI blocks (HP_TR, LP, HP_RO) are discretised exactly (ZOH, via
 //! [`crate::filters`]) for the step `dt`, re-discretised only when `dt` changes. Their inputs
@@ -33,10 +47,11 @@
 //! third-order term. With `tilt.rateLimit` opened up these reproduce [P] Table 5.
 
 use nalgebra::{Matrix3, SMatrix, Vector2, Vector3};
+use std::f64::consts::FRAC_PI_6;
 
 use crate::filters::{Discrete, StateSpace, high_pass_1, high_pass_2, low_pass_2};
 use crate::frames::{GRAVITY, GRAVITY_INERTIAL, body_rates_to_euler_rates, body_to_inertial};
-use crate::motion::{PlatformDemand, VehicleMotion};
+use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
 
 /// Parameter names (declared in `modelDescription/variables/10-classical.xml`).
@@ -72,6 +87,8 @@ mod names {
     pub const TILT_LAW: &str = "classical.tilt.law";
     pub const RO_OMEGA: &str = "classical.rotation.omega";
     pub const TILT_RATE_LIMIT: &str = "tilt.rateLimit";
+    pub const HEAVE_TILT_COUPLING: &str = "classical.heave.tiltCoupling";
+    pub const FIT_TO_ENVELOPE: &str = "classical.fitToEnvelope";
 }
 
 /// The level-at-rest specific force `[0, 0, −g]` (body aerospace, m/s²): the trim about which
@@ -214,6 +231,55 @@ struct Tunables {
     ro_omega: f64,
     /// Tilt-rate limit, rad/s.
     tilt_rate_limit: f64,
+    /// The envelope fit (`classical.fitToEnvelope`): factors on the translational channel's
+    /// input per inertial axis x, y, z, on the tilt and the roll/pitch rates, and on the yaw
+    /// rate, each `min(1, L / L_ref)` for the limit L in force (1 without the fit).
+    fit: EnvelopeFit,
+}
+
+/// The reference envelope the defaults are tuned for: the default 6-DOF position limits
+/// (surge, sway 1 m, heave 0.5 m, rotations 30°).
+const REFERENCE_LIMITS: [f64; 6] = [1.0, 1.0, 0.5, FRAC_PI_6, FRAC_PI_6, FRAC_PI_6];
+
+/// The cue scaling that fits the classical washout to the envelope in force (module
+/// documentation, "Fitted to the envelope").
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct EnvelopeFit {
+    translation: [f64; 3],
+    tilt: f64,
+    yaw: f64,
+}
+
+impl EnvelopeFit {
+    const NONE: EnvelopeFit = EnvelopeFit {
+        translation: [1.0; 3],
+        tilt: 1.0,
+        yaw: 1.0,
+    };
+
+    /// From the position limits in force (`fd301.limit.*` with `fd301.enabled`, surge, sway
+    /// and yaw then 0; `platform.limit.*` otherwise), when `classical.fitToEnvelope`.
+    fn read(src: &dyn ParamSource) -> Result<Self, ParamError> {
+        if !src.boolean(names::FIT_TO_ENVELOPE) {
+            return Ok(Self::NONE);
+        }
+        let fd301 = src.boolean("fd301.enabled");
+        let mut l = [0.0; 6];
+        for (i, axis) in crate::limits::AXES.iter().enumerate() {
+            let on_fd301 = crate::fd301::AXES.contains(&i);
+            l[i] = match (fd301, on_fd301) {
+                (true, false) => 0.0,
+                (true, true) => non_negative(src, &format!("fd301.limit.{axis}"))?,
+                (false, _) => non_negative(src, &format!("platform.limit.{axis}"))?,
+            };
+        }
+        let f = |i: usize| (l[i] / REFERENCE_LIMITS[i]).min(1.0);
+        Ok(EnvelopeFit {
+            translation: [f(0), f(1), f(2)],
+            tilt: f(3).min(f(4)),
+            yaw: f(5),
+        })
+    }
 }
 
 impl Tunables {
@@ -246,6 +312,7 @@ impl Tunables {
             lp_omega: positive(src, names::LP_OMEGA)?,
             ro_omega: positive(src, names::RO_OMEGA)?,
             tilt_rate_limit: non_negative(src, names::TILT_RATE_LIMIT)?,
+            fit: EnvelopeFit::read(src)?,
         })
     }
 }
@@ -330,6 +397,10 @@ pub struct Classical {
     /// Fixed: the tilt law and whether HP_TR has the third-order term.
     tilt_law: TiltLaw,
     third_order: bool,
+    /// Fixed: `classical.heave.tiltCoupling` — the heave channel is driven by the z
+    /// component of L_IS(β_S) f_AS + g_I, which the tilt alone moves ([P]); false: by the
+    /// body's vertical specific force motion part f_AS,z + g only.
+    heave_tilt_coupling: bool,
     /// Continuous designs.
     hp_tr: StateSpace<3, 1, 1>,
     lp: StateSpace<2, 1, 1>,
@@ -357,11 +428,13 @@ impl Classical {
         let tun = Tunables::read(src)?;
         let tilt_law = TiltLaw::read(src)?;
         let third_order = src.boolean(names::TR_THIRD_ORDER);
+        let heave_tilt_coupling = src.boolean(names::HEAVE_TILT_COUPLING);
         let (hp_tr, lp, hp_ro) = Self::design(&tun, third_order);
         Ok(Classical {
             tun,
             tilt_law,
             third_order,
+            heave_tilt_coupling,
             hp_tr,
             lp,
             hp_ro,
@@ -405,13 +478,20 @@ impl Classical {
         // 1. Scale and limit (§2.5): the specific force about the level-at-rest trim.
         let motion = input.specific_force - TRIM;
         let f_as = TRIM + Vector3::from_fn(|i, _| t.specific_force[i].apply(motion[i]));
-        let w_as = Vector3::from_fn(|i, _| t.angular_rate[i].apply(input.angular_velocity[i]));
+        let fit = [t.fit.tilt, t.fit.tilt, t.fit.yaw];
+        let w_as =
+            Vector3::from_fn(|i, _| fit[i] * t.angular_rate[i].apply(input.angular_velocity[i]));
 
         // 2. Translational channel: a_I = L_IS(β_S) f_AS + g_I (inertial, m/s²), then HP_TR;
         //    position and velocity are the filter states q1, q2.
         //    The three axes share the coefficients: `X ← Φ X + Γ a_Iᵀ` advances every column
         //    as `Discrete::step` would.
-        let a_i = mat_vec(&body_to_inertial(beta), &f_as) + GRAVITY_INERTIAL;
+        let mut a_i = mat_vec(&body_to_inertial(beta), &f_as) + GRAVITY_INERTIAL;
+        if !self.heave_tilt_coupling {
+            // Heave from the vertical motion part alone: the tilt does not drive it.
+            a_i.z = f_as.z + GRAVITY_INERTIAL.z;
+        }
+        let a_i = a_i.component_mul(&Vector3::from(t.fit.translation));
         self.tr = advance(
             &self.hp_tr_d.phi,
             &self.tr,
@@ -426,6 +506,7 @@ impl Classical {
         self.lp_state = advance(&lp.phi, &self.lp_state, &lp.gamma, &[f_as.x, f_as.y]);
         let f_al = |j: usize| lp.c[0] * self.lp_state[(0, j)] + lp.c[1] * self.lp_state[(1, j)]; // D = 0
         let (phi_c, theta_c) = self.tilt_law.tilt(f_al(0), f_al(1));
+        let (phi_c, theta_c) = (t.fit.tilt * phi_c, t.fit.tilt * theta_c);
         let max_step = t.tilt_rate_limit * dt;
         let increment = Vector2::new(
             (phi_c - self.tilt.x).clamp(-max_step, max_step),
@@ -451,6 +532,34 @@ impl Classical {
             attitude_rate: rate_h + Vector3::new(tilt_rate.x, tilt_rate.y, 0.0),
         };
         self.demand
+    }
+
+    /// Anti-windup ([`crate::pipeline`]): re-bases the state on the motion the output
+    /// stage commanded, on the axes of `axes` (surge, sway, heave, roll, pitch, yaw), so the
+    /// filters continue from what the platform does, not from a demand it could not follow.
+    /// Translations: the HP_TR position and velocity states become the commanded ones. Roll
+    /// and pitch: the rate-limited tilt β_SL takes the difference (the sustained part, which
+    /// is what would wind up); yaw: the HP_RO state β_SH. The β_S fed back into L_IS and T_S
+    /// is the commanded attitude.
+    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6], _dt: f64) {
+        for i in 0..3 {
+            if axes[i] {
+                self.tr[(1, i)] = to.position[i];
+                self.tr[(2, i)] = to.velocity[i];
+                self.demand.position[i] = to.position[i];
+                self.demand.velocity[i] = to.velocity[i];
+            }
+            if axes[3 + i] {
+                let d = to.attitude[i] - self.demand.attitude[i];
+                if i < 2 {
+                    self.tilt[i] += d;
+                } else {
+                    self.ro[2] += d;
+                }
+                self.demand.attitude[i] = to.attitude[i];
+                self.demand.attitude_rate[i] = to.attitude_rate[i];
+            }
+        }
     }
 
     /// The demand of the last step (all zero before the first): what the outputs show at a
@@ -497,6 +606,7 @@ mod state_visit {
                 tun: _,
                 tilt_law: _,
                 third_order: _,
+                heave_tilt_coupling: _,
                 hp_tr: _,
                 lp: _,
                 hp_ro: _,
@@ -525,9 +635,38 @@ mod tests {
 
     const DEG: f64 = std::f64::consts::PI / 180.0;
 
-    /// The Table 5 configuration of docs/interface.md: defaults with the tilt-rate limit opened.
+    /// The Table 5 configuration of docs/interface.md: defaults with the tilt-rate limit opened
+    /// and the heave driven by the tilted specific force, as in [P].
     fn open() -> Defaults {
-        Defaults::new().with("tilt.rateLimit", 100.0)
+        paper().with("tilt.rateLimit", 100.0)
+    }
+
+    /// [P]'s classical washout (Table 3, docs/algorithms.md §9.1), which the defaults replaced
+    /// by values tuned for the default envelope: unit gains, no scaling limit, ζ = 0.75 and
+    /// ω = 1 rad/s, no third-order term, no envelope fit, heave driven by the tilted specific
+    /// force (the same as `PAPER` of tools/scenarios.py).
+    fn paper() -> Defaults {
+        let mut d = Defaults::new();
+        for a in ["x", "y", "z"] {
+            d = d.with(&format!("classical.scaling.specificForce.{a}.gain"), 1.0);
+        }
+        for a in ["x", "y"] {
+            d = d.with(
+                &format!("classical.scaling.specificForce.{a}.limit"),
+                1000.0,
+            );
+        }
+        for a in ["roll", "pitch", "yaw"] {
+            d = d.with(&format!("classical.scaling.angularRate.{a}.gain"), 1.0);
+        }
+        d.with("classical.translation.zeta", 0.75)
+            .with("classical.translation.omega", 1.0)
+            .with("classical.translation.thirdOrder", 0.0)
+            .with("classical.tilt.zeta", 0.75)
+            .with("classical.tilt.omega", 1.0)
+            .with("classical.rotation.omega", 1.0)
+            .with("classical.fitToEnvelope", 0.0)
+            .with("classical.heave.tiltCoupling", 1.0)
     }
 
     fn input(f: [f64; 3], w: [f64; 3]) -> VehicleMotion {
@@ -756,7 +895,7 @@ mod tests {
         // Default tilt.rateLimit = 3 °/s: the unlimited tilt rate peaks at ≈ 10 °/s (§9.1),
         // so the limit must engage and never be exceeded.
         let limit = 3.0 * DEG;
-        let run = step4(&Defaults::new(), 1e-3);
+        let run = step4(&paper(), 1e-3);
         let peak = max_of(&run, |d| {
             d.attitude_rate.x.abs().max(d.attitude_rate.y.abs())
         });
@@ -869,6 +1008,23 @@ mod tests {
                 assert!(diff <= 0.01 * peak, "{name}: {diff} vs peak {peak}");
             }
         }
+    }
+
+    /// Without the coupling (the default) the tilt does not drive heave: with [P]'s other
+    /// parameters a sustained 4 m/s² tilts the platform as with the coupling, but heave stays
+    /// at neutral (with it: −0.79 m, Table 5).
+    #[test]
+    fn the_tilt_does_not_drive_heave_by_default() {
+        let hold = input([4.0, 0.0, -GRAVITY], [0.0; 3]);
+        let decoupled = open().with("classical.heave.tiltCoupling", 0.0);
+        let mut c = Classical::new(&decoupled).unwrap();
+        let r = run_held(&mut c, &hold, 1e-3, 20_000);
+        let heave = max_of(&r, |d| d.position.z.abs());
+        assert!(heave < 1e-9, "heave {heave}");
+        assert!((r.last().unwrap().attitude.y - 4.0 / GRAVITY).abs() < 1e-3);
+        let mut coupled = Classical::new(&open()).unwrap();
+        let r = run_held(&mut coupled, &hold, 1e-3, 20_000);
+        assert!(max_of(&r, |d| d.position.z.abs()) > 0.5);
     }
 
     #[test]
