@@ -121,9 +121,13 @@ def test_libcosim_chooses_the_algorithm_through_the_alias(fmu_path, by_enumerati
     for a in ALGORITHM:
         # libcosim's outputs after step k are fmpy's row k + 1 (fmpy records t = 0 too)
         np.testing.assert_allclose(runs[a], by_enumeration[a][:, 1:N + 1], rtol=0, atol=1e-12, err_msg=a)
-        assert np.max(np.abs(runs[a] - runs["cnsBased"])) > 1e-3 or a == "cnsBased", a
+        assert np.max(np.abs(runs[a] - runs["optimal"])) > 1e-3 or a == "optimal", a
+    # without the alias libcosim runs the declared default (the Enumeration's start value)
+    declared = {v.name: v for v in fmpy.read_model_description(fmu_path).modelVariables}
+    default_code = int(declared["algorithm"].start)
     default = libcosim_run(fmu_path, reals={"vehicle.acceleration.x": 2.0})
-    np.testing.assert_array_equal(default, runs["cnsBased"])
+    default_name = next(a for a, k in ALGORITHM.items() if k == default_code)
+    np.testing.assert_array_equal(default, runs[default_name])
 
 
 def raw(unzipdir, model_description, logging=False):
