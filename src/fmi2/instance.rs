@@ -1294,7 +1294,7 @@ mod tests {
     #[test]
     fn the_integer_alias_overrides_the_enumeration_unless_it_is_0() {
         for (alg, code, want) in [
-            (None, None, "algorithm = cnsBased (4)"),
+            (None, None, "algorithm = classical (1)"), // the declared default
             (Some(1), None, "algorithm = classical (1)"),
             (Some(1), Some(0), "algorithm = classical (1)"),
             (None, Some(3), "algorithm = optimal (3, from algorithmCode)"),
@@ -1310,7 +1310,7 @@ mod tests {
             let mut out = [0; 2];
             let vrs = [vars::integer::ALGORITHM, vars::integer::ALGORITHM_CODE];
             assert_eq!(i.get_integer(&vrs, &mut out), Status::Ok);
-            assert_eq!(out, [alg.unwrap_or(4), code.unwrap_or(0)]);
+            assert_eq!(out, [alg.unwrap_or(1), code.unwrap_or(0)]);
         }
     }
 
@@ -1413,12 +1413,15 @@ mod tests {
             let u = [
                 2.0 * (3.0 * t).sin(),
                 -1.0,
+                // heave has its own input: the classical washout's heave is not driven by tilt
+                1.5 * (4.0 * t).sin(),
                 0.3 * t.sin(),
                 0.2 * (5.0 * t).sin(),
             ];
             let vrs = [
                 R::VEHICLE_ACCELERATION_X,
                 R::VEHICLE_ACCELERATION_Y,
+                R::VEHICLE_ACCELERATION_Z,
                 R::VEHICLE_ANGULAR_VELOCITY_X,
                 R::VEHICLE_ANGULAR_VELOCITY_Z,
             ];
