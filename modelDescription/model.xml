@@ -35,6 +35,14 @@
     <Unit name="1/s3"><BaseUnit s="-3"/></Unit>
     <Unit name="s2/m"><BaseUnit m="-1" s="2"/></Unit>
     <Unit name="1/m"><BaseUnit m="-1"/></Unit>
+    <Unit name="1/m2"><BaseUnit m="-2"/></Unit>
+    <Unit name="s2/m2"><BaseUnit m="-2" s="2"/></Unit>
+    <Unit name="s4/m2"><BaseUnit m="-2" s="4"/></Unit>
+    <Unit name="s6/m2"><BaseUnit m="-2" s="6"/></Unit>
+    <Unit name="1/rad2"><BaseUnit rad="-2"/></Unit>
+    <Unit name="s2/rad2"><BaseUnit rad="-2" s="2"/></Unit>
+    <Unit name="s4/rad2"><BaseUnit rad="-2" s="4"/></Unit>
+    <Unit name="s6/rad2"><BaseUnit rad="-2" s="6"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.2957795130823"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.2957795130823"/></Unit>
@@ -49,6 +57,7 @@
         <Item name="adaptive" value="2" description="Coordinated adaptive washout (Parrish)"/>
         <Item name="optimal" value="3" description="Optimal LQ washout (Sivan, Telban and Cardullo)"/>
         <Item name="cnsBased" value="4" description="CNS-based motion control: the adaptive washout driven by the CNS estimates"/>
+        <Item name="mpc" value="5" description="Model-predictive motion cueing: the platform motion planned over a horizon with the limits as hard constraints and the vestibular organs in the cost"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="Frame" description="Axes of every vector input and output">

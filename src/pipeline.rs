@@ -22,6 +22,7 @@ use crate::perception::observer::{Observer, Perception};
 use crate::perception::simulator::{head_motion, head_offset};
 use crate::washout::adaptive::Adaptive;
 use crate::washout::classical::Classical;
+use crate::washout::mpc::Mpc;
 use crate::washout::optimal::Optimal;
 use nalgebra::Vector3;
 
@@ -55,6 +56,8 @@ enum Algorithm {
     Optimal(Box<Optimal>),
     /// [P] §4: the adaptive washout fed with the CNS estimate of the vehicle motion.
     CnsBased(Box<Adaptive>),
+    /// Model-predictive motion cueing (crate::washout::mpc).
+    Mpc(Box<Mpc>),
 }
 
 /// The envelope of the output stage: the 6-DOF `platform.limit.*`, or with the FD301 port
@@ -130,6 +133,7 @@ impl Pipeline {
             2 => Algorithm::Adaptive(Box::new(Adaptive::new(src)?)),
             3 => Algorithm::Optimal(Box::new(Optimal::new(src)?)),
             4 => Algorithm::CnsBased(Box::new(Adaptive::new(src)?)),
+            5 => Algorithm::Mpc(Box::new(Mpc::new(src)?)),
             v => return Err(ParamError::new("algorithm", format!("unknown value {v}"))),
         };
         let observer = Observer::new(src)?;
@@ -170,6 +174,7 @@ impl Pipeline {
             Algorithm::Classical(a) => a.retune(src)?,
             Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.retune(src)?,
             Algorithm::Optimal(a) => a.retune(src)?,
+            Algorithm::Mpc(a) => a.retune(src)?,
         }
         self.vehicle_observer.retune(src)?;
         self.simulator_observer.retune(src)?;
@@ -257,6 +262,7 @@ impl Pipeline {
                 // [P] §4, docs/algorithms.md §5.4: the CNS estimates (f̂ = â − ĝ, ω̂, already in
                 // body aerospace axes) replace the vehicle inputs of the adaptive washout.
                 Algorithm::CnsBased(a) => a.step(&self.vehicle_observer.estimate(), dt),
+                Algorithm::Mpc(a) => a.step(&vehicle, dt),
             };
             let demand = if self.fd301 {
                 fd301::project(&demand)
@@ -332,12 +338,14 @@ mod state_visit {
                 Algorithm::Adaptive(_) => 2,
                 Algorithm::Optimal(_) => 3,
                 Algorithm::CnsBased(_) => 4,
+                Algorithm::Mpc(_) => 5,
             };
             v.tag("algorithm", tag);
             match algorithm {
                 Algorithm::Classical(a) => a.visit_state(v),
                 Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.visit_state(v),
                 Algorithm::Optimal(a) => a.visit_state(v),
+                Algorithm::Mpc(a) => a.visit_state(v),
             }
             vehicle_observer.visit_state(v);
             simulator_observer.visit_state(v);

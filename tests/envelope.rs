@@ -411,7 +411,7 @@ proptest::proptest! {
     #![proptest_config(proptest::test_runner::Config { cases: 12, failure_persistence: None, ..Default::default() })]
     #[test]
     fn proptest_any_case_stays_inside_the_envelope(
-        algorithm in 1i32..=4,
+        algorithm in 1i32..=5,
         fd301 in proptest::bool::ANY,
         history in 0usize..HISTORIES.len(),
         seed in proptest::num::u64::ANY,
@@ -440,13 +440,18 @@ fn cns_based_never_leaves_the_envelope() {
     property(4);
 }
 
+#[test]
+fn mpc_never_leaves_the_envelope() {
+    property(5);
+}
+
 /// When the input stops, the platform returns to neutral, inside its limits all the way:
 /// ±50 m/s² held for 10 s with a ±5 rad/s doublet on every axis (the vehicle ends where it
 /// started, as a real one does), then 60 s of no input.
 #[test]
 fn the_platform_returns_to_neutral_inside_its_limits_when_the_input_stops() {
     for fd301 in [false, true] {
-        for algorithm in 1..=4 {
+        for algorithm in 1..=5 {
             let mut values = Values::defaults();
             set(&mut values, "algorithm", f64::from(algorithm));
             set(&mut values, "fd301.enabled", f64::from(u8::from(fd301)));
@@ -600,7 +605,7 @@ fn refused_inputs_leave_every_output_finite_for_every_algorithm() {
     let inputs = reals(Causality::Input);
     let mut rng = Rng(0x0bad_1dea);
     for fd301 in [false, true] {
-        for algorithm in 1..=4 {
+        for algorithm in 1..=5 {
             let (mut i, log) = instance(algorithm, fd301);
             assert_eq!(i.exit_initialization_mode(), Status::Ok);
             let mut values = Values::defaults();
@@ -654,7 +659,7 @@ fn refused_inputs_leave_every_output_finite_for_every_algorithm() {
 fn the_simulator_perception_is_that_of_the_fd301_motion() {
     use motion_cueing::perception::observer::Observer;
     use motion_cueing::perception::simulator::{head_motion, head_offset};
-    for algorithm in 1..=4 {
+    for algorithm in 1..=5 {
         let mut values = Values::defaults();
         set(&mut values, "algorithm", f64::from(algorithm));
         set(&mut values, "fd301.enabled", 1.0);

@@ -1,0 +1,67 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Model-predictive motion cueing, algorithm = mpc (src/washout/mpc.rs, docs/algorithms.md "mpc").
+     The constraints come from the envelope in force (platform.limit.* or fd301.limit.*) and
+     tilt.rateLimit; every mpc.* parameter is fixed (the condensed problem is built once, at
+     initialisation). The cost is the mean over the horizon of the weighted squares below. -->
+<Variables>
+  <Real name="mpc.samplePeriod" causality="parameter" variability="fixed" unit="s" start="0.01" min="0.001" max="0.1"
+        description="Time between two solves of the MPC; also the length of the first move-blocking interval, the one played out until the next solve"
+        source="issue 13: 10 ms or faster (our choice 10 ms)"/>
+  <Real name="mpc.horizon" causality="parameter" variability="fixed" unit="s" start="2.5" min="0.01" max="60"
+        description="Prediction horizon of the MPC"
+        source="issue 13: at least 2 s; 2.5 s as the reference MPC"/>
+  <Integer name="mpc.blocks" causality="parameter" variability="fixed" start="34" min="1" max="200"
+        description="Number of move-blocking intervals over the horizon, whole multiples of mpc.samplePeriod growing geometrically from one sample period"
+        source="issue 13: 34 intervals as the reference MPC"/>
+  <Real name="mpc.limitFraction" causality="parameter" variability="fixed" unit="1" start="0.75" min="0.01" max="1"
+        description="Fraction of each position, velocity and acceleration limit the MPC plans within (hard constraints); below 1 - platform.softZone the output stage stays idle"
+        source="our choice: inside the soft zone (0.8 of each limit by default)"/>
+  <Real name="mpc.reference.timeConstant" causality="parameter" variability="fixed" unit="s" start="1.0" min="0.001" max="1000000"
+        description="Without preview, the vehicle's specific force and angular velocity are assumed to decay as exp(-t/timeConstant) over the horizon; a large value holds them"
+        source="our choice (inference), see docs/algorithms.md mpc"/>
+  <Real name="mpc.weight.perceivedSpecificForce" causality="parameter" variability="fixed" unit="1" start="1.0" min="0"
+        description="Weight of the squared perceived specific-force error (otolith output, multiples of the perception threshold)"
+        source="our choice (inference)"/>
+  <Real name="mpc.weight.perceivedAngularVelocity" causality="parameter" variability="fixed" unit="1" start="1.0" min="0"
+        description="Weight of the squared perceived angular-velocity error (canal output, multiples of the perception threshold)"
+        source="our choice (inference)"/>
+  <Real name="mpc.weight.specificForce" causality="parameter" variability="fixed" unit="s4/m2" start="4.0" min="0"
+        description="Weight of the squared physical specific-force error at the head (simulator minus vehicle): keeps the cue in the right direction"
+        source="issue 13: needed against wrong-way cues; value our choice (inference)"/>
+  <Real name="mpc.weight.angularVelocity" causality="parameter" variability="fixed" unit="s2/rad2" start="1.0" min="0"
+        description="Weight of the squared physical angular-velocity error (simulator minus vehicle)"
+        source="our choice (inference)"/>
+  <Real name="mpc.weight.position" causality="parameter" variability="fixed" unit="1/m2" start="0.5" min="0"
+        description="Weight of the squared platform translation (surge, sway, heave): return to neutral"
+        source="our choice (inference)"/>
+  <Real name="mpc.weight.velocity" causality="parameter" variability="fixed" unit="s2/m2" start="0.5" min="0"
+        description="Weight of the squared platform translational velocity"
+        source="our choice (inference)"/>
+  <Real name="mpc.weight.angle" causality="parameter" variability="fixed" unit="1/rad2" start="0.1" min="0"
+        description="Weight of the squared platform angle (roll, pitch, yaw): return to neutral"
+        source="our choice (inference)"/>
+  <Real name="mpc.weight.angleRate" causality="parameter" variability="fixed" unit="s2/rad2" start="0.1" min="0"
+        description="Weight of the squared platform angular rate"
+        source="our choice (inference)"/>
+  <Real name="mpc.weight.acceleration" causality="parameter" variability="fixed" unit="s4/m2" start="0.01" min="0"
+        description="Weight of the squared planned translational acceleration (effort)"
+        source="our choice (inference)"/>
+  <Real name="mpc.weight.angularAcceleration" causality="parameter" variability="fixed" unit="s4/rad2" start="0.01" min="0"
+        description="Weight of the squared planned angular acceleration (effort)"
+        source="our choice (inference)"/>
+  <Real name="mpc.weight.jerk" causality="parameter" variability="fixed" unit="s6/m2" start="0.0001" min="0"
+        description="Weight of the squared translational jerk, the change of the planned acceleration between intervals (smoothness)"
+        source="our choice (inference)"/>
+  <Real name="mpc.weight.angularJerk" causality="parameter" variability="fixed" unit="s6/rad2" start="0.0001" min="0"
+        description="Weight of the squared change of the planned angular acceleration between intervals (smoothness)"
+        source="our choice (inference)"/>
+  <Integer name="mpc.solver.maxIterations" causality="parameter" variability="fixed" start="40" min="1" max="100000"
+        description="Most ADMM iterations of one solve of one group; the solve is warm-started by the previous plan"
+        source="our choice (measured, docs/performance.md)"/>
+  <Real name="mpc.solver.rho" causality="parameter" variability="fixed" unit="1" start="0.1" min="1e-06" max="1000000"
+        description="ADMM step of the QP solver, for the normalised problem (unit mean cost curvature, constraints in units of their limits)"
+        source="our choice (measured, docs/performance.md)"/>
+  <Real name="mpc.solver.tolerance" causality="parameter" variability="fixed" unit="1" start="0.001" min="1e-14" max="1"
+        description="Relative-and-absolute tolerance of the solver's primal and dual residuals (OSQP criterion)"
+        source="our choice"/>
+</Variables>

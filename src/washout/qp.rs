@@ -1,0 +1,432 @@
+//! A dense convex QP solver for the model-predictive washout ([`super::mpc`]):
+//!
+//! ```text
+//! minimise ½ xᵀ P x + qᵀ x   subject to   l ≤ A x ≤ u
+//! ```
+//!
+//! with P (n × n, symmetric positive semi-definite, dense) and A given as a linear map
+//! ([`LinearMap`]: the MPC applies it by simulating the platform forwards and its transpose
+//! by the adjoint recursion backwards, O(n) instead of the dense O(m·n)).
+//!
+//! # Method: ADMM in the OSQP splitting
+//!
+//! Stellato, Banjac, Goulart, Bemporad, Boyd, *OSQP: an operator splitting solver for
+//! quadratic programs*, Math. Prog. Comp. 12 (2020), Algorithm 1, with a fixed step ρ and
+//! relaxation α: per iteration
+//!
+//! ```text
+//! x̃ = K⁻¹ (σ x − q + Aᵀ(ρ z − y)),     K = P + σ I + ρ AᵀA
+//! z̃ = A x̃
+//! x ← α x̃ + (1 − α) x
+//! z⁺ = Π_[l,u](α z̃ + (1 − α) z + y/ρ)
+//! y ← y + ρ (α z̃ + (1 − α) z − z⁺),   z ← z⁺
+//! ```
+//!
+//! Why this and not an active-set method or a library: the MPC's problems have n = 34…68
+//! variables and m ≈ 3n rows, P and A are fixed for a configuration (only q, l and u change
+//! from solve to solve), so K⁻¹ is computed once at initialisation and an iteration is one
+//! dense n × n matrix-vector product plus two O(n) passes — a fixed, small cost, no
+//! factorisation in the step, and a bounded worst case (the iteration cap) that an
+//! active-set method, whose iteration count follows the number of active-set changes, does
+//! not give. The iterate is always a finite point and warm-starts from the previous solve.
+//! An infeasible problem shows as a primal residual that does not fall; the caller then
+//! keeps its last feasible plan. OSQP and Clarabel (the issue's candidates) factorise sparse
+//! KKT systems and allocate in their setup and on ρ updates; this problem is small and
+//! dense, where the dense inverse is both simpler and faster.
+//!
+//! Convergence is checked every [`CHECK_EVERY`] iterations on the OSQP residuals
+//! `‖A x − z‖∞ ≤ ε (1 + max(‖Ax‖∞, ‖z‖∞))` and
+//! `‖P x + q + Aᵀ y‖∞ ≤ ε (1 + max(‖Px‖∞, ‖Aᵀy‖∞, ‖q‖∞))`.
+//!
+//! Everything is allocated in [`Admm::new`]; [`Admm::solve`] allocates nothing.
+
+/// A linear map `A: ℝⁿ → ℝᵐ` applied without forming its matrix.
+pub trait LinearMap {
+    /// Columns n (the variables).
+    fn cols(&self) -> usize;
+    /// Rows m (the constraints).
+    fn rows(&self) -> usize;
+    /// `out = A x` (`x.len() == cols`, `out.len() == rows`).
+    fn apply(&self, x: &[f64], out: &mut [f64]);
+    /// `out = Aᵀ y` (`y.len() == rows`, `out.len() == cols`).
+    fn apply_t(&self, y: &[f64], out: &mut [f64]);
+}
+
+/// Iterations between two convergence checks (a check costs one extra P x product).
+pub const CHECK_EVERY: u32 = 5;
+
+/// The solver's fixed settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// ADMM step ρ > 0 (for a problem whose P has unit mean diagonal and whose rows of A are
+    /// normalised to their bounds).
+    pub rho: f64,
+    /// Regularisation σ > 0 of the x update.
+    pub sigma: f64,
+    /// Relaxation α in (0, 2).
+    pub alpha: f64,
+    /// Relative-and-absolute tolerance ε of the residuals.
+    pub tolerance: f64,
+}
+
+/// What one solve did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outcome {
+    /// Iterations made (≤ the cap).
+    pub iterations: u32,
+    /// Both residuals met the tolerance.
+    pub converged: bool,
+    /// ‖A x − z‖∞ at the end (NaN if never checked).
+    pub primal_residual: f64,
+    /// ‖P x + q + Aᵀ y‖∞ at the end (NaN if never checked).
+    pub dual_residual: f64,
+}
+
+/// Workspace and state (the warm start) of the solver for one problem structure.
+#[derive(Clone, Debug)]
+pub struct Admm {
+    n: usize,
+    m: usize,
+    settings: Settings,
+    /// P, row-major n × n.
+    p: Vec<f64>,
+    /// K⁻¹, row-major n × n.
+    k_inv: Vec<f64>,
+    /// The primal iterate x (n), the split variable z (m) and the multipliers y (m): the
+    /// warm start of the next solve.
+    pub x: Vec<f64>,
+    pub z: Vec<f64>,
+    pub y: Vec<f64>,
+    xt: Vec<f64>,
+    zt: Vec<f64>,
+    rhs: Vec<f64>,
+    tmp_n: Vec<f64>,
+    tmp_m: Vec<f64>,
+}
+
+/// Why a problem cannot be set up.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetupError {
+    /// K is not positive definite (P not positive semi-definite, or not finite).
+    NotPositiveDefinite,
+}
+
+impl Admm {
+    /// Sets up the solver for `P` (row-major n × n, symmetric) and the map `a`: forms
+    /// `K = P + σI + ρAᵀA` and inverts it by Cholesky factorisation.
+    pub fn new(p: &[f64], a: &dyn LinearMap, settings: Settings) -> Result<Self, SetupError> {
+        let (n, m) = (a.cols(), a.rows());
+        assert_eq!(p.len(), n * n, "P must be n x n");
+        let mut k = p.to_vec();
+        let mut e = vec![0.0; n];
+        let mut col = vec![0.0; m];
+        let mut ata = vec![0.0; n];
+        for j in 0..n {
+            e.fill(0.0);
+            e[j] = 1.0;
+            a.apply(&e, &mut col);
+            a.apply_t(&col, &mut ata);
+            for i in 0..n {
+                k[i * n + j] += settings.rho * ata[i];
+            }
+            k[j * n + j] += settings.sigma;
+        }
+        // Symmetrise the rounding of the two products.
+        for i in 0..n {
+            for j in 0..i {
+                let s = 0.5 * (k[i * n + j] + k[j * n + i]);
+                k[i * n + j] = s;
+                k[j * n + i] = s;
+            }
+        }
+        let k_inv = spd_inverse(&k, n)?;
+        Ok(Admm {
+            n,
+            m,
+            settings,
+            p: p.to_vec(),
+            k_inv,
+            x: vec![0.0; n],
+            z: vec![0.0; m],
+            y: vec![0.0; m],
+            xt: vec![0.0; n],
+            zt: vec![0.0; m],
+            rhs: vec![0.0; n],
+            tmp_n: vec![0.0; n],
+            tmp_m: vec![0.0; m],
+        })
+    }
+
+    /// P, row-major n × n.
+    pub fn p(&self) -> &[f64] {
+        &self.p
+    }
+
+    /// The number of variables n.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+
+    /// The number of rows m.
+    pub fn m(&self) -> usize {
+        self.m
+    }
+
+    /// Forgets the warm start (x, z, y = 0).
+    pub fn reset(&mut self) {
+        self.x.fill(0.0);
+        self.z.fill(0.0);
+        self.y.fill(0.0);
+    }
+
+    /// At most `max_iterations` iterations from the current (x, z, y), stopping when the
+    /// residuals meet the tolerance. `a` must be the map the solver was set up with; `q`, `l`
+    /// and `u` may change between solves (l ≤ u, ±∞ allowed). Allocates nothing.
+    pub fn solve(
+        &mut self,
+        a: &dyn LinearMap,
+        q: &[f64],
+        l: &[f64],
+        u: &[f64],
+        max_iterations: u32,
+    ) -> Outcome {
+        debug_assert!(q.len() == self.n && l.len() == self.m && u.len() == self.m);
+        let Settings {
+            rho, sigma, alpha, ..
+        } = self.settings;
+        let mut out = Outcome {
+            primal_residual: f64::NAN,
+            dual_residual: f64::NAN,
+            ..Outcome::default()
+        };
+        // The warm-start z must be inside [l, u] for the first step to be meaningful.
+        for (zi, (&li, &ui)) in self.z.iter_mut().zip(l.iter().zip(u)) {
+            *zi = zi.clamp(li, ui);
+        }
+        for it in 1..=max_iterations {
+            for i in 0..self.m {
+                self.tmp_m[i] = rho * self.z[i] - self.y[i];
+            }
+            a.apply_t(&self.tmp_m, &mut self.tmp_n);
+            for (i, &qi) in q.iter().enumerate() {
+                self.rhs[i] = sigma * self.x[i] - qi + self.tmp_n[i];
+            }
+            mat_vec(&self.k_inv, &self.rhs, &mut self.xt);
+            a.apply(&self.xt, &mut self.zt);
+            for i in 0..self.n {
+                self.x[i] = alpha * self.xt[i] + (1.0 - alpha) * self.x[i];
+            }
+            for i in 0..self.m {
+                let v = alpha * self.zt[i] + (1.0 - alpha) * self.z[i];
+                let z = (v + self.y[i] / rho).clamp(l[i], u[i]);
+                self.y[i] += rho * (v - z);
+                self.z[i] = z;
+            }
+            out.iterations = it;
+            if it % CHECK_EVERY == 0 || it == max_iterations {
+                let (rp, rd, ok) = self.residuals(a, q);
+                out.primal_residual = rp;
+                out.dual_residual = rd;
+                if ok {
+                    out.converged = true;
+                    break;
+                }
+            }
+        }
+        out
+    }
+
+    /// The primal and dual residuals of the current iterate and whether they meet the
+    /// tolerance (module documentation).
+    fn residuals(&mut self, a: &dyn LinearMap, q: &[f64]) -> (f64, f64, bool) {
+        let eps = self.settings.tolerance;
+        a.apply(&self.x, &mut self.zt);
+        let (mut rp, mut ax, mut zn) = (0.0f64, 0.0f64, 0.0f64);
+        for i in 0..self.m {
+            rp = rp.max((self.zt[i] - self.z[i]).abs());
+            ax = ax.max(self.zt[i].abs());
+            zn = zn.max(self.z[i].abs());
+        }
+        mat_vec(&self.p, &self.x, &mut self.xt);
+        a.apply_t(&self.y, &mut self.tmp_n);
+        let (mut rd, mut px, mut aty, mut qn) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for (i, &qi) in q.iter().enumerate() {
+            rd = rd.max((self.xt[i] + qi + self.tmp_n[i]).abs());
+            px = px.max(self.xt[i].abs());
+            aty = aty.max(self.tmp_n[i].abs());
+            qn = qn.max(qi.abs());
+        }
+        let ok = rp <= eps * (1.0 + ax.max(zn)) && rd <= eps * (1.0 + px.max(aty).max(qn));
+        (rp, rd, ok)
+    }
+}
+
+/// `out = M v` for a row-major square M (four accumulators, so that the compiler can keep
+/// the dot products in vector registers).
+#[inline]
+fn mat_vec(m: &[f64], v: &[f64], out: &mut [f64]) {
+    let n = v.len();
+    for (row, o) in m.chunks_exact(n).zip(out.iter_mut()) {
+        let mut acc = [0.0f64; 4];
+        let mut rc = row.chunks_exact(4);
+        let mut vc = v.chunks_exact(4);
+        for (r4, v4) in (&mut rc).zip(&mut vc) {
+            for k in 0..4 {
+                acc[k] += r4[k] * v4[k];
+            }
+        }
+        let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+        for (r, x) in rc.remainder().iter().zip(vc.remainder()) {
+            s += r * x;
+        }
+        *o = s;
+    }
+}
+
+/// The inverse of a symmetric positive-definite row-major n × n matrix by Cholesky
+/// factorisation (K = L Lᵀ, then K⁻¹ column by column from two triangular solves).
+pub fn spd_inverse(k: &[f64], n: usize) -> Result<Vec<f64>, SetupError> {
+    let mut l = vec![0.0; n * n];
+    for i in 0..n {
+        for j in 0..=i {
+            let mut s = k[i * n + j];
+            for p in 0..j {
+                s -= l[i * n + p] * l[j * n + p];
+            }
+            if i == j {
+                if !(s > 0.0 && s.is_finite()) {
+                    return Err(SetupError::NotPositiveDefinite);
+                }
+                l[i * n + i] = s.sqrt();
+            } else {
+                l[i * n + j] = s / l[j * n + j];
+            }
+        }
+    }
+    let mut inv = vec![0.0; n * n];
+    let mut w = vec![0.0; n];
+    for c in 0..n {
+        // L w = e_c
+        for i in 0..n {
+            let mut s = if i == c { 1.0 } else { 0.0 };
+            for p in 0..i {
+                s -= l[i * n + p] * w[p];
+            }
+            w[i] = s / l[i * n + i];
+        }
+        // Lᵀ x = w
+        for i in (0..n).rev() {
+            let mut s = w[i];
+            for p in i + 1..n {
+                s -= l[p * n + i] * inv[p * n + c];
+            }
+            inv[i * n + c] = s / l[i * n + i];
+        }
+    }
+    Ok(inv)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A dense matrix as a map, for the tests.
+    struct Dense {
+        a: Vec<f64>,
+        m: usize,
+        n: usize,
+    }
+
+    impl LinearMap for Dense {
+        fn cols(&self) -> usize {
+            self.n
+        }
+        fn rows(&self) -> usize {
+            self.m
+        }
+        fn apply(&self, x: &[f64], out: &mut [f64]) {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = (0..self.n).map(|j| self.a[i * self.n + j] * x[j]).sum();
+            }
+        }
+        fn apply_t(&self, y: &[f64], out: &mut [f64]) {
+            for (j, o) in out.iter_mut().enumerate() {
+                *o = (0..self.m).map(|i| self.a[i * self.n + j] * y[i]).sum();
+            }
+        }
+    }
+
+    const SETTINGS: Settings = Settings {
+        rho: 0.1,
+        sigma: 1e-6,
+        alpha: 1.6,
+        tolerance: 1e-10,
+    };
+
+    #[test]
+    fn inverse_of_an_spd_matrix() {
+        let k = [4.0, 1.0, 0.5, 1.0, 3.0, 0.2, 0.5, 0.2, 2.0];
+        let inv = spd_inverse(&k, 3).unwrap();
+        for i in 0..3 {
+            for j in 0..3 {
+                let s: f64 = (0..3).map(|p| k[i * 3 + p] * inv[p * 3 + j]).sum();
+                assert!((s - if i == j { 1.0 } else { 0.0 }).abs() < 1e-14);
+            }
+        }
+        assert_eq!(
+            spd_inverse(&[1.0, 2.0, 2.0, 1.0], 2),
+            Err(SetupError::NotPositiveDefinite)
+        );
+    }
+
+    #[test]
+    fn an_inactive_box_gives_the_unconstrained_minimiser() {
+        // P = [[2, 0.5], [0.5, 1]], q = [-1, -1]: x* = -P⁻¹ q.
+        let p = [2.0, 0.5, 0.5, 1.0];
+        let q = [-1.0, -1.0];
+        let a = Dense {
+            a: vec![1.0, 0.0, 0.0, 1.0],
+            m: 2,
+            n: 2,
+        };
+        let mut s = Admm::new(&p, &a, SETTINGS).unwrap();
+        let o = s.solve(&a, &q, &[-10.0, -10.0], &[10.0, 10.0], 2000);
+        assert!(o.converged, "{o:?}");
+        let det = 2.0 - 0.25;
+        let x = [(1.0 * 1.0 - 0.5 * 1.0) / det, (2.0 * 1.0 - 0.5 * 1.0) / det];
+        assert!((s.x[0] - x[0]).abs() < 1e-8 && (s.x[1] - x[1]).abs() < 1e-8);
+    }
+
+    #[test]
+    fn an_active_general_row_is_met_with_its_kkt_multiplier() {
+        // min ½‖x‖² − x₁ − x₂  s.t. x₁ + x₂ ≤ 1: x* = (½, ½), multiplier ½.
+        let p = [1.0, 0.0, 0.0, 1.0];
+        let q = [-1.0, -1.0];
+        let a = Dense {
+            a: vec![1.0, 1.0],
+            m: 1,
+            n: 2,
+        };
+        let mut s = Admm::new(&p, &a, SETTINGS).unwrap();
+        let o = s.solve(&a, &q, &[f64::NEG_INFINITY], &[1.0], 5000);
+        assert!(o.converged, "{o:?}");
+        assert!((s.x[0] - 0.5).abs() < 1e-8 && (s.x[1] - 0.5).abs() < 1e-8);
+        assert!((s.y[0] - 0.5).abs() < 1e-7, "{}", s.y[0]);
+    }
+
+    #[test]
+    fn an_infeasible_problem_does_not_converge_and_stays_finite() {
+        let p = [1.0];
+        let a = Dense {
+            a: vec![1.0, 1.0],
+            m: 2,
+            n: 1,
+        };
+        let mut s = Admm::new(&p, &a, SETTINGS).unwrap();
+        let o = s.solve(&a, &[0.0], &[1.0, -3.0], &[2.0, -2.0], 200);
+        assert!(!o.converged);
+        assert!(o.primal_residual > 0.1, "{o:?}");
+        assert!(s.x[0].is_finite());
+        assert_eq!(o.iterations, 200);
+    }
+}
