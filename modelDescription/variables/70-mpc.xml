@@ -31,17 +31,20 @@
   <Real name="mpc.weight.angularVelocity" causality="parameter" variability="fixed" unit="s2/rad2" start="1.0" min="0"
         description="Weight of the squared physical angular-velocity error (simulator minus vehicle)"
         source="our choice (inference)"/>
-  <Real name="mpc.weight.position" causality="parameter" variability="fixed" unit="1/m2" start="0.5" min="0"
+  <Real name="mpc.weight.position" causality="parameter" variability="fixed" unit="1/m2" start="2" min="0"
         description="Weight of the squared platform translation (surge, sway, heave): return to neutral"
         source="our choice (inference)"/>
-  <Real name="mpc.weight.velocity" causality="parameter" variability="fixed" unit="s2/m2" start="0.5" min="0"
+  <Real name="mpc.weight.velocity" causality="parameter" variability="fixed" unit="s2/m2" start="2" min="0"
         description="Weight of the squared platform translational velocity"
         source="our choice (inference)"/>
   <Real name="mpc.weight.angle" causality="parameter" variability="fixed" unit="1/rad2" start="0.1" min="0"
-        description="Weight of the squared platform angle (roll, pitch, yaw): return to neutral"
+        description="Weight of the squared platform roll and pitch angles: return to neutral"
         source="our choice (inference)"/>
+  <Real name="mpc.weight.yaw" causality="parameter" variability="fixed" unit="1/rad2" start="100" min="0"
+        description="Weight of the squared platform yaw angle: return to neutral (larger than for roll and pitch, which carry sustained cues by tilt; a slow return below the canal threshold must pay off within the horizon)"
+        source="our choice (measured: the return to neutral after 60 s, tests/envelope.rs)"/>
   <Real name="mpc.weight.angleRate" causality="parameter" variability="fixed" unit="s2/rad2" start="0.1" min="0"
-        description="Weight of the squared platform angular rate"
+        description="Weight of the squared platform angular rates (roll, pitch, yaw)"
         source="our choice (inference)"/>
   <Real name="mpc.weight.acceleration" causality="parameter" variability="fixed" unit="s4/m2" start="0.01" min="0"
         description="Weight of the squared planned translational acceleration (effort)"

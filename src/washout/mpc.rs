@@ -20,7 +20,8 @@
 //! point: tilt coordination is the `±g·angle` coupling (a forward acceleration is cued by a
 //! positive — nose-up — pitch in aerospace axes, a rightward one by a negative roll). The
 //! organs are the linear otolith and semicircular-canal models of
-//! [`crate::perception::vestibular`] ([P] Eqs 19–20), driven by the *difference* between the
+//! [`crate::perception::vestibular`] ([P] Eqs 19–20; the canal without its 80 s adaptation,
+//! [`canal_without_adaptation`]), driven by the *difference* between the
 //! simulator's and the vehicle's felt signal, so their states are those of the perceived
 //! error (both organs are linear).
 //!
@@ -28,7 +29,8 @@
 //!
 //! ```text
 //! J = (1/T_h) ∫ [ w_pf ê_f² + w_pω ê_ω² + w_f e_f² + w_ω e_ω²            (perceived and physical errors)
-//!               + w_p,t q_t² + w_v,t q̇_t² + w_p,r θ² + w_v,r θ̇²           (return to neutral)
+//!               + w_p,t q_t² + w_v,t q̇_t² + w_p,r θ² + w_v,r θ̇²           (return to neutral;
+//!                                                                    yaw: w_yaw ψ² + w_v,r ψ̇²)
 //!               + w_a,t ẍ² + w_a,r θ̈² ] dt + (1/T_h) Σ_k w_j Δu_k² / τ̄_k   (effort, smoothness)
 //! ```
 //!
@@ -101,6 +103,7 @@ pub mod names {
     pub const W_VELOCITY: &str = "mpc.weight.velocity";
     pub const W_ANGLE: &str = "mpc.weight.angle";
     pub const W_ANGLE_RATE: &str = "mpc.weight.angleRate";
+    pub const W_YAW: &str = "mpc.weight.yaw";
     pub const W_ACCELERATION: &str = "mpc.weight.acceleration";
     pub const W_ANGULAR_ACCELERATION: &str = "mpc.weight.angularAcceleration";
     pub const W_JERK: &str = "mpc.weight.jerk";
@@ -516,13 +519,29 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
     }
 }
 
-/// The continuous model of a tilt group: z = [q, q̇, θ, θ̇, otolith (2), canal (3)],
+/// The semicircular canal of [P] Eq. 19 without its adaptation term τ_a s/(τ_a s + 1)
+/// (τ_a = 80 s, far beyond the horizon): `G τ_1 s (τ_L s + 1)/((τ_1 s + 1)(τ_2 s + 1))`,
+/// 2 states. With the adaptation the error states keep the memory of a cue the platform
+/// could not give for minutes, and the plan would chase that after-effect instead of
+/// returning to neutral; without it the memory fades with τ_1 = 5.73 s.
+fn canal_without_adaptation(c: &Canal) -> Option<StateSpace<2, 1, 1>> {
+    if !(c.tau_1 > 0.0 && c.tau_2 > 0.0 && c.tau_lead >= 0.0) {
+        return None;
+    }
+    let k = c.gain * c.tau_1;
+    crate::filters::from_transfer_function::<2>(
+        &[k * c.tau_lead, k, 0.0],
+        &[c.tau_1 * c.tau_2, c.tau_1 + c.tau_2, 1.0],
+    )
+}
+
+/// The continuous model of a tilt group: z = [q, q̇, θ, θ̇, otolith (2), canal (2)],
 /// w = [q̈, θ̈, f_ref, ω_ref], y = [ê_f, ê_ω, e_f, e_ω, q, q̇, θ, θ̇] with
 /// e_f = q̈ + coupling·θ − f_ref, e_ω = θ̇ − ω_ref.
-fn tilt_model(coupling: f64, oto: &Otolith, canal: &Canal) -> Option<StateSpace<9, 4, 8>> {
+fn tilt_model(coupling: f64, oto: &Otolith, canal: &Canal) -> Option<StateSpace<8, 4, 8>> {
     let o = oto.state_space()?;
-    let c = canal.state_space()?;
-    let mut s = StateSpace::<9, 4, 8> {
+    let c = canal_without_adaptation(canal)?;
+    let mut s = StateSpace::<8, 4, 8> {
         a: SMatrix::zeros(),
         b: SMatrix::zeros(),
         c: SMatrix::zeros(),
@@ -545,8 +564,8 @@ fn tilt_model(coupling: f64, oto: &Otolith, canal: &Canal) -> Option<StateSpace<
     s.c[(0, 2)] = o.d[0] * coupling;
     s.d[(0, 0)] = o.d[0];
     s.d[(0, 2)] = -o.d[0];
-    for i in 0..3 {
-        for j in 0..3 {
+    for i in 0..2 {
+        for j in 0..2 {
             s.a[(6 + i, 6 + j)] = c.a[(i, j)];
         }
         // e_ω = θ̇ − w3
@@ -596,11 +615,11 @@ fn heave_model(oto: &Otolith) -> Option<StateSpace<4, 2, 4>> {
     Some(s)
 }
 
-/// The continuous model of the yaw group: z = [ψ, ψ̇, canal (3)], w = [ψ̈, ω_ref],
+/// The continuous model of the yaw group: z = [ψ, ψ̇, canal (2)], w = [ψ̈, ω_ref],
 /// y = [ê_ω, e_ω, ψ, ψ̇], e_ω = ψ̇ − ω_ref.
-fn yaw_model(canal: &Canal) -> Option<StateSpace<5, 2, 4>> {
-    let c = canal.state_space()?;
-    let mut s = StateSpace::<5, 2, 4> {
+fn yaw_model(canal: &Canal) -> Option<StateSpace<4, 2, 4>> {
+    let c = canal_without_adaptation(canal)?;
+    let mut s = StateSpace::<4, 2, 4> {
         a: SMatrix::zeros(),
         b: SMatrix::zeros(),
         c: SMatrix::zeros(),
@@ -608,8 +627,8 @@ fn yaw_model(canal: &Canal) -> Option<StateSpace<5, 2, 4>> {
     };
     s.a[(0, 1)] = 1.0;
     s.b[(1, 0)] = 1.0;
-    for i in 0..3 {
-        for j in 0..3 {
+    for i in 0..2 {
+        for j in 0..2 {
             s.a[(2 + i, 2 + j)] = c.a[(i, j)];
         }
         s.a[(2 + i, 1)] = c.b[i];
@@ -683,10 +702,10 @@ pub struct Stats {
 /// The model-predictive washout (module documentation).
 #[derive(Clone, Debug)]
 pub struct Mpc {
-    surge_pitch: Group<9, 4, 8>,
-    sway_roll: Group<9, 4, 8>,
+    surge_pitch: Group<8, 4, 8>,
+    sway_roll: Group<8, 4, 8>,
     heave: Group<4, 2, 4>,
-    yaw: Group<5, 2, 4>,
+    yaw: Group<4, 2, 4>,
     sample_period: f64,
     max_iterations: u32,
     fraction: f64,
@@ -771,11 +790,12 @@ impl Mpc {
             w(names::W_FORCE)?,
             w(names::W_RATE)?,
         );
-        let (wp, wv, wa, wav) = (
+        let (wp, wv, wa, wav, wyaw) = (
             w(names::W_POSITION)?,
             w(names::W_VELOCITY)?,
             w(names::W_ANGLE)?,
             w(names::W_ANGLE_RATE)?,
+            w(names::W_YAW)?,
         );
         let (wacc, wang, wj, wjr) = (
             w(names::W_ACCELERATION)?,
@@ -854,7 +874,7 @@ impl Mpc {
             ts,
             tau_r,
             GroupWeights {
-                outputs: &[wpw, ww, wa, wav],
+                outputs: &[wpw, ww, wyaw, wav],
                 effort: &[wang],
                 jerk: &[wjr],
             },
@@ -1479,6 +1499,7 @@ mod tests {
             .with(names::W_VELOCITY, 0.5)
             .with(names::W_ANGLE, 0.1)
             .with(names::W_ANGLE_RATE, 0.1)
+            .with(names::W_YAW, 100.0)
             .with(names::W_ACCELERATION, 0.01)
             .with(names::W_ANGULAR_ACCELERATION, 0.01)
             .with(names::W_JERK, 1e-4)
@@ -1616,5 +1637,73 @@ mod tests {
             num / den
         );
         assert!(num / den < 1e-6, "{}", num / den);
+    }
+}
+
+#[cfg(test)]
+mod explore {
+    use super::*;
+    use crate::params::test_support::Defaults;
+
+    fn input(f: [f64; 3], w: [f64; 3]) -> VehicleMotion {
+        VehicleMotion {
+            specific_force: Vector3::from(f),
+            angular_velocity: Vector3::from(w),
+        }
+    }
+
+    #[test]
+    #[ignore]
+    fn explore_weights() {
+        let spec = std::env::var("MPC_W").unwrap_or_default();
+        let sets: Vec<(&str, f64)> = spec
+            .split(',')
+            .filter(|s| !s.is_empty())
+            .map(|kv| {
+                let (k, v) = kv.split_once('=').unwrap();
+                (k, v.parse().unwrap())
+            })
+            .collect();
+        let mut src = Defaults::new();
+        for (k, v) in &sets {
+            src = src.with(&format!("mpc.{k}"), *v);
+        }
+        let mut m = Mpc::new(&src).unwrap();
+        let mut worst = [0.0f64; 6];
+        let mut d = PlatformDemand::default();
+        for k in 0..70_000 {
+            let t = k as f64 * 1e-3;
+            let s = if t < 1.0 {
+                1.0
+            } else if t < 2.0 {
+                -1.0
+            } else {
+                0.0
+            };
+            let u = if t < 10.0 {
+                input([50.0, -50.0, -GRAVITY + 50.0], [5.0 * s, -5.0 * s, 5.0 * s])
+            } else {
+                input([0.0, 0.0, -GRAVITY], [0.0; 3])
+            };
+            d = m.step(&u, 1e-3);
+            if t >= 69.0 {
+                let p = [
+                    d.position.x,
+                    d.position.y,
+                    d.position.z,
+                    d.attitude.x,
+                    d.attitude.y,
+                    d.attitude.z,
+                ];
+                for i in 0..6 {
+                    worst[i] = worst[i].max(p[i].abs());
+                }
+            }
+        }
+        println!(
+            "{sets:?}: last second {worst:?} {:?}, {:?}",
+            d.position,
+            m.stats()
+        );
     }
 }
