@@ -172,8 +172,12 @@ ERRATA = [
 
 # --------------------------------------------------------------------------------------------
 
-ALGS = list(ALGORITHMS)
-COLOURS = {"classical": "#1f77b4", "adaptive": "#ff7f0e", "optimal": "#2ca02c", "cnsBased": "#d62728"}
+#: The algorithms of [P] (compared with its tables) and ours beyond it (mpc, issue 13: rows of
+#: our own, no paper numbers).
+ALGS = [a for a in ALGORITHMS if a != "mpc"]
+ALL = list(ALGORITHMS)
+COLOURS = {"classical": "#1f77b4", "adaptive": "#ff7f0e", "optimal": "#2ca02c", "cnsBased": "#d62728",
+           "mpc": "#9467bd"}
 UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "°", "pitch": "°", "yaw": "°"}
 ANGLES = ("roll", "pitch", "yaw")
 ERRORS = ("specificForce", "angularVelocity", "vor")
@@ -224,7 +228,7 @@ def run_all(fmu, md, log):
     """step4 with the reproduction settings; rampStepRamp2 with the experiment settings, on the
     FD301 when `fd301.enabled` takes effect, else on the 6-DOF platform."""
     step4 = {}
-    for a in ALGS:
+    for a in ALL:
         log(f"step4 {a}")
         step4[a] = simulate(fmu, md, a, "step4", scenarios.reproduction_settings())
     log("rampStepRamp2 cnsBased with fd301.enabled = true (does the FMU drive the FD301?)")
@@ -236,7 +240,7 @@ def run_all(fmu, md, log):
         probe, on_fd301 = None, False
     log(f"  FD301 {'drives' if on_fd301 else 'does not move: running on the 6-DOF platform'}")
     ramp = {}
-    for a in ALGS:
+    for a in ALL:
         if on_fd301 and a == "cnsBased":
             ramp[a] = probe
             continue
@@ -532,10 +536,10 @@ class Report:
 TABLE5_HEAD = ["Algorithm", "", "Surge (m)", "Sway (m)", "Heave (m)", "Roll (°)", "Pitch (°)", "Yaw (°)"]
 
 
-def table5_rows(cells):
+def table5_rows(cells, algs=None):
     """cells(algorithm, axis, i) -> text, i = 0 (max) or 1 (min); the paper's layout."""
     rows = []
-    for a in ALGS:
+    for a in algs or ALGS:
         for i, bound in enumerate(("max", "min")):
             rows.append([a if i == 0 else "", bound] + [cells(a, ax, i) for ax in AXES])
     return rows
@@ -659,7 +663,7 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
     r.p("Largest (max) and smallest (min) platform excursion over the whole run, step4, "
         "aerospace axes (a forward acceleration tilts the driver back: positive pitch).")
     r.h(3, "Ours")
-    r.table(TABLE5_HEAD, table5_rows(lambda a, ax, i: fmt(ours[a][ax][i])), marker="table5:ours")
+    r.table(TABLE5_HEAD, table5_rows(lambda a, ax, i: fmt(ours[a][ax][i]), ALL), marker="table5:ours")
     r.h(3, "[P] Table 5, as printed")
     def paper_cell(a, ax, i):
         b = PAPER_TABLE5_PRINTED[a].get(ax)
@@ -710,8 +714,8 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
 
     # ---- Fig 14
     r.h(2, "Figure 14: platform motion on step4")
-    r.img("figures/fig14_translations.png", "Platform translations of the four algorithms, step4")
-    r.img("figures/fig14_rotations.png", "Platform rotations of the four algorithms, step4")
+    r.img("figures/fig14_translations.png", "Platform translations of the algorithms, step4")
+    r.img("figures/fig14_rotations.png", "Platform rotations of the algorithms, step4")
 
     # ---- perception error
     r.h(2, "Perception error")
@@ -723,7 +727,7 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
                              ("rampStepRamp2", ramp, "FD301" if on_fd301 else "6-DOF platform")):
         r.h(3, f"{name} ({what})")
         rows = []
-        for a in ALGS:
+        for a in ALL:
             row = [a]
             for e in ERRORS:
                 x = np.asarray(runs[a][f"perception.error.{e}"], dtype=float)
@@ -733,14 +737,14 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
         r.table(["algorithm", "specific force RMS (m/s²)", "peak (m/s²)", "angular velocity RMS (°/s)",
                  "peak (°/s)", "VOR RMS (°/s)", "peak (°/s)"], rows, marker=f"perception:{name}")
     r.img("figures/perception_error_step4.png", "Perception errors against time, step4")
-    best = {e: min(ALGS, key=lambda a: rms(step4[a][f"perception.error.{e}"])) for e in ERRORS}
-    omega_peak = {a: math.degrees(float(np.max(step4[a]["perception.error.angularVelocity"]))) for a in ALGS}
+    best = {e: min(ALL, key=lambda a: rms(step4[a][f"perception.error.{e}"])) for e in ERRORS}
+    omega_peak = {a: math.degrees(float(np.max(step4[a]["perception.error.angularVelocity"]))) for a in ALL}
     tilt_rate = {a: math.degrees(float(np.max(np.abs(np.diff(step4[a]["platform.pitch"]))))) / scenarios.STEP
-                 for a in ALGS}
+                 for a in ALL}
     r.p("Lowest RMS error on step4: specific force " + f"`{best['specificForce']}`, angular velocity "
         f"`{best['angularVelocity']}`, VOR `{best['vor']}`. Peak platform pitch rate on step4: "
-        + ", ".join(f"{a} {tilt_rate[a]:.0f} °/s" for a in ALGS) + "; the largest angular-velocity "
-        f"error is {max(omega_peak.values()):.0f} °/s ({max(ALGS, key=omega_peak.get)}). A tilt "
+        + ", ".join(f"{a} {tilt_rate[a]:.0f} °/s" for a in ALL) + "; the largest angular-velocity "
+        f"error is {max(omega_peak.values()):.0f} °/s ({max(ALL, key=omega_peak.get)}). A tilt "
         "faster than the canals' threshold is felt as rotation: the \"too hard\" motion [P] §6 "
         "reports for the adaptive filter.")
 
@@ -755,11 +759,13 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
     veh = vor_deg(ramp["cnsBased"], "vehicle")
     rows = [["estimated (vehicle side)", fmt(PAPER_TABLE6["estimated"][0]), fmt(PAPER_TABLE6["estimated"][1]),
              fmt(float(veh.max())), fmt(float(veh.min())), "", ""]]
-    for a in ALGS:
+    for a in ALL:
         sim = vor_deg(ramp[a], "simulator")
         err = 100.0 * abs(float(sim.max()) - float(veh.max())) / float(veh.max()) if veh.max() > 0 else None
-        rows.append([f"{a} (simulator side)", fmt(PAPER_TABLE6[a][0]), fmt(PAPER_TABLE6[a][1]),
-                     fmt(float(sim.max())), fmt(float(sim.min())), pct(PAPER_VOR_ERROR[a]), pct(err)])
+        paper = PAPER_TABLE6.get(a)
+        rows.append([f"{a} (simulator side)", fmt(paper[0]) if paper else "–", fmt(paper[1]) if paper else "–",
+                     fmt(float(sim.max())), fmt(float(sim.min())),
+                     pct(PAPER_VOR_ERROR[a]) if a in PAPER_VOR_ERROR else "–", pct(err)])
     r.table(["VOR", "[P] max (°/s)", "[P] min (°/s)", "ours max (°/s)", "ours min (°/s)",
              "[P] §7 error", "ours, same measure"], rows, marker="table6")
     p_opt = 100.0 * abs(PAPER_TABLE6["optimal"][0] - PAPER_TABLE6["estimated"][0]) / PAPER_TABLE6["estimated"][0]

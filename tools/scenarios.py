@@ -10,7 +10,7 @@ import numpy as np
 
 AXES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
-ALGORITHMS = {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4}
+ALGORITHMS = {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4, "mpc": 5}
 FRAMES = {"iso8855": 1, "aerospace": 2}
 
 #: name -> (breakpoints of vehicle.acceleration.x as (time s, value m/s2), stop time s).

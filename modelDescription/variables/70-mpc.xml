@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Model-predictive motion cueing, algorithm = mpc (src/washout/mpc.rs, docs/algorithms.md "mpc").
+<!-- Model-predictive motion cueing, algorithm = mpc (src/washout/mpc.rs, whose module documentation gives the equations, frames, units and sources).
      The constraints come from the envelope in force (platform.limit.* or fd301.limit.*) and
      tilt.rateLimit; every mpc.* parameter is fixed (the condensed problem is built once, at
      initialisation). The cost is the mean over the horizon of the weighted squares below. -->
@@ -18,7 +18,7 @@
         source="our choice: inside the soft zone (0.8 of each limit by default)"/>
   <Real name="mpc.reference.timeConstant" causality="parameter" variability="fixed" unit="s" start="1.0" min="0.001" max="1000000"
         description="Without preview, the vehicle's specific force and angular velocity are assumed to decay as exp(-t/timeConstant) over the horizon; a large value holds them"
-        source="our choice (inference), see docs/algorithms.md mpc"/>
+        source="our choice (inference), src/washout/mpc.rs"/>
   <Real name="mpc.weight.perceivedSpecificForce" causality="parameter" variability="fixed" unit="1" start="1.0" min="0"
         description="Weight of the squared perceived specific-force error (otolith output, multiples of the perception threshold)"
         source="our choice (inference)"/>

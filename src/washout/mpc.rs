@@ -1,4 +1,4 @@
-//! Model-predictive motion cueing (`algorithm = mpc`, docs/algorithms.md, "mpc"): the
+//! Model-predictive motion cueing (`algorithm = mpc`, issue 13): the
 //! platform motion is planned over a horizon **with** the platform's limits as hard
 //! constraints and the driver's vestibular organs in the cost, re-planned every
 //! `mpc.samplePeriod`, inside `fmi2DoStep`.

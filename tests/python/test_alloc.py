@@ -69,7 +69,7 @@ def algorithms(md):
 
 def test_every_declared_algorithm_is_covered(model_description):
     # the parametrisation below must follow the enumeration of modelDescription.xml
-    assert [v for v, _ in algorithms(model_description)] == [1, 2, 3, 4]
+    assert [v for v, _ in algorithms(model_description)] == [1, 2, 3, 4, 5]
 
 
 def test_the_counter_sees_the_librarys_allocations(run_host):
@@ -86,7 +86,7 @@ def test_the_counter_sees_the_librarys_allocations(run_host):
 
 
 @pytest.mark.parametrize("fd301", [False, True], ids=["fd301-off", "fd301-on"])
-@pytest.mark.parametrize("algorithm", [1, 2, 3, 4], ids=["classical", "adaptive", "optimal", "cnsBased"])
+@pytest.mark.parametrize("algorithm", [1, 2, 3, 4, 5], ids=["classical", "adaptive", "optimal", "cnsBased", "mpc"])
 def test_the_step_allocates_nothing(run_host, algorithm, fd301):
     r = run_host(algorithm, fd301=fd301)
     if r["available"] != "1":

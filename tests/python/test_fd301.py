@@ -70,8 +70,10 @@ def test_tilt_carries_the_sustained_cue(runs, algorithm):
     k = hold(r)
     # aerospace axes: a forward acceleration pitches the driver back, nose up, positive
     assert scenarios.deg(r["platform.pitch"][k]).mean() > 5.0
-    # the projection leaves the algorithm's tilt as it is (no FD301 limit acts on pitch here)
-    np.testing.assert_allclose(r["platform.pitch"], six["platform.pitch"], atol=1e-12)
+    # the projection leaves the algorithm's tilt as it is (no FD301 limit acts on pitch here);
+    # mpc plans for the platform in force, so on the FD301 (no surge) it plans another tilt
+    if algorithm != "mpc":
+        np.testing.assert_allclose(r["platform.pitch"], six["platform.pitch"], atol=1e-12)
     felt, vehicle = r["perception.simulator.specificForce.x"][k].mean(), r["perception.vehicle.specificForce.x"][k].mean()
     assert vehicle == pytest.approx(2.0, abs=0.1)
     assert felt > 0.5 * vehicle

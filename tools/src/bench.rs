@@ -46,11 +46,12 @@ const OUTPUTS: [&str; 12] = [
 const FD301_OUTPUTS: [&str; 3] = ["fd301.heave", "fd301.roll", "fd301.pitch"];
 
 /// The values of the `algorithm` enumeration.
-const ALGORITHMS: [(i32, &str); 4] = [
+const ALGORITHMS: [(i32, &str); 5] = [
     (1, "classical"),
     (2, "adaptive"),
     (3, "optimal"),
     (4, "cnsBased"),
+    (5, "mpc"),
 ];
 
 /// Targets of issue 8.
@@ -58,6 +59,9 @@ const CLASSICAL_TARGET_NS: f64 = 100.0;
 const CNS_TARGET_NS: f64 = 1000.0;
 const PEER_RATIO_TARGET: f64 = 100.0;
 const RICCATI_TARGET_MS: f64 = 50.0;
+/// Targets of issue 13 (mpc): mean step cost with a solve every 10 ms, and the worst step.
+const MPC_TARGET_NS: f64 = 20_000.0;
+const MPC_WORST_TARGET_NS: f64 = 1_000_000.0;
 const WARMUP: u64 = 10_000;
 
 /// One line of the host's output: `key=value` fields, `msg=` (if any) to the end.
@@ -230,6 +234,12 @@ fn verdict(ok: bool) -> &'static str {
 }
 
 /// The q-quantile (nearest rank) of sorted values; NaN when empty.
+/// The mean of the batch means: for mpc, whose cost is one solve every 10 steps, the mean (not
+/// the median) is the cost per step (a batch of 100 steps holds 10 solves either way).
+fn mean(values: &[f64]) -> f64 {
+    values.iter().sum::<f64>() / values.len().max(1) as f64
+}
+
 fn quantile(sorted: &[f64], q: f64) -> f64 {
     if sorted.is_empty() {
         return f64::NAN;
@@ -542,6 +552,13 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
                 verdict(med <= CLASSICAL_TARGET_NS)
             ),
             (4, _) => format!("≤ {CNS_TARGET_NS} ns: {}", verdict(med <= CNS_TARGET_NS)),
+            (5, _) => format!(
+                "mean ≤ {} ns: {}; max ≤ {} ns: {}",
+                MPC_TARGET_NS,
+                verdict(mean(&row.batches) <= MPC_TARGET_NS),
+                MPC_WORST_TARGET_NS,
+                verdict(row.single_max <= MPC_WORST_TARGET_NS)
+            ),
             _ => String::new(),
         };
         let fd_note = if row.fd && row.fd_abs_sum == 0.0 {

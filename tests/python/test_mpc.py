@@ -1,0 +1,79 @@
+"""The model-predictive washout (algorithm = mpc, issue 13) through the packed FMU, and its golden QP.
+
+- The golden QP: the committed surge+pitch problem of one solve (tests/data/mpc_qp_problem.txt,
+  written by the Rust test `mpc_qp_matches_clarabel`) re-solved here by Clarabel, an
+  interior-point solver independent of the in-crate ADMM; the committed Clarabel solution and the
+  in-crate one agree with it to 1e-6 relative.
+- step4 and rampStepRamp2 on the default 6-DOF envelope: the plan keeps inside the fraction
+  mpc.limitFraction of every limit by itself, so the output stage shapes (almost) no step, and the
+  driver feels the sustained cue forward (no wrong-way cue at the onset).
+"""
+
+import sys
+
+import numpy as np
+import pytest
+from conftest import PLATFORM, ROOT, simulate
+
+sys.path.insert(0, str(ROOT / "tools"))
+import mpc_qp_reference  # noqa: E402
+
+G = 9.81
+
+
+def rel(a, b):
+    return np.linalg.norm(np.ravel(a) - np.ravel(b)) / np.linalg.norm(np.ravel(b))
+
+
+def test_the_golden_qp_agrees_with_clarabel():
+    blocks = mpc_qp_reference.read_blocks(mpc_qp_reference.PROBLEM)
+    x = mpc_qp_reference.solve(blocks)
+    committed = mpc_qp_reference.read_blocks(mpc_qp_reference.SOLUTION)["x"]
+    assert rel(committed, x) < 1e-8
+    assert rel(blocks["x_ours"], x) < 1e-6
+    # the problem has active constraints (it tests the constrained solution, not only P x = -q)
+    ax = blocks["A"] @ x
+    active = np.sum((ax >= blocks["u"].ravel() - 1e-7) | (ax <= blocks["l"].ravel() + 1e-7))
+    assert active >= 5
+    # and it is a real trade-off: the unconstrained minimiser violates them
+    free = np.linalg.solve(blocks["P"], -blocks["q"].ravel())
+    af = blocks["A"] @ free
+    assert np.any((af > blocks["u"].ravel() + 1e-3) | (af < blocks["l"].ravel() - 1e-3))
+
+
+OUT = PLATFORM + [f"platform.velocity.{a}" for a in ("surge", "pitch")] + [
+    "status.limited", "perception.simulator.specificForce.x", "perception.vehicle.specificForce.x"]
+
+
+@pytest.fixture(scope="module")
+def runs(fmu_path):
+    return {s: simulate(fmu_path, "mpc", s, reproduction=False, outputs=OUT,
+                        start_values={"frame": 2}) for s in ("step4", "rampStepRamp2")}
+
+
+@pytest.mark.parametrize("scenario", ["step4", "rampStepRamp2"])
+def test_the_plan_keeps_inside_its_limit_fraction(runs, scenario):
+    r = runs[scenario]
+    limits = {"surge": 1.0, "sway": 1.0, "heave": 0.5, "roll": np.radians(30), "pitch": np.radians(30),
+              "yaw": np.radians(30)}
+    for axis, lim in limits.items():
+        # mpc.limitFraction = 0.75, with the solver's accepted residual of 2 % of it
+        assert np.abs(r[f"platform.{axis}"]).max() <= 0.75 * 1.02 * lim, axis
+    # tilt rate within tilt.rateLimit (3 deg/s) and the accepted residual
+    assert np.abs(r["platform.velocity.pitch"]).max() <= np.radians(3.0) * 1.02
+    # the output stage stays idle: at most 1 % of the steps shaped
+    assert np.mean(r["status.limited"]) <= 0.01
+
+
+def test_step4_is_cued_forward_and_by_tilt(runs):
+    r = runs["step4"]
+    t = r["time"]
+    onset = (t > 1.0) & (t < 3.0)
+    hold = (t > 10.0) & (t < 20.0)
+    felt = r["perception.simulator.specificForce.x"]
+    # aerospace axes: surge forward at the onset, then a positive (nose-up) pitch carries the cue
+    assert r["platform.surge"][onset].max() > 0.1
+    assert np.degrees(r["platform.pitch"][hold]).mean() > 5.0
+    assert felt[hold].mean() > 0.25 * 4.0
+    # never a wrong-way cue while the vehicle pushes forward
+    assert felt[(t > 1.05) & (t < 21.0)].min() > -0.5
