@@ -112,7 +112,11 @@ def test_the_fd301_envelope_shapes_a_larger_cue(fmu_path):
 @pytest.mark.parametrize("algorithm", list(scenarios.ALGORITHMS))
 def test_disabled_port_stays_neutral(fmu_path, algorithm):
     r = simulate(fmu_path, algorithm, "step4", reproduction=False, outputs=PLATFORM + FD301)
-    assert r["status.limited"].any(), "the 6-DOF limits act on step4 with the default envelope"
+    if algorithm == "mpc":
+        # mpc plans inside the envelope itself: the output stage never has to act on step4
+        assert not r["status.limited"].any()
+    else:
+        assert r["status.limited"].any(), "the 6-DOF limits act on step4 with the default envelope"
     for name in ("fd301.heave", "fd301.roll", "fd301.pitch"):
         assert np.all(r[name] == 0.0), name
     assert not r["fd301.saturated"].any()

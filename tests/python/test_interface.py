@@ -57,7 +57,8 @@ def test_declared(model_description, causality, names):
 
 def test_enumerations_have_the_values_of_interface_md(model_description):
     types = {t.name: {i.name: int(i.value) for i in t.items} for t in model_description.typeDefinitions}
-    assert types["Algorithm"] == {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4}
+    # interface.md's four, and mpc (issue 13) after them
+    assert types["Algorithm"] == {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4, "mpc": 5}
     assert types["Frame"] == {"iso8855": 1, "aerospace": 2}
     assert types["AccelerationKind"] == {"kinematic": 1, "specificForce": 2}
 
@@ -71,3 +72,5 @@ def test_tunable_and_fixed(model_description):
     for name in ["algorithm", "frame", "fd301.enabled", "solver.maxStep"]:
         assert v[name].variability == "fixed", name
     assert all(x.variability == "fixed" for x in model_description.modelVariables if x.name.startswith("optimal."))
+    # the mpc's condensed problem is built once, at initialisation
+    assert all(x.variability == "fixed" for x in model_description.modelVariables if x.name.startswith("mpc."))
