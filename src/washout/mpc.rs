@@ -1014,6 +1014,7 @@ mod state_visit {
             slice(&mut admm.x, v);
             slice(&mut admm.z, v);
             slice(&mut admm.y, v);
+            v.u32(&mut admm.rung);
         }
     }
 
@@ -1704,6 +1705,69 @@ mod explore {
             "{sets:?}: last second {worst:?} {:?}, {:?}",
             d.position,
             m.stats()
+        );
+    }
+}
+
+#[cfg(test)]
+mod explore_speed {
+    use super::*;
+    use crate::params::test_support::Defaults;
+
+    #[test]
+    #[ignore]
+    fn explore_bench_input() {
+        let spec = std::env::var("MPC_W").unwrap_or_default();
+        let mut src = Defaults::new();
+        for kv in spec.split(',').filter(|s| !s.is_empty()) {
+            let (k, v) = kv.split_once('=').unwrap();
+            src = src.with(&format!("mpc.{k}"), v.parse().unwrap());
+        }
+        let amp = [
+            [0.6, 0.3],
+            [1.0, 0.4],
+            [0.5, 0.2],
+            [0.08, 0.03],
+            [0.06, 0.02],
+            [0.15, 0.05],
+        ];
+        let cyc = [
+            [2.0, 13.0],
+            [3.0, 17.0],
+            [5.0, 29.0],
+            [4.0, 11.0],
+            [3.0, 19.0],
+            [1.0, 7.0],
+        ];
+        let mut m = Mpc::new(&src).unwrap();
+        let n = 40_000;
+        let t0 = std::time::Instant::now();
+        for k in 0..n {
+            let ph = 2.0 * std::f64::consts::PI * (k % 8192) as f64 / 8192.0;
+            let u: Vec<f64> = (0..6)
+                .map(|j| {
+                    amp[j][0] * (cyc[j][0] * ph + 0.3 * j as f64).sin()
+                        + amp[j][1] * (cyc[j][1] * ph + 0.7 * j as f64).sin()
+                })
+                .collect();
+            let g = if std::env::var("MPC_ADV").is_ok() {
+                8.0
+            } else {
+                1.0
+            };
+            let v = VehicleMotion {
+                specific_force: Vector3::new(g * u[0], g * u[1], g * u[2] - GRAVITY),
+                angular_velocity: Vector3::new(g * u[3], g * u[4], g * u[5]),
+            };
+            m.step(&v, 1e-3);
+        }
+        let el = t0.elapsed();
+        let s = m.stats();
+        println!(
+            "{spec}: {:?}/step, capped {:.1} %, fallbacks {:.2} %",
+            el / n,
+            100.0 * s.capped as f64 / s.solves as f64,
+            100.0 * s.fallbacks as f64 / s.solves as f64
         );
     }
 }

@@ -34,6 +34,15 @@
 //! KKT systems and allocate in their setup and on ρ updates; this problem is small and
 //! dense, where the dense inverse is both simpler and faster.
 //!
+//! **Adaptive ρ.** A fixed ρ is either slow when many constraints are active (ρ too small) or
+//! when few are (too large): measured on the MPC's problems, the iteration cap was hit by
+//! 0 % of the solves at ρ = 0.01 on mild input but 67 % on violent input, and the other way
+//! round at ρ = 0.3. As OSQP does (§5.2 of the paper), ρ is adapted to the ratio of the
+//! normalised residuals, `ρ ← ρ √((‖r_p‖/max(‖Ax‖,‖z‖)) / (‖r_d‖/max(‖Px‖,‖Aᵀy‖,‖q‖)))`,
+//! here snapped to a ladder of [`RHO_STEPS`] values `ρ₀·10^{(j−2)/2}` whose K⁻¹ are all
+//! computed at set-up, so a change costs nothing in the step. The rung in use is kept from
+//! one solve to the next.
+//!
 //! Convergence is checked every [`CHECK_EVERY`] iterations on the OSQP residuals
 //! `‖A x − z‖∞ ≤ ε (1 + max(‖Ax‖∞, ‖z‖∞))` and
 //! `‖P x + q + Aᵀ y‖∞ ≤ ε (1 + max(‖Px‖∞, ‖Aᵀy‖∞, ‖q‖∞))`.
@@ -54,6 +63,13 @@ pub trait LinearMap {
 
 /// Iterations between two convergence checks (a check costs one extra P x product).
 pub const CHECK_EVERY: u32 = 5;
+
+/// Rungs of the ρ ladder: ρ₀·10^{(j−2)/2}, j = 0…4 (ρ₀/10 … 10ρ₀).
+pub const RHO_STEPS: usize = 5;
+
+fn rho_of(rho0: f64, j: usize) -> f64 {
+    rho0 * 10f64.powf((j as f64 - 2.0) / 2.0)
+}
 
 /// The solver's fixed settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -90,8 +106,10 @@ pub struct Admm {
     settings: Settings,
     /// P, row-major n × n.
     p: Vec<f64>,
-    /// K⁻¹, row-major n × n.
-    k_inv: Vec<f64>,
+    /// K⁻¹ = (P + σI + ρ_j AᵀA)⁻¹ for each rung j of the ρ ladder, row-major n × n each.
+    k_inv: Vec<Vec<f64>>,
+    /// The rung in use (state: it carries over to the next solve).
+    pub rung: u32,
     /// The primal iterate x (n), the split variable z (m) and the multipliers y (m): the
     /// warm start of the next solve.
     pub x: Vec<f64>,
@@ -117,35 +135,39 @@ impl Admm {
     pub fn new(p: &[f64], a: &dyn LinearMap, settings: Settings) -> Result<Self, SetupError> {
         let (n, m) = (a.cols(), a.rows());
         assert_eq!(p.len(), n * n, "P must be n x n");
-        let mut k = p.to_vec();
+        let mut ata = vec![0.0; n * n];
         let mut e = vec![0.0; n];
         let mut col = vec![0.0; m];
-        let mut ata = vec![0.0; n];
+        let mut out = vec![0.0; n];
         for j in 0..n {
             e.fill(0.0);
             e[j] = 1.0;
             a.apply(&e, &mut col);
-            a.apply_t(&col, &mut ata);
+            a.apply_t(&col, &mut out);
             for i in 0..n {
-                k[i * n + j] += settings.rho * ata[i];
-            }
-            k[j * n + j] += settings.sigma;
-        }
-        // Symmetrise the rounding of the two products.
-        for i in 0..n {
-            for j in 0..i {
-                let s = 0.5 * (k[i * n + j] + k[j * n + i]);
-                k[i * n + j] = s;
-                k[j * n + i] = s;
+                ata[i * n + j] = out[i];
             }
         }
-        let k_inv = spd_inverse(&k, n)?;
+        let mut k_inv = Vec::with_capacity(RHO_STEPS);
+        for r in 0..RHO_STEPS {
+            let rho = rho_of(settings.rho, r);
+            let mut k = p.to_vec();
+            for i in 0..n {
+                for j in 0..n {
+                    // Symmetrised against the rounding of the two products.
+                    k[i * n + j] += rho * 0.5 * (ata[i * n + j] + ata[j * n + i]);
+                }
+                k[i * n + i] += settings.sigma;
+            }
+            k_inv.push(spd_inverse(&k, n)?);
+        }
         Ok(Admm {
             n,
             m,
             settings,
             p: p.to_vec(),
             k_inv,
+            rung: (RHO_STEPS / 2) as u32,
             x: vec![0.0; n],
             z: vec![0.0; m],
             y: vec![0.0; m],
@@ -172,11 +194,12 @@ impl Admm {
         self.m
     }
 
-    /// Forgets the warm start (x, z, y = 0).
+    /// Forgets the warm start (x, z, y = 0, the middle rung of ρ).
     pub fn reset(&mut self) {
         self.x.fill(0.0);
         self.z.fill(0.0);
         self.y.fill(0.0);
+        self.rung = (RHO_STEPS / 2) as u32;
     }
 
     /// At most `max_iterations` iterations from the current (x, z, y), stopping when the
@@ -191,9 +214,9 @@ impl Admm {
         max_iterations: u32,
     ) -> Outcome {
         debug_assert!(q.len() == self.n && l.len() == self.m && u.len() == self.m);
-        let Settings {
-            rho, sigma, alpha, ..
-        } = self.settings;
+        let Settings { sigma, alpha, .. } = self.settings;
+        self.rung = self.rung.min(RHO_STEPS as u32 - 1);
+        let mut rho = rho_of(self.settings.rho, self.rung as usize);
         let mut out = Outcome {
             primal_residual: f64::NAN,
             dual_residual: f64::NAN,
@@ -211,7 +234,7 @@ impl Admm {
             for (i, &qi) in q.iter().enumerate() {
                 self.rhs[i] = sigma * self.x[i] - qi + self.tmp_n[i];
             }
-            mat_vec(&self.k_inv, &self.rhs, &mut self.xt);
+            mat_vec(&self.k_inv[self.rung as usize], &self.rhs, &mut self.xt);
             a.apply(&self.xt, &mut self.zt);
             for i in 0..self.n {
                 self.x[i] = alpha * self.xt[i] + (1.0 - alpha) * self.x[i];
@@ -224,21 +247,32 @@ impl Admm {
             }
             out.iterations = it;
             if it % CHECK_EVERY == 0 || it == max_iterations {
-                let (rp, rd, ok) = self.residuals(a, q);
+                let (rp, rd, ok, ratio) = self.residuals(a, q);
                 out.primal_residual = rp;
                 out.dual_residual = rd;
                 if ok {
                     out.converged = true;
                     break;
                 }
+                // Adaptive ρ: move one rung towards ρ·√ratio when it is a rung away.
+                if ratio.is_finite() && ratio > 0.0 {
+                    let want = rho * ratio.sqrt();
+                    let step = 10f64.sqrt();
+                    if want > rho * step.sqrt() && (self.rung as usize) < RHO_STEPS - 1 {
+                        self.rung += 1;
+                    } else if want < rho / step.sqrt() && self.rung > 0 {
+                        self.rung -= 1;
+                    }
+                    rho = rho_of(self.settings.rho, self.rung as usize);
+                }
             }
         }
         out
     }
 
-    /// The primal and dual residuals of the current iterate and whether they meet the
-    /// tolerance (module documentation).
-    fn residuals(&mut self, a: &dyn LinearMap, q: &[f64]) -> (f64, f64, bool) {
+    /// The primal and dual residuals of the current iterate, whether they meet the
+    /// tolerance, and the ratio of the normalised residuals (module documentation).
+    fn residuals(&mut self, a: &dyn LinearMap, q: &[f64]) -> (f64, f64, bool, f64) {
         let eps = self.settings.tolerance;
         a.apply(&self.x, &mut self.zt);
         let (mut rp, mut ax, mut zn) = (0.0f64, 0.0f64, 0.0f64);
@@ -256,8 +290,10 @@ impl Admm {
             aty = aty.max(self.tmp_n[i].abs());
             qn = qn.max(qi.abs());
         }
-        let ok = rp <= eps * (1.0 + ax.max(zn)) && rd <= eps * (1.0 + px.max(aty).max(qn));
-        (rp, rd, ok)
+        let (sp, sd) = (ax.max(zn), px.max(aty).max(qn));
+        let ok = rp <= eps * (1.0 + sp) && rd <= eps * (1.0 + sd);
+        let ratio = (rp / sp.max(1e-300)) / (rd / sd.max(1e-300)).max(1e-300);
+        (rp, rd, ok, ratio)
     }
 }
 
