@@ -1641,74 +1641,10 @@ mod tests {
     }
 }
 
-#[cfg(test)]
-mod explore {
-    use super::*;
-    use crate::params::test_support::Defaults;
-
-    fn input(f: [f64; 3], w: [f64; 3]) -> VehicleMotion {
-        VehicleMotion {
-            specific_force: Vector3::from(f),
-            angular_velocity: Vector3::from(w),
-        }
-    }
-
-    #[test]
-    #[ignore]
-    fn explore_weights() {
-        let spec = std::env::var("MPC_W").unwrap_or_default();
-        let sets: Vec<(&str, f64)> = spec
-            .split(',')
-            .filter(|s| !s.is_empty())
-            .map(|kv| {
-                let (k, v) = kv.split_once('=').unwrap();
-                (k, v.parse().unwrap())
-            })
-            .collect();
-        let mut src = Defaults::new();
-        for (k, v) in &sets {
-            src = src.with(&format!("mpc.{k}"), *v);
-        }
-        let mut m = Mpc::new(&src).unwrap();
-        let mut worst = [0.0f64; 6];
-        let mut d = PlatformDemand::default();
-        for k in 0..70_000 {
-            let t = k as f64 * 1e-3;
-            let s = if t < 1.0 {
-                1.0
-            } else if t < 2.0 {
-                -1.0
-            } else {
-                0.0
-            };
-            let u = if t < 10.0 {
-                input([50.0, -50.0, -GRAVITY + 50.0], [5.0 * s, -5.0 * s, 5.0 * s])
-            } else {
-                input([0.0, 0.0, -GRAVITY], [0.0; 3])
-            };
-            d = m.step(&u, 1e-3);
-            if t >= 69.0 {
-                let p = [
-                    d.position.x,
-                    d.position.y,
-                    d.position.z,
-                    d.attitude.x,
-                    d.attitude.y,
-                    d.attitude.z,
-                ];
-                for i in 0..6 {
-                    worst[i] = worst[i].max(p[i].abs());
-                }
-            }
-        }
-        println!(
-            "{sets:?}: last second {worst:?} {:?}, {:?}",
-            d.position,
-            m.stats()
-        );
-    }
-}
-
+/// A measurement, not a test (ignored; docs/performance.md quotes it): time per step and the
+/// share of capped and fallen-back solves on the benchmark's moving input (`MPC_ADV=1`: ×8),
+/// with `MPC_W=key=value,...` overriding `mpc.*` parameters. Run with
+/// `cargo test --release --lib explore_bench -- --ignored --nocapture`.
 #[cfg(test)]
 mod explore_speed {
     use super::*;

@@ -553,7 +553,8 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
             ),
             (4, _) => format!("≤ {CNS_TARGET_NS} ns: {}", verdict(med <= CNS_TARGET_NS)),
             (5, _) => format!(
-                "mean ≤ {} ns: {}; max ≤ {} ns: {}",
+                "mean {} ≤ {} ns: {}; max ≤ {} ns: {}",
+                fmt_ns(mean(&row.batches)),
                 MPC_TARGET_NS,
                 verdict(mean(&row.batches) <= MPC_TARGET_NS),
                 MPC_WORST_TARGET_NS,
