@@ -532,7 +532,16 @@ mod tests {
 
     #[test]
     fn restoring_a_state_repeats_the_run_bit_for_bit() {
-        for (algorithm, frame) in [(1, 1), (2, 2), (3, 1), (4, 2), (-4, 1), (-3, 2)] {
+        for (algorithm, frame) in [
+            (1, 1),
+            (2, 2),
+            (3, 1),
+            (4, 2),
+            (5, 1),
+            (-4, 1),
+            (-3, 2),
+            (-5, 2),
+        ] {
             let mut i = ready(algorithm, frame);
             drive(&mut i, 0, 150, 0.01);
             let id = i.get_fmu_state(0).unwrap();
@@ -557,7 +566,16 @@ mod tests {
 
     #[test]
     fn a_serialised_state_continues_identically_in_a_fresh_instance() {
-        for (algorithm, frame) in [(1, 2), (2, 1), (3, 2), (4, 1), (-1, 1), (-4, 2)] {
+        for (algorithm, frame) in [
+            (1, 2),
+            (2, 1),
+            (3, 2),
+            (4, 1),
+            (5, 2),
+            (-1, 1),
+            (-4, 2),
+            (-5, 1),
+        ] {
             let mut i = ready(algorithm, frame);
             drive(&mut i, 0, 120, 0.01);
             let b = blob(&mut i);

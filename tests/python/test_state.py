@@ -50,7 +50,7 @@ def reseal(blob):
     return body + zlib.crc32(body).to_bytes(4, "little")
 
 
-CONFIGURATIONS = [(1, False), (2, False), (3, False), (4, False), (4, True)]  # (algorithm, fd301.enabled)
+CONFIGURATIONS = [(1, False), (2, False), (3, False), (4, False), (4, True), (5, False), (5, True)]  # (algorithm, fd301.enabled)
 
 
 def ready(lib, md, algorithm, fd301, name="raw"):  # noqa: F811
