@@ -18,7 +18,7 @@
         source="our choice: inside the soft zone (0.8 of each limit by default)"/>
   <Real name="mpc.reference.timeConstant" causality="parameter" variability="fixed" unit="s" start="1.0" min="0.001" max="1000000"
         description="Without preview, the vehicle's specific force and angular velocity are assumed to decay as exp(-t/timeConstant) over the horizon; a large value holds them"
-        source="our choice (inference), src/washout/mpc.rs"/>
+        source="our choice, measured on the scenario library (docs/metrics.md): 1 s cues sustained accelerations (step4, default envelope: 1.46 of 4 m/s2 felt while held) with spurious cues of 1.21 (6-DOF) and 1.74 m/s2 (FD301); 0.5 s lowers them to 0.80 and 1.04 but cues step4 at 0.51 m/s2; a held reference (1000 s) at 3.63 (tests/python/test_mpc.py settings)"/>
   <Real name="mpc.weight.perceivedSpecificForce" causality="parameter" variability="fixed" unit="1" start="1.0" min="0"
         description="Weight of the squared perceived specific-force error (otolith output, multiples of the perception threshold)"
         source="our choice (inference)"/>

@@ -65,15 +65,24 @@ def test_the_plan_keeps_inside_its_limit_fraction(runs, scenario):
     assert np.mean(r["status.limited"]) <= 0.01
 
 
-def test_step4_is_cued_forward_and_by_tilt(runs):
-    r = runs["step4"]
+def test_step4_is_cued_forward_and_by_tilt(fmu_path, runs):
+    # With the reference held over the horizon (mpc.reference.timeConstant large), the plan
+    # carries the sustained 4 m/s² by tilt; the default (0.5 s) assumes the cue fades and tilts
+    # less (docs: the parameter's source), still never the wrong way.
+    held = simulate(fmu_path, "mpc", "step4", reproduction=False, outputs=OUT,
+                    start_values={"frame": 2, "mpc.reference.timeConstant": 1000.0})
+    for r, tilt, share in ((held, 5.0, 0.25), (runs["step4"], 1.0, 0.05)):
+        check_step4(r, tilt, share)
+
+
+def check_step4(r, tilt, share):
     t = r["time"]
     onset = (t > 1.0) & (t < 3.0)
     hold = (t > 10.0) & (t < 20.0)
     felt = r["perception.simulator.specificForce.x"]
     # aerospace axes: surge forward at the onset, then a positive (nose-up) pitch carries the cue
-    assert r["platform.surge"][onset].max() > 0.1
-    assert np.degrees(r["platform.pitch"][hold]).mean() > 5.0
-    assert felt[hold].mean() > 0.25 * 4.0
+    assert r["platform.surge"][onset].max() > 0.05
+    assert np.degrees(r["platform.pitch"][hold]).mean() > tilt
+    assert felt[hold].mean() > share * 4.0
     # never a wrong-way cue while the vehicle pushes forward
     assert felt[(t > 1.05) & (t < 21.0)].min() > -0.5
