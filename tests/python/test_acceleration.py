@@ -17,7 +17,8 @@ FLIP = np.array([1, -1, -1, 1, -1, -1])
 
 def run(fmu_path, frame, algorithm="classical", step=0.001, scenario="rampStepRamp2"):
     """A scenario with lateral, vertical and rotational motion added, so that every axis moves,
-    with the default 6-DOF envelope (whose limits shape the motion)."""
+    with the default 6-DOF envelope and the paper's parameters (presets/paper.ssv: larger cues
+    than the tuned defaults, so that the limits shape the motion)."""
     table = scenarios.scenario_input(scenario)
     t = table["time"]
     dense = np.linspace(0.0, t[-1], int(t[-1] / 0.01) + 1)
@@ -33,7 +34,7 @@ def run(fmu_path, frame, algorithm="classical", step=0.001, scenario="rampStepRa
     inputs["vehicle.acceleration.z"] = sign * 0.8 * np.sin(2.1 * dense)
     inputs["vehicle.angularVelocity.x"] = 0.2 * np.sin(1.7 * dense)
     inputs["vehicle.angularVelocity.z"] = sign * 0.3 * np.sin(0.9 * dense)
-    values = {"frame": scenarios.FRAMES[frame], "algorithm": scenarios.ALGORITHMS[algorithm]}
+    values = {**scenarios.PAPER, "frame": scenarios.FRAMES[frame], "algorithm": scenarios.ALGORITHMS[algorithm]}
     return fmpy.simulate_fmu(fmu_path, fmi_type="CoSimulation", start_values=values, input=inputs,
                              stop_time=float(t[-1]), step_size=step, output_interval=step,
                              output=PLATFORM + VEL + ACC + ["status.limited"])

@@ -143,7 +143,9 @@ def test_braking_tilts_the_platform_forward_and_moves_it_back():
     braking = (t > 1.3) & (t < 3.5)
     assert np.all(r["car.acceleration.x"][braking] < -7.0)
     assert np.min(platform[(t > 1.0) & (t < 2.0), 0]) < -0.1  # surge backwards
-    assert np.all(platform[braking, 4] > 0.05)  # pitch nose down
+    # pitch nose down by more than 1° all through the braking (the tuned defaults cap the
+    # sustained cue at 0.9 m/s², about 5° of tilt reached at 3 °/s)
+    assert np.all(platform[braking, 4] > np.radians(1.0))
     assert r["car.speed"][-1] == 0.0
 
 
@@ -195,4 +197,6 @@ def test_the_libcosim_cosimulation_equals_motion_cueing_fed_with_the_head_motion
     initial = np.zeros(len(CG_INPUTS))
     want = alone(head_motion(used, initial), initial)
     err = np.max(np.abs(platform - want), axis=0)
-    assert np.all(err < 1e-9), dict(zip(AXES, err))
+    # libcosim's step size (integer nanoseconds) differs from fmpy's in the last bit, which the
+    # output stage's planned stop can amplify to ~1e-6 over a hard brake (see test_importers)
+    assert np.all(err < 1e-5), dict(zip(AXES, err))

@@ -16,11 +16,13 @@ def test_every_simulation_is_announced_before_it_runs_and_timed_after(model_desc
 
     demo.run_all("MotionCueing.fmu", model_description, lambda m: events.append(("log", m)), simulate=simulate)
     runs = [i for i, (kind, _) in enumerate(events) if kind == "run"]
-    assert len(runs) == 8  # 4 step4, the FD301 probe (the cnsBased rampStepRamp2), 3 rampStepRamp2
+    n = len(demo.ALL)
+    # step4 for each algorithm, the FD301 probe (the cnsBased rampStepRamp2), the other rampStepRamp2
+    assert len(runs) == 2 * n
     for k, i in enumerate(runs):
         kind, announced = events[i - 1]
         assert kind == "log" and announced.startswith(f"simulation {k + 1}/"), events[i - 1]
         assert events[i][1].split()[0] in announced and events[i][1].split()[1] in announced, (announced, events[i])
         assert events[i + 1][0] == "log" and events[i + 1][1].strip().startswith("done in"), events[i + 1]
     logs = [m for kind, m in events if kind == "log"]
-    assert "simulation 8/8: rampStepRamp2 optimal" in logs, logs
+    assert f"simulation {2 * n}/{2 * n}: rampStepRamp2 {demo.ALL[-1]}" in logs, logs

@@ -40,11 +40,14 @@ def start(model_description, unzipdir, algorithm, fd301, log=None, params=None):
     s.enterInitializationMode()
     s.setInteger([vr(model_description, "algorithm")], [scenarios.ALGORITHMS[algorithm]])
     s.setBoolean([vr(model_description, "fd301.enabled")], [fd301])
+    types = {v.name: v.type for v in model_description.modelVariables}
     for name, value in (params or {}).items():
-        if isinstance(value, bool):
-            s.setBoolean([vr(model_description, name)], [value])
+        if types[name] == "Boolean":
+            s.setBoolean([vr(model_description, name)], [bool(value)])
+        elif types[name] in ("Integer", "Enumeration"):
+            s.setInteger([vr(model_description, name)], [int(value)])
         else:
-            s.setReal([vr(model_description, name)], [value])
+            s.setReal([vr(model_description, name)], [float(value)])
     s.exitInitializationMode()
     return s
 

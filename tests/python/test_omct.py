@@ -102,5 +102,6 @@ def test_fd301_surge_cue_is_tilt_only(fmu_path, tmp_path):
     theta, phi = out["platform.pitch"], out["platform.roll"]
     np.testing.assert_allclose(f[:, 0], metrics.GRAVITY * np.sin(theta), atol=1e-6 + 1e-3 * np.max(np.abs(f[:, 0])))
     h, _ = omct.response(t, u, f[:, 0], w, settle)
-    assert 0.3 < abs(h) < 1.2, "the tilt coordination cues a slow surge sine"
+    # the default classical washout scales the specific force by 0.35 (docs/assessment.md)
+    assert 0.15 < abs(h) < 1.2, "the tilt coordination cues a slow surge sine"
     assert np.max(np.abs(phi)) < 1e-9
