@@ -5,6 +5,7 @@
 pub mod fd301;
 pub mod filters;
 pub mod fmi2;
+pub mod fmi3;
 pub mod frames;
 pub mod limits;
 pub mod motion;

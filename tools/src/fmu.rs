@@ -1,6 +1,7 @@
 //! `cargo xtask fmu`: the release build, its checks, and the `.fmu` archive.
 
 use crate::{cargo, root};
+use motion_cueing::fmi3::FMI3_CS_FUNCTIONS;
 use motion_cueing::variables::{self as vars, Causality, Kind, VARIABLES};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -117,45 +118,105 @@ pub fn exported_symbols(lib: &Path) -> Result<Vec<String>, String> {
     Ok(syms)
 }
 
+/// Everything the library must export: the FMI 2.0 and the FMI 3.0 functions (one binary
+/// serves both FMUs), sorted.
+pub fn exported_functions() -> Vec<&'static str> {
+    let mut v: Vec<&str> = FMI2_CS_FUNCTIONS
+        .iter()
+        .chain(FMI3_CS_FUNCTIONS.iter())
+        .copied()
+        .collect();
+    v.sort_unstable();
+    v
+}
+
+/// The FMI standards packed, each with its archive path, description, binary folder and
+/// icon location (FMI 2.0 §2.3: `model.png`; FMI 3.0 §2.5: `terminalsAndIcons/icon.png`).
+struct Standard {
+    name: &'static str,
+    fmu_dir: &'static str,
+    description: &'static str,
+    binaries: &'static str,
+    icon: &'static str,
+    /// The attribute of the description that carries the GUID.
+    token_attribute: &'static str,
+}
+
+const STANDARDS: [Standard; 2] = [
+    Standard {
+        name: "FMI 2.0",
+        fmu_dir: "target/fmu",
+        description: "modelDescription.xml",
+        binaries: "binaries/linux64",
+        icon: "model.png",
+        token_attribute: "guid",
+    },
+    Standard {
+        name: "FMI 3.0",
+        fmu_dir: "target/fmu/fmi3",
+        description: "fmi3/modelDescription.xml",
+        binaries: "binaries/x86_64-linux",
+        icon: "terminalsAndIcons/icon.png",
+        token_attribute: "instantiationToken",
+    },
+];
+
+/// Builds the library once and packs it into `target/fmu/MotionCueing.fmu` (FMI 2.0) and
+/// `target/fmu/fmi3/MotionCueing.fmu` (FMI 3.0); returns the path of the FMI 2.0 FMU.
 pub fn build() -> Result<PathBuf, String> {
     let (lib, out_dir) = release_build()?;
     let syms = exported_symbols(&lib)?;
-    if syms != FMI2_CS_FUNCTIONS {
+    let want = exported_functions();
+    if syms != want {
         let extra: Vec<_> = syms
             .iter()
-            .filter(|s| !FMI2_CS_FUNCTIONS.contains(&s.as_str()))
+            .filter(|s| !want.contains(&s.as_str()))
             .collect();
-        let missing: Vec<_> = FMI2_CS_FUNCTIONS
+        let missing: Vec<_> = want
             .iter()
             .filter(|s| !syms.contains(&s.to_string()))
             .collect();
         return Err(format!(
-            "exported symbols differ from the 34 FMI 2.0 CS functions: extra {extra:?}, missing {missing:?}"
+            "exported symbols differ from the {} FMI 2.0 and {} FMI 3.0 functions: extra {extra:?}, missing {missing:?}",
+            FMI2_CS_FUNCTIONS.len(),
+            FMI3_CS_FUNCTIONS.len()
         ));
     }
-    let xml =
-        std::fs::read_to_string(out_dir.join("modelDescription.xml")).map_err(|e| e.to_string())?;
     let binary = std::fs::read(&lib).map_err(|e| e.to_string())?;
-    let guid_in_xml = xml
-        .split("guid=\"")
-        .nth(1)
-        .and_then(|s| s.split('"').next())
-        .ok_or("no guid in modelDescription.xml")?;
-    if !binary
-        .windows(guid_in_xml.len())
-        .any(|w| w == guid_in_xml.as_bytes())
-    {
-        return Err(format!(
-            "the library does not contain the GUID {guid_in_xml} of its modelDescription.xml"
-        ));
+    let mut paths = Vec::new();
+    for std_ in &STANDARDS {
+        let xml = std::fs::read_to_string(out_dir.join(std_.description))
+            .map_err(|e| format!("{}: {e}", std_.description))?;
+        let key = format!("{}=\"", std_.token_attribute);
+        let token = xml
+            .split(key.as_str())
+            .nth(1)
+            .and_then(|s| s.split('"').next())
+            .ok_or_else(|| {
+                format!(
+                    "no {} in the {} description",
+                    std_.token_attribute, std_.name
+                )
+            })?;
+        if !binary.windows(token.len()).any(|w| w == token.as_bytes()) {
+            return Err(format!(
+                "the library does not contain the {} {token} of its {} description",
+                std_.token_attribute, std_.name
+            ));
+        }
+        if token != vars::GUID {
+            return Err(format!(
+                "xtask was built from another interface ({}) than the library ({token}); rebuild",
+                vars::GUID
+            ));
+        }
+        paths.push(pack(std_, &xml, &binary)?);
     }
-    if guid_in_xml != vars::GUID {
-        return Err(format!(
-            "xtask was built from another interface ({}) than the library ({guid_in_xml}); rebuild",
-            vars::GUID
-        ));
-    }
-    let dir = root().join("target/fmu");
+    Ok(paths.swap_remove(0))
+}
+
+fn pack(std_: &Standard, xml: &str, binary: &[u8]) -> Result<PathBuf, String> {
+    let dir = root().join(std_.fmu_dir);
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let path = dir.join(format!("{}.fmu", vars::MODEL_IDENTIFIER));
     let file = std::fs::File::create(&path).map_err(|e| e.to_string())?;
@@ -170,15 +231,15 @@ pub fn build() -> Result<PathBuf, String> {
         zip.write_all(data).map_err(|e| e.to_string())
     };
     add("modelDescription.xml", xml.as_bytes(), 0o644)?;
-    add("model.png", &crate::png::icon(), 0o644)?;
+    add(std_.icon, &crate::png::icon(), 0o644)?;
     add(
-        &format!("binaries/linux64/{}.so", vars::MODEL_IDENTIFIER),
-        &binary,
+        &format!("{}/{}.so", std_.binaries, vars::MODEL_IDENTIFIER),
+        binary,
         0o755,
     )?;
     add(
         "documentation/index.html",
-        documentation(&xml).as_bytes(),
+        documentation(xml).as_bytes(),
         0o644,
     )?;
     for (name, text) in licenses()? {
@@ -214,9 +275,10 @@ fn documentation(xml: &str) -> String {
     h.push_str("<h1>MotionCueing</h1>\n");
     h.push_str(&format!("<p>{}</p>\n", html_escape(&attr("description"))));
     h.push_str(&format!(
-        "<p>FMI 2.0 Co-Simulation, version {}, GUID <code>{}</code>, generated {}.</p>\n",
+        "<p>FMI {} Co-Simulation, version {}, GUID <code>{}</code>, generated {}.</p>\n",
+        html_escape(&attr("fmiVersion")),
         html_escape(&attr("version")),
-        html_escape(&attr("guid")),
+        html_escape(&vars::GUID),
         html_escape(&attr("generationDateAndTime"))
     ));
     h.push_str(
@@ -343,5 +405,15 @@ mod tests {
         v.dedup();
         assert_eq!(v.len(), 34);
         assert_eq!(v, super::FMI2_CS_FUNCTIONS.to_vec());
+    }
+
+    #[test]
+    fn the_fmi3_function_list_has_64_unique_sorted_names() {
+        let mut v = super::FMI3_CS_FUNCTIONS.to_vec();
+        v.sort();
+        v.dedup();
+        assert_eq!(v.len(), 64);
+        assert_eq!(v, super::FMI3_CS_FUNCTIONS.to_vec());
+        assert!(v.iter().all(|f| f.starts_with("fmi3")));
     }
 }

@@ -1,0 +1,676 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="MotionCueing" instantiationToken="{941fbebe-5ee5-07ab-fa3c-f068a0bb2826}" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" version="0.1.0" copyright="MotionCueing developers" license="MIT" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="1/s3">
+      <BaseUnit s="-3"/>
+    </Unit>
+    <Unit name="s2/m">
+      <BaseUnit m="-1" s="2"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.2957795130823"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="deg/s" factor="57.2957795130823"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit rad="1" s="-2"/>
+      <DisplayUnit name="deg/s2" factor="57.2957795130823"/>
+    </Unit>
+    <Unit name="rad.s/m">
+      <BaseUnit rad="1" s="1" m="-1"/>
+      <DisplayUnit name="deg.s/m" factor="57.2957795130823"/>
+    </Unit>
+    <Unit name="rad/(m.s)">
+      <BaseUnit rad="1" s="-1" m="-1"/>
+      <DisplayUnit name="deg/(m.s)" factor="57.2957795130823"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="Algorithm" description="Motion-cueing algorithm">
+      <Item name="classical" value="1" description="Classical washout (Reid and Nahon)"/>
+      <Item name="adaptive" value="2" description="Coordinated adaptive washout (Parrish)"/>
+      <Item name="optimal" value="3" description="Optimal LQ washout (Sivan, Telban and Cardullo)"/>
+      <Item name="cnsBased" value="4" description="CNS-based motion control: the adaptive washout driven by the CNS estimates"/>
+    </EnumerationType>
+    <EnumerationType name="Frame" description="Axes of every vector input and output">
+      <Item name="iso8855" value="1" description="ISO 8855: x forward, y left, z up"/>
+      <Item name="aerospace" value="2" description="Aerospace: x forward, y right, z down"/>
+    </EnumerationType>
+    <EnumerationType name="AccelerationKind" description="What the vehicle acceleration input contains">
+      <Item name="kinematic" value="1" description="Kinematic acceleration, gravity excluded; gravity is added from the vehicle attitude"/>
+      <Item name="specificForce" value="2" description="Specific force, what an accelerometer reads (gravity included)"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialisation, reconfiguration and other events"/>
+    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal"/>
+    <Category name="logAll" description="All categories"/>
+    <Category name="logFmiCalls" description="Every FMI function call with its arguments; not switched on by loggingOn in fmi2Instantiate, only by fmi2SetDebugLogging (named, logAll, or nCategories = 0)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- 1 (00-interface.xml) -->
+    <Float64 name="vehicle.acceleration.x" valueReference="0" description="Linear acceleration of the driver head point along vehicle body x (see vehicle.accelerationKind)" causality="input" variability="continuous" unit="m/s2" start="0" min="-200" max="200"/>
+    <!-- 2 (00-interface.xml) -->
+    <Float64 name="vehicle.acceleration.y" valueReference="1" description="Linear acceleration of the driver head point along vehicle body y (see vehicle.accelerationKind)" causality="input" variability="continuous" unit="m/s2" start="0" min="-200" max="200"/>
+    <!-- 3 (00-interface.xml) -->
+    <Float64 name="vehicle.acceleration.z" valueReference="2" description="Linear acceleration of the driver head point along vehicle body z (see vehicle.accelerationKind)" causality="input" variability="continuous" unit="m/s2" start="0" min="-200" max="200"/>
+    <!-- 4 (00-interface.xml) -->
+    <Float64 name="vehicle.angularVelocity.x" valueReference="3" description="Vehicle body angular velocity about x" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0" min="-50" max="50"/>
+    <!-- 5 (00-interface.xml) -->
+    <Float64 name="vehicle.angularVelocity.y" valueReference="4" description="Vehicle body angular velocity about y" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0" min="-50" max="50"/>
+    <!-- 6 (00-interface.xml) -->
+    <Float64 name="vehicle.angularVelocity.z" valueReference="5" description="Vehicle body angular velocity about z" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0" min="-50" max="50"/>
+    <!-- 7 (00-interface.xml) -->
+    <Float64 name="vehicle.attitude.roll" valueReference="6" description="Vehicle roll to the horizontal (road bank); adds gravity when vehicle.accelerationKind = kinematic" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0" min="-3.2" max="3.2"/>
+    <!-- 8 (00-interface.xml) -->
+    <Float64 name="vehicle.attitude.pitch" valueReference="7" description="Vehicle pitch to the horizontal (road grade); adds gravity when vehicle.accelerationKind = kinematic" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0" min="-1.5" max="1.5"/>
+    <!-- 9 (00-interface.xml) -->
+    <Enumeration name="algorithm" valueReference="8" description="Motion-cueing algorithm: classical (1), adaptive (2), optimal (3), cnsBased (4)" causality="parameter" variability="fixed" initial="exact" declaredType="Algorithm" start="4"/>
+    <!-- 10 (00-interface.xml) -->
+    <Int32 name="algorithmCode" valueReference="9" description="Integer alias of the Enumeration algorithm for importers without Enumeration support: 0 (default) leaves the choice to algorithm; 1 classical, 2 adaptive, 3 optimal, 4 cnsBased choose and override it" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="4"/>
+    <!-- 11 (00-interface.xml) -->
+    <Enumeration name="frame" valueReference="10" description="Axes of every vector input and output: iso8855 (1, x forward, y left, z up) or aerospace (2, x forward, y right, z down)" causality="parameter" variability="fixed" initial="exact" declaredType="Frame" start="1"/>
+    <!-- 12 (00-interface.xml) -->
+    <Int32 name="frameCode" valueReference="11" description="Integer alias of the Enumeration frame for importers without Enumeration support: 0 (default) leaves the choice to frame; 1 iso8855, 2 aerospace choose and override it" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="2"/>
+    <!-- 13 (00-interface.xml) -->
+    <Enumeration name="vehicle.accelerationKind" valueReference="12" description="kinematic (1): the acceleration input excludes gravity, which is added from vehicle.attitude; specificForce (2): the input is what an accelerometer reads" causality="parameter" variability="fixed" initial="exact" declaredType="AccelerationKind" start="1"/>
+    <!-- 14 (00-interface.xml) -->
+    <Int32 name="vehicle.accelerationKindCode" valueReference="13" description="Integer alias of the Enumeration vehicle.accelerationKind for importers without Enumeration support: 0 (default) leaves the choice to vehicle.accelerationKind; 1 kinematic, 2 specificForce choose and override it" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="2"/>
+    <!-- 15 (00-interface.xml) -->
+    <Float64 name="tilt.rateLimit" valueReference="14" description="Maximum tilt-coordination rate, kept below the canal threshold [source: 3 deg/s, Groen and Bles 2004 (docs/algorithms.md 2.1)]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.05235987755982988" min="0"/>
+    <!-- 16 (00-interface.xml) -->
+    <Boolean name="fd301.enabled" valueReference="15" description="Drive the Force Dynamics 301 port (3 DOF: heave, roll, pitch)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <!-- 17 (00-interface.xml) -->
+    <Float64 name="cns.targetDistance" valueReference="16" description="Distance of the fixation target straight ahead, for the translational VOR [source: [P] 6, d = 1 m]" causality="parameter" variability="tunable" initial="exact" unit="m" start="1" min="0.05"/>
+    <!-- 18 (00-interface.xml) -->
+    <Float64 name="solver.maxStep" valueReference="17" description="Longest internal step: a communication step is split into equal sub-steps no longer than this [source: docs/algorithms.md 10: at most 5 ms (our choice of 1 ms)]" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.001" min="0.00001" max="0.005"/>
+    <!-- 19 (00-interface.xml) -->
+    <Float64 name="platform.surge" valueReference="18" description="Commanded platform translation along x" causality="output" variability="continuous" unit="m"/>
+    <!-- 20 (00-interface.xml) -->
+    <Float64 name="platform.sway" valueReference="19" description="Commanded platform translation along y" causality="output" variability="continuous" unit="m"/>
+    <!-- 21 (00-interface.xml) -->
+    <Float64 name="platform.heave" valueReference="20" description="Commanded platform translation along z" causality="output" variability="continuous" unit="m"/>
+    <!-- 22 (00-interface.xml) -->
+    <Float64 name="platform.roll" valueReference="21" description="Commanded platform roll angle (3-2-1 Euler)" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <!-- 23 (00-interface.xml) -->
+    <Float64 name="platform.pitch" valueReference="22" description="Commanded platform pitch angle (3-2-1 Euler)" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <!-- 24 (00-interface.xml) -->
+    <Float64 name="platform.yaw" valueReference="23" description="Commanded platform yaw angle (3-2-1 Euler)" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <!-- 25 (00-interface.xml) -->
+    <Float64 name="platform.velocity.surge" valueReference="24" description="Commanded platform translational velocity along x" causality="output" variability="continuous" unit="m/s"/>
+    <!-- 26 (00-interface.xml) -->
+    <Float64 name="platform.velocity.sway" valueReference="25" description="Commanded platform translational velocity along y" causality="output" variability="continuous" unit="m/s"/>
+    <!-- 27 (00-interface.xml) -->
+    <Float64 name="platform.velocity.heave" valueReference="26" description="Commanded platform translational velocity along z" causality="output" variability="continuous" unit="m/s"/>
+    <!-- 28 (00-interface.xml) -->
+    <Float64 name="platform.velocity.roll" valueReference="27" description="Commanded platform roll Euler-angle rate" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 29 (00-interface.xml) -->
+    <Float64 name="platform.velocity.pitch" valueReference="28" description="Commanded platform pitch Euler-angle rate" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 30 (00-interface.xml) -->
+    <Float64 name="platform.velocity.yaw" valueReference="29" description="Commanded platform yaw Euler-angle rate" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 31 (00-interface.xml) -->
+    <Float64 name="platform.acceleration.surge" valueReference="30" description="Commanded platform translational acceleration along x, the rate of platform.velocity.surge over the last internal step" causality="output" variability="continuous" unit="m/s2"/>
+    <!-- 32 (00-interface.xml) -->
+    <Float64 name="platform.acceleration.sway" valueReference="31" description="Commanded platform translational acceleration along y, the rate of platform.velocity.sway over the last internal step" causality="output" variability="continuous" unit="m/s2"/>
+    <!-- 33 (00-interface.xml) -->
+    <Float64 name="platform.acceleration.heave" valueReference="32" description="Commanded platform translational acceleration along z, the rate of platform.velocity.heave over the last internal step" causality="output" variability="continuous" unit="m/s2"/>
+    <!-- 34 (00-interface.xml) -->
+    <Float64 name="platform.acceleration.roll" valueReference="33" description="Commanded platform roll Euler-angle acceleration, the rate of platform.velocity.roll over the last internal step" causality="output" variability="continuous" unit="rad/s2" displayUnit="deg/s2"/>
+    <!-- 35 (00-interface.xml) -->
+    <Float64 name="platform.acceleration.pitch" valueReference="34" description="Commanded platform pitch Euler-angle acceleration, the rate of platform.velocity.pitch over the last internal step" causality="output" variability="continuous" unit="rad/s2" displayUnit="deg/s2"/>
+    <!-- 36 (00-interface.xml) -->
+    <Float64 name="platform.acceleration.yaw" valueReference="35" description="Commanded platform yaw Euler-angle acceleration, the rate of platform.velocity.yaw over the last internal step" causality="output" variability="continuous" unit="rad/s2" displayUnit="deg/s2"/>
+    <!-- 37 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.angularVelocity.x" valueReference="36" description="CNS estimate of the angular velocity of the vehicle motion, about head x" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 38 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.angularVelocity.y" valueReference="37" description="CNS estimate of the angular velocity of the vehicle motion, about head y" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 39 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.angularVelocity.z" valueReference="38" description="CNS estimate of the angular velocity of the vehicle motion, about head z" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 40 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.specificForce.x" valueReference="39" description="CNS estimate of the specific force (a_hat - g_hat) of the vehicle motion, along head x" causality="output" variability="continuous" unit="m/s2"/>
+    <!-- 41 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.specificForce.y" valueReference="40" description="CNS estimate of the specific force (a_hat - g_hat) of the vehicle motion, along head y" causality="output" variability="continuous" unit="m/s2"/>
+    <!-- 42 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.specificForce.z" valueReference="41" description="CNS estimate of the specific force (a_hat - g_hat) of the vehicle motion, along head z" causality="output" variability="continuous" unit="m/s2"/>
+    <!-- 43 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.tilt.roll" valueReference="42" description="Perceived roll tilt from the estimated gravity, the vehicle motion" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <!-- 44 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.tilt.pitch" valueReference="43" description="Perceived pitch tilt from the estimated gravity, the vehicle motion" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <!-- 45 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.vor.x" valueReference="44" description="Predicted eye angular velocity (VOR) about head x, the vehicle motion" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 46 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.vor.y" valueReference="45" description="Predicted eye angular velocity (VOR) about head y, the vehicle motion" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 47 (00-interface.xml) -->
+    <Float64 name="perception.vehicle.vor.z" valueReference="46" description="Predicted eye angular velocity (VOR) about head z, the vehicle motion" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 48 (00-interface.xml) -->
+    <Float64 name="perception.simulator.angularVelocity.x" valueReference="47" description="CNS estimate of the angular velocity of the motion the platform produces, about head x" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 49 (00-interface.xml) -->
+    <Float64 name="perception.simulator.angularVelocity.y" valueReference="48" description="CNS estimate of the angular velocity of the motion the platform produces, about head y" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 50 (00-interface.xml) -->
+    <Float64 name="perception.simulator.angularVelocity.z" valueReference="49" description="CNS estimate of the angular velocity of the motion the platform produces, about head z" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 51 (00-interface.xml) -->
+    <Float64 name="perception.simulator.specificForce.x" valueReference="50" description="CNS estimate of the specific force (a_hat - g_hat) of the motion the platform produces, along head x" causality="output" variability="continuous" unit="m/s2"/>
+    <!-- 52 (00-interface.xml) -->
+    <Float64 name="perception.simulator.specificForce.y" valueReference="51" description="CNS estimate of the specific force (a_hat - g_hat) of the motion the platform produces, along head y" causality="output" variability="continuous" unit="m/s2"/>
+    <!-- 53 (00-interface.xml) -->
+    <Float64 name="perception.simulator.specificForce.z" valueReference="52" description="CNS estimate of the specific force (a_hat - g_hat) of the motion the platform produces, along head z" causality="output" variability="continuous" unit="m/s2"/>
+    <!-- 54 (00-interface.xml) -->
+    <Float64 name="perception.simulator.tilt.roll" valueReference="53" description="Perceived roll tilt from the estimated gravity, the motion the platform produces" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <!-- 55 (00-interface.xml) -->
+    <Float64 name="perception.simulator.tilt.pitch" valueReference="54" description="Perceived pitch tilt from the estimated gravity, the motion the platform produces" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <!-- 56 (00-interface.xml) -->
+    <Float64 name="perception.simulator.vor.x" valueReference="55" description="Predicted eye angular velocity (VOR) about head x, the motion the platform produces" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 57 (00-interface.xml) -->
+    <Float64 name="perception.simulator.vor.y" valueReference="56" description="Predicted eye angular velocity (VOR) about head y, the motion the platform produces" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 58 (00-interface.xml) -->
+    <Float64 name="perception.simulator.vor.z" valueReference="57" description="Predicted eye angular velocity (VOR) about head z, the motion the platform produces" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 59 (00-interface.xml) -->
+    <Float64 name="perception.error.specificForce" valueReference="58" description="Norm of the simulator minus the vehicle perceived specific force" causality="output" variability="continuous" unit="m/s2"/>
+    <!-- 60 (00-interface.xml) -->
+    <Float64 name="perception.error.angularVelocity" valueReference="59" description="Norm of the simulator minus the vehicle perceived angular velocity" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 61 (00-interface.xml) -->
+    <Float64 name="perception.error.vor" valueReference="60" description="Norm of the simulator minus the vehicle predicted VOR" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <!-- 62 (00-interface.xml) -->
+    <Float64 name="fd301.heave" valueReference="61" description="Force Dynamics 301 heave command (0 when fd301.enabled = false)" causality="output" variability="continuous" unit="m"/>
+    <!-- 63 (00-interface.xml) -->
+    <Float64 name="fd301.roll" valueReference="62" description="Force Dynamics 301 roll command (0 when fd301.enabled = false)" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <!-- 64 (00-interface.xml) -->
+    <Float64 name="fd301.pitch" valueReference="63" description="Force Dynamics 301 pitch command (0 when fd301.enabled = false)" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <!-- 65 (00-interface.xml) -->
+    <Boolean name="fd301.saturated" valueReference="64" description="A Force Dynamics 301 limit shaped the command in the last step" causality="output" variability="discrete"/>
+    <!-- 66 (00-interface.xml) -->
+    <Boolean name="status.limited" valueReference="65" description="The 6-DOF output stage limited some axis in the last step" causality="output" variability="discrete"/>
+    <!-- 67 (10-classical.xml) -->
+    <Int32 name="classical.scaling.specificForce.shape" valueReference="66" description="Shape of the specific-force scaling: 1 = linear clamp(K*u, +-limit); 2 = odd cubic K*u - K*u^3/(3*u_max^2) reaching limit with zero slope at u_max = 1.5*limit/K, saturated beyond [source: docs/algorithms.md 2.5 (Telban, Cardullo and Kelly cubic); default linear, calibration 9.1]" causality="parameter" variability="tunable" initial="exact" start="1" min="1" max="2"/>
+    <!-- 68 (10-classical.xml) -->
+    <Float64 name="classical.scaling.specificForce.x.gain" valueReference="67" description="Scale factor K on the motion part of the specific force along vehicle x [source: calibration, K = 1 reproduces [P] Table 5 (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 69 (10-classical.xml) -->
+    <Float64 name="classical.scaling.specificForce.y.gain" valueReference="68" description="Scale factor K on the motion part of the specific force along vehicle y [source: calibration, K = 1 as for x (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 70 (10-classical.xml) -->
+    <Float64 name="classical.scaling.specificForce.z.gain" valueReference="69" description="Scale factor K on the motion part of the specific force along vehicle z (the -g trim is not scaled) [source: calibration, K = 1 as for x (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 71 (10-classical.xml) -->
+    <Float64 name="classical.scaling.specificForce.x.limit" valueReference="70" description="Limit of the scaled specific-force motion along vehicle x [source: calibration: wide open by default (docs/algorithms.md 9.1, no scaling limit in [P])]" causality="parameter" variability="tunable" initial="exact" unit="m/s2" start="1000" min="0.000001"/>
+    <!-- 72 (10-classical.xml) -->
+    <Float64 name="classical.scaling.specificForce.y.limit" valueReference="71" description="Limit of the scaled specific-force motion along vehicle y [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="m/s2" start="1000" min="0.000001"/>
+    <!-- 73 (10-classical.xml) -->
+    <Float64 name="classical.scaling.specificForce.z.limit" valueReference="72" description="Limit of the scaled specific-force motion along vehicle z [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="m/s2" start="1000" min="0.000001"/>
+    <!-- 74 (10-classical.xml) -->
+    <Int32 name="classical.scaling.angularRate.shape" valueReference="73" description="Shape of the angular-rate scaling: 1 = linear clamp(K*u, +-limit); 2 = odd cubic reaching limit with zero slope at u_max = 1.5*limit/K [source: docs/algorithms.md 2.5; default linear, calibration 9.1]" causality="parameter" variability="tunable" initial="exact" start="1" min="1" max="2"/>
+    <!-- 75 (10-classical.xml) -->
+    <Float64 name="classical.scaling.angularRate.roll.gain" valueReference="74" description="Scale factor K on the vehicle roll rate (body x) [source: calibration, K = 1 (docs/algorithms.md 2.4, 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 76 (10-classical.xml) -->
+    <Float64 name="classical.scaling.angularRate.pitch.gain" valueReference="75" description="Scale factor K on the vehicle pitch rate (body y) [source: calibration, K = 1 (docs/algorithms.md 2.4, 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 77 (10-classical.xml) -->
+    <Float64 name="classical.scaling.angularRate.yaw.gain" valueReference="76" description="Scale factor K on the vehicle yaw rate (body z) [source: calibration, K = 1 (docs/algorithms.md 2.4, 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 78 (10-classical.xml) -->
+    <Float64 name="classical.scaling.angularRate.roll.limit" valueReference="77" description="Limit of the scaled roll rate [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="1000" min="0.000001"/>
+    <!-- 79 (10-classical.xml) -->
+    <Float64 name="classical.scaling.angularRate.pitch.limit" valueReference="78" description="Limit of the scaled pitch rate [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="1000" min="0.000001"/>
+    <!-- 80 (10-classical.xml) -->
+    <Float64 name="classical.scaling.angularRate.yaw.limit" valueReference="79" description="Limit of the scaled yaw rate [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="1000" min="0.000001"/>
+    <!-- 81 (10-classical.xml) -->
+    <Float64 name="classical.translation.zeta" valueReference="80" description="Damping of the translational high-pass HP_TR (all axes) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact" unit="1" start="0.75" min="0.000001"/>
+    <!-- 82 (10-classical.xml) -->
+    <Float64 name="classical.translation.omega" valueReference="81" description="Natural frequency of the translational high-pass HP_TR (all axes) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="1" min="0.000001"/>
+    <!-- 83 (10-classical.xml) -->
+    <Boolean name="classical.translation.thirdOrder" valueReference="82" description="Multiply HP_TR by s/(s + classical.translation.omegaB) so that a sustained acceleration returns the platform to its neutral position [source: docs/algorithms.md 2.1, 2.3; off in [P]]" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <!-- 84 (10-classical.xml) -->
+    <Float64 name="classical.translation.omegaB" valueReference="83" description="Break frequency of the optional third-order term s/(s + omegaB) of HP_TR [source: inference, 0.1 to 0.5 rad/s typical (docs/algorithms.md 2.4)]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.2" min="0.000001"/>
+    <!-- 85 (10-classical.xml) -->
+    <Float64 name="classical.tilt.zeta" valueReference="84" description="Damping of the tilt-coordination low-pass LP (x and y) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact" unit="1" start="0.75" min="0.000001"/>
+    <!-- 86 (10-classical.xml) -->
+    <Float64 name="classical.tilt.omega" valueReference="85" description="Natural frequency of the tilt-coordination low-pass LP (x and y) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="1" min="0.000001"/>
+    <!-- 87 (10-classical.xml) -->
+    <Int32 name="classical.tilt.law" valueReference="86" description="Tilt from the low-passed specific force: 1 = small angle (theta = f_x/g, phi = -f_y/g); 2 = asin (theta = asin(f_x/g), phi = -asin(f_y/(g cos theta))); 3 = atan of [P] Eq. 4 (theta = atan(f_x/g), phi = -atan(f_y/g)) [source: docs/algorithms.md 1 and 9.1: small angle reproduces [P] Table 5 (calibration)]" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="3"/>
+    <!-- 88 (10-classical.xml) -->
+    <Float64 name="classical.rotation.omega" valueReference="87" description="Break frequency of the rotational high-pass HP_RO (roll, pitch and yaw Euler rates) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="1" min="0.000001"/>
+    <!-- 89 (20-cns.xml) -->
+    <Float64 name="cns.canal.timeConstant" valueReference="88" description="Canal cupula time constant tau_d of the physical canal model s^2/((s+1/tau_d)(s+1/tau_a)) (Observer set: 5.7) [source: Rader, Oman and Merfeld 2009 Table 4; [P] Eq. 39 (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact" unit="s" start="5.7" min="0.01"/>
+    <!-- 90 (20-cns.xml) -->
+    <Float64 name="cns.canal.adaptationTimeConstant" valueReference="89" description="Canal adaptation time constant tau_a of the physical canal model (Observer set: 80) [source: Rader, Oman and Merfeld 2009 Table 4; [P] Eq. 39 (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact" unit="s" start="80" min="0.01"/>
+    <!-- 91 (20-cns.xml) -->
+    <Float64 name="cns.canal.internalTimeConstant" valueReference="90" description="Time constant tau_hat of the internal canal model s/(s+1/tau_hat) (Observer set: 5.7, tau_hat = tau_d) [source: Rader, Oman and Merfeld 2009 Table 4; [P] Eq. 40 (docs/algorithms.md 5.1)]" causality="parameter" variability="fixed" initial="exact" unit="s" start="5.7" min="0.01"/>
+    <!-- 92 (20-cns.xml) -->
+    <Float64 name="cns.canal.lowPassFrequency" valueReference="91" description="Corner frequency of an optional first-order low-pass on the physical canal signal; 0 = off as in [P] Eq. 39 (Observer set: 2) [source: [P] Eq. 39 (none); Observer code f_scc = 2 Hz (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact" unit="Hz" start="0" min="0" max="20"/>
+    <!-- 93 (20-cns.xml) -->
+    <Float64 name="cns.otolith.lowPassFrequency" valueReference="92" description="Corner frequency of an optional first-order low-pass on the otolith signal, physical and internal model alike; 0 = off (unity otolith as in [P] and Merfeld) (Observer set: 2) [source: [P] 3 (unity graviceptor); Observer code f_oto = 2 Hz (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact" unit="Hz" start="0" min="0" max="20"/>
+    <!-- 94 (20-cns.xml) -->
+    <Float64 name="cns.gain.omega" valueReference="93" description="K_omega, gain of the canal error e_omega on the estimated angular velocity (Observer set: 8) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="3" min="0" max="1000"/>
+    <!-- 95 (20-cns.xml) -->
+    <Float64 name="cns.gain.f" valueReference="94" description="K_f, gain of the GIF direction error e_f (rad) on the rotation of the estimated gravity (Observer set: 4) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact" unit="1/s" start="2" min="0" max="1000"/>
+    <!-- 96 (20-cns.xml) -->
+    <Float64 name="cns.gain.fOmega" valueReference="95" description="K_fomega, gain of the GIF direction error e_f (rad) on the estimated angular velocity (Observer set: 8) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact" unit="1/s" start="2" min="0" max="1000"/>
+    <!-- 97 (20-cns.xml) -->
+    <Float64 name="cns.gain.a" valueReference="96" description="K_a, gain of the otolith error e_a on the estimated acceleration, a_hat = K_a e_a; must be negative or 0 (Observer set: -4; the fitted RunObserver.m uses -0.5) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="-2" min="-1000" max="0"/>
+    <!-- 98 (20-cns.xml) -->
+    <Float64 name="cns.vor.velocityTimeConstant" valueReference="97" description="Time constant tau_v of the leaky integration of the estimated acceleration into the velocity of the translational VOR [source: [P] 3, 0.1 s (docs/algorithms.md 5.3)]" causality="parameter" variability="tunable" initial="exact" unit="s" start="0.1" min="0.001"/>
+    <!-- 99 (20-cns.xml) -->
+    <Float64 name="cns.vor.translationalGain" valueReference="98" description="Gain of the translational VOR v_hat x p_hat; 1 as in [P], about 0.6 is the measured human compensation gain (Liao et al. 2009) [source: [P] 3 (gain 1); Liao et al. 2009 Ann NY Acad Sci 1164:68-75 for 0.6 (docs/algorithms.md 5.3)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0" max="10"/>
+    <!-- 100 (20-cns.xml) -->
+    <Float64 name="cns.headOffset.x" valueReference="99" description="Driver head position relative to the platform motion reference point, along platform body x, in the axes chosen by frame [source: docs/algorithms.md 6 (r); 0 = head at the reference point]" causality="parameter" variability="tunable" initial="exact" unit="m" start="0" min="-10" max="10"/>
+    <!-- 101 (20-cns.xml) -->
+    <Float64 name="cns.headOffset.y" valueReference="100" description="Driver head position relative to the platform motion reference point, along platform body y, in the axes chosen by frame [source: docs/algorithms.md 6 (r); 0 = head at the reference point]" causality="parameter" variability="tunable" initial="exact" unit="m" start="0" min="-10" max="10"/>
+    <!-- 102 (20-cns.xml) -->
+    <Float64 name="cns.headOffset.z" valueReference="101" description="Driver head position relative to the platform motion reference point, along platform body z, in the axes chosen by frame [source: docs/algorithms.md 6 (r); 0 = head at the reference point]" causality="parameter" variability="tunable" initial="exact" unit="m" start="0" min="-10" max="10"/>
+    <!-- 103 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.d" valueReference="102" description="d_x: velocity feedback of the surge filter S&apos;&apos;=lambda a_I - d S&apos; - e S, [P] Eq. 7 [source: [P] Table 3 (zeta 0.75, omega_n 1 rad/s), d = 2 zeta omega_n (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="1.5" min="0"/>
+    <!-- 104 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.e" valueReference="103" description="e_x: position feedback of the surge filter, [P] Eq. 7 [source: [P] Table 3 (omega_n 1 rad/s), e = omega_n^2 (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="1" min="0"/>
+    <!-- 105 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.w1" valueReference="104" description="W_x1: weight of the pitch-rate error (rate_A - rate_S)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 106 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.w2" valueReference="105" description="W_x2: weight of the surge velocity squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 107 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.w3" valueReference="106" description="W_x3: weight of the surge position squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 108 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.w4" valueReference="107" description="W_x4: weight of the simulator pitch rate squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 109 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.w5" valueReference="108" description="W_x5: weight of the simulator pitch angle squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 110 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.w6" valueReference="109" description="W_x6: weight of (lambda_x - P_lambda)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 111 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.w7" valueReference="110" description="W_x7: weight of (gamma_x - P_gamma)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 112 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.w8" valueReference="111" description="W_x8: weight of (delta_x - P_delta)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 113 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.rho" valueReference="112" description="rho_x: workspace weight multiplying W_x2..W_x5 in J_x, [P] Eq. 9 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 114 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.gain.lambda" valueReference="113" description="G_lambdax: steepest-descent gain of the translational scale lambda_x, [P] Eq. 10 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 115 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.gain.gamma" valueReference="114" description="G_gammax: steepest-descent gain of the tilt gain gamma_x, [P] Eq. 11 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 116 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.gain.delta" valueReference="115" description="G_deltax: steepest-descent gain of the rotational scale delta_x, [P] Eq. 12 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 117 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.initial.lambda" valueReference="116" description="P_lambda: initial value of lambda_x and its reference in J_x, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 118 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.initial.gamma" valueReference="117" description="P_gamma: initial value of the tilt gain gamma_x (tilt rate per m/s2 of inertial specific force) and its reference in J_x, [P] Eq. 9 [source: calibrated to [P] Table 5, docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="rad.s/m" displayUnit="deg.s/m" start="2" min="0"/>
+    <!-- 119 (30-adaptive.xml) -->
+    <Float64 name="adaptive.x.initial.delta" valueReference="118" description="P_delta: initial value of delta_x and its reference in J_x, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0" max="1"/>
+    <!-- 120 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.d" valueReference="119" description="d_y: velocity feedback of the sway filter S&apos;&apos;=lambda a_I - d S&apos; - e S, [P] Eq. 7 [source: [P] Table 3 (zeta 0.75, omega_n 1 rad/s), d = 2 zeta omega_n (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="1.5" min="0"/>
+    <!-- 121 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.e" valueReference="120" description="e_y: position feedback of the sway filter, [P] Eq. 7 [source: [P] Table 3 (omega_n 1 rad/s), e = omega_n^2 (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="1" min="0"/>
+    <!-- 122 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.w1" valueReference="121" description="W_y1: weight of the roll-rate error (rate_A - rate_S)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 123 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.w2" valueReference="122" description="W_y2: weight of the sway velocity squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 124 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.w3" valueReference="123" description="W_y3: weight of the sway position squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 125 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.w4" valueReference="124" description="W_y4: weight of the simulator roll rate squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 126 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.w5" valueReference="125" description="W_y5: weight of the simulator roll angle squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 127 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.w6" valueReference="126" description="W_y6: weight of (lambda_y - P_lambda)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 128 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.w7" valueReference="127" description="W_y7: weight of (gamma_y - P_gamma)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 129 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.w8" valueReference="128" description="W_y8: weight of (delta_y - P_delta)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 130 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.rho" valueReference="129" description="rho_y: workspace weight multiplying W_y2..W_y5 in J_y, [P] Eq. 9 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 131 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.gain.lambda" valueReference="130" description="G_lambday: steepest-descent gain of the translational scale lambda_y, [P] Eq. 10 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 132 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.gain.gamma" valueReference="131" description="G_gammay: steepest-descent gain of the tilt gain gamma_y, [P] Eq. 11 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 133 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.gain.delta" valueReference="132" description="G_deltay: steepest-descent gain of the rotational scale delta_y, [P] Eq. 12 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 134 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.initial.lambda" valueReference="133" description="P_lambda: initial value of lambda_y and its reference in J_y, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 135 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.initial.gamma" valueReference="134" description="P_gamma: initial value of the tilt gain gamma_y (tilt rate per m/s2 of inertial specific force) and its reference in J_y, [P] Eq. 9 [source: calibrated to [P] Table 5, docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="rad.s/m" displayUnit="deg.s/m" start="2" min="0"/>
+    <!-- 136 (30-adaptive.xml) -->
+    <Float64 name="adaptive.y.initial.delta" valueReference="135" description="P_delta: initial value of delta_y and its reference in J_y, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0" max="1"/>
+    <!-- 137 (30-adaptive.xml) -->
+    <Float64 name="adaptive.yaw.k1" valueReference="136" description="k_psi1: feedback of the yaw-angle integral, psi&apos;_S = delta_psi psi&apos;_A - k_psi1 int(psi_S) - k_psi2 psi_S, [P] Eq. 13 [source: docs/algorithms.md §3.3 (inference, no source found)]" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="0.1" min="0"/>
+    <!-- 138 (30-adaptive.xml) -->
+    <Float64 name="adaptive.yaw.k2" valueReference="137" description="k_psi2: feedback of the yaw angle, [P] Eq. 13 [source: docs/algorithms.md §3.3 (inference, no source found)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="1" min="0"/>
+    <!-- 139 (30-adaptive.xml) -->
+    <Float64 name="adaptive.yaw.w1" valueReference="138" description="W_psi1: weight of the simulator yaw rate squared in J_psi (times rho_psi), [P] Eq. 14 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 140 (30-adaptive.xml) -->
+    <Float64 name="adaptive.yaw.w2" valueReference="139" description="W_psi2: weight of the simulator yaw angle squared in J_psi (times rho_psi), [P] Eq. 14 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 141 (30-adaptive.xml) -->
+    <Float64 name="adaptive.yaw.w3" valueReference="140" description="W_psi3: weight of (delta_psi - P_psi)^2 in J_psi, [P] Eq. 14 [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 142 (30-adaptive.xml) -->
+    <Float64 name="adaptive.yaw.rho" valueReference="141" description="rho_psi: workspace weight multiplying W_psi1, W_psi2 in J_psi, [P] Eq. 14 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 143 (30-adaptive.xml) -->
+    <Float64 name="adaptive.yaw.gain.delta" valueReference="142" description="G_delta_psi: steepest-descent gain of the yaw scale delta_psi, [P] Eq. 15 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 144 (30-adaptive.xml) -->
+    <Float64 name="adaptive.yaw.initial.delta" valueReference="143" description="P_psi: initial value of delta_psi and its reference in J_psi, [P] Eq. 14 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0" max="1"/>
+    <!-- 145 (30-adaptive.xml) -->
+    <Float64 name="adaptive.z.k1" valueReference="144" description="k_z1: feedback of the heave-position integral, S&apos;&apos;_z = lambda_z a_I^z - k_z1 int(S_z) - k_z2 S_z - k_z3 S&apos;_z, [P] Eq. 16 [source: docs/algorithms.md §3.3 and §9.2, reproduces [P] Table 5 heave (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1/s3" start="0" min="0"/>
+    <!-- 146 (30-adaptive.xml) -->
+    <Float64 name="adaptive.z.k2" valueReference="145" description="k_z2: feedback of the heave position, [P] Eq. 16 [source: docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="1" min="0"/>
+    <!-- 147 (30-adaptive.xml) -->
+    <Float64 name="adaptive.z.k3" valueReference="146" description="k_z3: feedback of the heave velocity, [P] Eq. 16 [source: docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="1.5" min="0"/>
+    <!-- 148 (30-adaptive.xml) -->
+    <Float64 name="adaptive.z.w1" valueReference="147" description="W_z1: weight of the heave velocity squared in J_z (times rho_z), [P] Eq. 17 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 149 (30-adaptive.xml) -->
+    <Float64 name="adaptive.z.w2" valueReference="148" description="W_z2: weight of the heave position squared in J_z (times rho_z), [P] Eq. 17 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 150 (30-adaptive.xml) -->
+    <Float64 name="adaptive.z.w3" valueReference="149" description="W_z3: weight of (lambda_z - P_z)^2 in J_z, [P] Eq. 17 (read lambda_z for delta_z) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 151 (30-adaptive.xml) -->
+    <Float64 name="adaptive.z.rho" valueReference="150" description="rho_z: workspace weight multiplying W_z1, W_z2 in J_z, [P] Eq. 17 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 152 (30-adaptive.xml) -->
+    <Float64 name="adaptive.z.gain.lambda" valueReference="151" description="G_lambda_z: steepest-descent gain of the heave scale lambda_z, [P] Eq. 18 (0: lambda_z frozen at P_z) [source: docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="0" min="0"/>
+    <!-- 153 (30-adaptive.xml) -->
+    <Float64 name="adaptive.z.initial.lambda" valueReference="152" description="P_z: initial value of lambda_z and its reference in J_z, [P] Eq. 17 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 154 (30-adaptive.xml) -->
+    <Float64 name="adaptive.bound.lambdaMax" valueReference="153" description="Upper bound of the translational scales lambda_x, lambda_y, lambda_z (lower bound 0) [source: calibration, docs/algorithms.md §3.1 and §10 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="2" min="0"/>
+    <!-- 155 (30-adaptive.xml) -->
+    <Float64 name="adaptive.bound.gammaMax" valueReference="154" description="Upper bound of the tilt gains gamma_x, gamma_y (lower bound 0); the deltas are bounded to [0, 1] [source: calibration, docs/algorithms.md §3.1 and §10 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="rad.s/m" displayUnit="deg.s/m" start="5" min="0"/>
+    <!-- 156 (30-adaptive.xml) -->
+    <Float64 name="adaptive.bound.sweepTime" valueReference="155" description="Shortest time in which an adaptive parameter may cross its whole range: |dp/dt| is clamped to (p_max - p_min)/sweepTime, a guard against blow-up under violent inputs [source: calibration, docs/algorithms.md §10 (inference); above the step4 adaptation rates]" causality="parameter" variability="tunable" initial="exact" unit="s" start="0.02" min="0"/>
+    <!-- 157 (30-adaptive.xml) -->
+    <Float64 name="adaptive.bound.tiltMax" valueReference="156" description="Largest simulator roll and pitch angle the adaptive washout commands (keeps the Euler rates far from the 90 deg singularity) [source: calibration, docs/algorithms.md §2.2 (inference)]" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="1.0471975511965976" min="0" max="1.5"/>
+    <!-- 158 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.Q.canal" valueReference="157" description="Weight Q on the squared pitch canal perception error (threshold multiples) [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="5" min="0"/>
+    <!-- 159 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.Q.otolith" valueReference="158" description="Weight Q on the squared surge (x) otolith perception error (threshold multiples) [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 160 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.R.tiltRate" valueReference="159" description="Weight R on the squared platform pitch rate (rad/s)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 161 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.R.acceleration" valueReference="160" description="Weight R on the squared platform surge (x) acceleration (m/s2)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="3" min="0"/>
+    <!-- 162 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.Rd.integral" valueReference="161" description="Weight R_d on the squared time integral of the platform surge (x) position (m.s)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.1" min="0"/>
+    <!-- 163 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.Rd.position" valueReference="162" description="Weight R_d on the squared platform surge (x) position (m)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="3" min="0"/>
+    <!-- 164 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.Rd.velocity" valueReference="163" description="Weight R_d on the squared platform surge (x) velocity (m/s)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 165 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.gamma.tiltRate" valueReference="164" description="Break frequency gamma_1 of the input-noise filter of the vehicle pitch rate, [P] Eq. 26 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.3" min="0"/>
+    <!-- 166 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.gamma.acceleration" valueReference="165" description="Break frequency gamma_2 of the input-noise filter of the vehicle surge (x) specific force, [P] Eq. 26 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.3" min="0"/>
+    <!-- 167 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.canal.threshold" valueReference="166" description="Perception threshold of the pitch canal; the canal gain is G_SCC = 1/threshold = 28.6479 per rad/s [source: [P] Table 4: 2 deg/s, G_SCC = 28.6479 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.03490658503988659" min="0"/>
+    <!-- 168 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.canal.tau1" valueReference="167" description="Long (cupula) time constant tau_1 of the pitch canal [source: [P] Table 4: 5.73 (the Pitch/Surge column&apos;s 5.37 is a typo, docs/algorithms.md 9.5)]" causality="parameter" variability="fixed" initial="exact" unit="s" start="5.73" min="0"/>
+    <!-- 169 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.canal.tau2" valueReference="168" description="Short time constant tau_2 of the pitch canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.005" min="0"/>
+    <!-- 170 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.canal.tauAdaptation" valueReference="169" description="Adaptation time constant tau_a of the pitch canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="s" start="80" min="0"/>
+    <!-- 171 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.canal.tauLead" valueReference="170" description="Lead (rate-sensitivity) time constant tau_L of the pitch canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.06" min="0"/>
+    <!-- 172 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.otolith.gain" valueReference="171" description="Mid-band gain K = G_OTO/B_1 of the surge (x) otolith, per m/s2 (0.8/threshold, threshold 0.17 m/s2) [source: [P] Table 4: G_OTO = 4.71*B_1 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact" unit="s2/m" start="4.71" min="0"/>
+    <!-- 173 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.otolith.kPrime" valueReference="172" description="Factor K&apos;_OTO of the surge (x) otolith gain (multiplies the gain) [source: [P] Table 4 prints 0.0032, which makes the otolith error negligible and the design produce no motion; set to 1 (inference, docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 174 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.otolith.a0" valueReference="173" description="Zero A_0 of the surge (x) otolith (10 s lead) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.1" min="0"/>
+    <!-- 175 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.otolith.b0" valueReference="174" description="Slow pole B_0 of the surge (x) otolith (5 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.2" min="0"/>
+    <!-- 176 (40-optimal.xml) -->
+    <Float64 name="optimal.pitch.otolith.b1" valueReference="175" description="Fast pole B_1 of the surge (x) otolith (0.016 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="62.5" min="0"/>
+    <!-- 177 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.Q.canal" valueReference="176" description="Weight Q on the squared roll canal perception error (threshold multiples) [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="5" min="0"/>
+    <!-- 178 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.Q.otolith" valueReference="177" description="Weight Q on the squared sway (y) otolith perception error (threshold multiples) [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 179 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.R.tiltRate" valueReference="178" description="Weight R on the squared platform roll rate (rad/s)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 180 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.R.acceleration" valueReference="179" description="Weight R on the squared platform sway (y) acceleration (m/s2)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="3" min="0"/>
+    <!-- 181 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.Rd.integral" valueReference="180" description="Weight R_d on the squared time integral of the platform sway (y) position (m.s)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.1" min="0"/>
+    <!-- 182 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.Rd.position" valueReference="181" description="Weight R_d on the squared platform sway (y) position (m)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="3" min="0"/>
+    <!-- 183 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.Rd.velocity" valueReference="182" description="Weight R_d on the squared platform sway (y) velocity (m/s)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 184 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.gamma.tiltRate" valueReference="183" description="Break frequency gamma_1 of the input-noise filter of the vehicle roll rate, [P] Eq. 26 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.3" min="0"/>
+    <!-- 185 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.gamma.acceleration" valueReference="184" description="Break frequency gamma_2 of the input-noise filter of the vehicle sway (y) specific force, [P] Eq. 26 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.3" min="0"/>
+    <!-- 186 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.canal.threshold" valueReference="185" description="Perception threshold of the roll canal; the canal gain is G_SCC = 1/threshold = 28.6479 per rad/s [source: [P] Table 4: 2 deg/s, G_SCC = 28.6479 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.03490658503988659" min="0"/>
+    <!-- 187 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.canal.tau1" valueReference="186" description="Long (cupula) time constant tau_1 of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="s" start="5.73" min="0"/>
+    <!-- 188 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.canal.tau2" valueReference="187" description="Short time constant tau_2 of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.005" min="0"/>
+    <!-- 189 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.canal.tauAdaptation" valueReference="188" description="Adaptation time constant tau_a of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="s" start="80" min="0"/>
+    <!-- 190 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.canal.tauLead" valueReference="189" description="Lead (rate-sensitivity) time constant tau_L of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.06" min="0"/>
+    <!-- 191 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.otolith.gain" valueReference="190" description="Mid-band gain K = G_OTO/B_1 of the sway (y) otolith, per m/s2 (0.8/threshold, threshold 0.17 m/s2) [source: [P] Table 4: G_OTO = 4.71*B_1 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact" unit="s2/m" start="4.71" min="0"/>
+    <!-- 192 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.otolith.kPrime" valueReference="191" description="Factor K&apos;_OTO of the sway (y) otolith gain (multiplies the gain) [source: [P] Table 4 prints 0.0032, which makes the otolith error negligible and the design produce no motion; set to 1 (inference, docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 193 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.otolith.a0" valueReference="192" description="Zero A_0 of the sway (y) otolith (10 s lead) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.1" min="0"/>
+    <!-- 194 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.otolith.b0" valueReference="193" description="Slow pole B_0 of the sway (y) otolith (5 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.2" min="0"/>
+    <!-- 195 (40-optimal.xml) -->
+    <Float64 name="optimal.roll.otolith.b1" valueReference="194" description="Fast pole B_1 of the sway (y) otolith (0.016 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="62.5" min="0"/>
+    <!-- 196 (40-optimal.xml) -->
+    <Float64 name="optimal.yaw.Q.canal" valueReference="195" description="Weight Q on the squared yaw canal perception error (threshold multiples) [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="5" min="0"/>
+    <!-- 197 (40-optimal.xml) -->
+    <Float64 name="optimal.yaw.R.rate" valueReference="196" description="Weight R on the squared platform yaw rate (rad/s)^2 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 198 (40-optimal.xml) -->
+    <Float64 name="optimal.yaw.Rd.integral" valueReference="197" description="Weight R_d on the squared time integral of the platform yaw angle (rad.s)^2 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.1" min="0"/>
+    <!-- 199 (40-optimal.xml) -->
+    <Float64 name="optimal.yaw.Rd.angle" valueReference="198" description="Weight R_d on the squared platform yaw angle (rad)^2 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="3" min="0"/>
+    <!-- 200 (40-optimal.xml) -->
+    <Float64 name="optimal.yaw.gamma.rate" valueReference="199" description="Break frequency of the input-noise filter of the vehicle yaw rate, [P] Eq. 26 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.3" min="0"/>
+    <!-- 201 (40-optimal.xml) -->
+    <Float64 name="optimal.yaw.canal.threshold" valueReference="200" description="Perception threshold of the yaw canal; the canal gain is G_SCC = 1/threshold = 35.8099 per rad/s [source: [P] Table 4: 1.6 deg/s, G_SCC = 35.8099 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.027925268031909273" min="0"/>
+    <!-- 202 (40-optimal.xml) -->
+    <Float64 name="optimal.yaw.canal.tau1" valueReference="201" description="Long (cupula) time constant tau_1 of the yaw canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="s" start="5.73" min="0"/>
+    <!-- 203 (40-optimal.xml) -->
+    <Float64 name="optimal.yaw.canal.tau2" valueReference="202" description="Short time constant tau_2 of the yaw canal [source: [P] Table 4: 0.005 (the 0.05 printed is a typo, docs/algorithms.md 9.5)]" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.005" min="0"/>
+    <!-- 204 (40-optimal.xml) -->
+    <Float64 name="optimal.yaw.canal.tauAdaptation" valueReference="203" description="Adaptation time constant tau_a of the yaw canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="s" start="80" min="0"/>
+    <!-- 205 (40-optimal.xml) -->
+    <Float64 name="optimal.yaw.canal.tauLead" valueReference="204" description="Lead (rate-sensitivity) time constant tau_L of the yaw canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.06" min="0"/>
+    <!-- 206 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.Q.otolith" valueReference="205" description="Weight Q on the squared heave otolith perception error (threshold multiples) [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 207 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.R.acceleration" valueReference="206" description="Weight R on the squared platform heave acceleration (m/s2)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="3" min="0"/>
+    <!-- 208 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.Rd.integral" valueReference="207" description="Weight R_d on the squared time integral of the platform heave position (m.s)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.1" min="0"/>
+    <!-- 209 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.Rd.position" valueReference="208" description="Weight R_d on the squared platform heave position (m)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="3" min="0"/>
+    <!-- 210 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.Rd.velocity" valueReference="209" description="Weight R_d on the squared platform heave velocity (m/s)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 211 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.gamma.acceleration" valueReference="210" description="Break frequency of the input-noise filter of the vehicle heave specific force, [P] Eq. 26 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.3" min="0"/>
+    <!-- 212 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.otolith.gain" valueReference="211" description="Mid-band gain K of the heave otolith, per m/s2 (0.8/threshold, threshold 0.28 m/s2) [source: [P] Table 4: G_OTO = 2.8571, read as the mid-band gain (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact" unit="s2/m" start="2.8571" min="0"/>
+    <!-- 213 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.otolith.kPrime" valueReference="212" description="Factor K&apos;_OTO of the heave otolith gain (multiplies the gain) [source: [P] Table 4 prints 0.0032; set to 1 as for surge (inference, docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="1" min="0"/>
+    <!-- 214 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.otolith.a0" valueReference="213" description="Zero A_0 of the heave otolith [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.1" min="0"/>
+    <!-- 215 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.otolith.b0" valueReference="214" description="Slow pole B_0 of the heave otolith [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="0.2" min="0"/>
+    <!-- 216 (40-optimal.xml) -->
+    <Float64 name="optimal.heave.otolith.b1" valueReference="215" description="Fast pole B_1 of the heave otolith [source: inference: [P] Table 4 gives no B_1 for heave; the surge value 62.5 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="62.5" min="0"/>
+    <!-- 217 (50-platform.xml) -->
+    <Float64 name="platform.limit.surge" valueReference="216" description="Symmetric surge excursion limit of the 6-DOF platform [source: docs/interface.md]" causality="parameter" variability="tunable" initial="exact" unit="m" start="1" min="0" max="1000"/>
+    <!-- 218 (50-platform.xml) -->
+    <Float64 name="platform.limit.sway" valueReference="217" description="Symmetric sway excursion limit of the 6-DOF platform [source: docs/interface.md]" causality="parameter" variability="tunable" initial="exact" unit="m" start="1" min="0" max="1000"/>
+    <!-- 219 (50-platform.xml) -->
+    <Float64 name="platform.limit.heave" valueReference="218" description="Symmetric heave excursion limit of the 6-DOF platform [source: docs/interface.md]" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.5" min="0" max="1000"/>
+    <!-- 220 (50-platform.xml) -->
+    <Float64 name="platform.limit.roll" valueReference="219" description="Symmetric roll excursion limit of the 6-DOF platform [source: docs/interface.md (30 deg)]" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1000"/>
+    <!-- 221 (50-platform.xml) -->
+    <Float64 name="platform.limit.pitch" valueReference="220" description="Symmetric pitch excursion limit of the 6-DOF platform [source: docs/interface.md (30 deg)]" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1000"/>
+    <!-- 222 (50-platform.xml) -->
+    <Float64 name="platform.limit.yaw" valueReference="221" description="Symmetric yaw excursion limit of the 6-DOF platform [source: docs/interface.md (30 deg)]" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1000"/>
+    <!-- 223 (50-platform.xml) -->
+    <Float64 name="platform.limit.velocity.surge" valueReference="222" description="Symmetric surge velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact" unit="m/s" start="1" min="0" max="1000"/>
+    <!-- 224 (50-platform.xml) -->
+    <Float64 name="platform.limit.velocity.sway" valueReference="223" description="Symmetric sway velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact" unit="m/s" start="1" min="0" max="1000"/>
+    <!-- 225 (50-platform.xml) -->
+    <Float64 name="platform.limit.velocity.heave" valueReference="224" description="Symmetric heave velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact" unit="m/s" start="0.5" min="0" max="1000"/>
+    <!-- 226 (50-platform.xml) -->
+    <Float64 name="platform.limit.velocity.roll" valueReference="225" description="Symmetric roll velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.6981317007977318" min="0" max="1000"/>
+    <!-- 227 (50-platform.xml) -->
+    <Float64 name="platform.limit.velocity.pitch" valueReference="226" description="Symmetric pitch velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.6981317007977318" min="0" max="1000"/>
+    <!-- 228 (50-platform.xml) -->
+    <Float64 name="platform.limit.velocity.yaw" valueReference="227" description="Symmetric yaw velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.6981317007977318" min="0" max="1000"/>
+    <!-- 229 (50-platform.xml) -->
+    <Float64 name="platform.limit.acceleration.surge" valueReference="228" description="Symmetric surge acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact" unit="m/s2" start="6" min="0" max="10000"/>
+    <!-- 230 (50-platform.xml) -->
+    <Float64 name="platform.limit.acceleration.sway" valueReference="229" description="Symmetric sway acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact" unit="m/s2" start="6" min="0" max="10000"/>
+    <!-- 231 (50-platform.xml) -->
+    <Float64 name="platform.limit.acceleration.heave" valueReference="230" description="Symmetric heave acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact" unit="m/s2" start="6" min="0" max="10000"/>
+    <!-- 232 (50-platform.xml) -->
+    <Float64 name="platform.limit.acceleration.roll" valueReference="231" description="Symmetric roll acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
+    <!-- 233 (50-platform.xml) -->
+    <Float64 name="platform.limit.acceleration.pitch" valueReference="232" description="Symmetric pitch acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
+    <!-- 234 (50-platform.xml) -->
+    <Float64 name="platform.limit.acceleration.yaw" valueReference="233" description="Symmetric yaw acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
+    <!-- 235 (50-platform.xml) -->
+    <Float64 name="platform.softZone" valueReference="234" description="Width of the soft zone below each position limit, as a fraction of the limit: inside it the command bends smoothly towards the limit [source: our choice (inference)]" causality="parameter" variability="tunable" initial="exact" unit="1" start="0.2" min="0.01" max="0.99"/>
+    <!-- 236 (50-platform.xml) -->
+    <Float64 name="platform.trackingBandwidth" valueReference="235" description="Bandwidth of the critically damped tracking of the demand by the output stage [source: our choice (inference); must stay well below 1/(2 pi solver.maxStep)]" causality="parameter" variability="tunable" initial="exact" unit="Hz" start="5" min="0.1" max="100"/>
+    <!-- 237 (60-fd301.xml) -->
+    <Float64 name="fd301.limit.heave" valueReference="236" description="Symmetric heave excursion limit of the Force Dynamics 301 [source: [P] Table 1: +-0.8 ft]" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.24384" min="0" max="1000"/>
+    <!-- 238 (60-fd301.xml) -->
+    <Float64 name="fd301.limit.roll" valueReference="237" description="Symmetric roll limit of the Force Dynamics 301 [source: [P] Table 1: +-30 deg]" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1000"/>
+    <!-- 239 (60-fd301.xml) -->
+    <Float64 name="fd301.limit.pitch" valueReference="238" description="Symmetric pitch limit of the Force Dynamics 301 [source: [P] Table 1: +-30 deg]" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1000"/>
+    <!-- 240 (60-fd301.xml) -->
+    <Float64 name="fd301.limit.velocity.heave" valueReference="239" description="Symmetric heave velocity limit of the Force Dynamics 301 [source: docs/algorithms.md 7: our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact" unit="m/s" start="0.5" min="0" max="1000"/>
+    <!-- 241 (60-fd301.xml) -->
+    <Float64 name="fd301.limit.velocity.roll" valueReference="240" description="Symmetric roll rate limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 60 deg/s, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="1.0471975511965976" min="0" max="1000"/>
+    <!-- 242 (60-fd301.xml) -->
+    <Float64 name="fd301.limit.velocity.pitch" valueReference="241" description="Symmetric pitch rate limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 60 deg/s, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact" unit="rad/s" displayUnit="deg/s" start="1.0471975511965976" min="0" max="1000"/>
+    <!-- 243 (60-fd301.xml) -->
+    <Float64 name="fd301.limit.acceleration.heave" valueReference="242" description="Symmetric heave acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact" unit="m/s2" start="5" min="0" max="10000"/>
+    <!-- 244 (60-fd301.xml) -->
+    <Float64 name="fd301.limit.acceleration.roll" valueReference="243" description="Symmetric roll angular acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
+    <!-- 245 (60-fd301.xml) -->
+    <Float64 name="fd301.limit.acceleration.pitch" valueReference="244" description="Symmetric pitch angular acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="21" dependencies=""/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies=""/>
+    <Output valueReference="27" dependencies=""/>
+    <Output valueReference="28" dependencies=""/>
+    <Output valueReference="29" dependencies=""/>
+    <Output valueReference="30" dependencies=""/>
+    <Output valueReference="31" dependencies=""/>
+    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="33" dependencies=""/>
+    <Output valueReference="34" dependencies=""/>
+    <Output valueReference="35" dependencies=""/>
+    <Output valueReference="36" dependencies=""/>
+    <Output valueReference="37" dependencies=""/>
+    <Output valueReference="38" dependencies=""/>
+    <Output valueReference="39" dependencies=""/>
+    <Output valueReference="40" dependencies=""/>
+    <Output valueReference="41" dependencies=""/>
+    <Output valueReference="42" dependencies=""/>
+    <Output valueReference="43" dependencies=""/>
+    <Output valueReference="44" dependencies=""/>
+    <Output valueReference="45" dependencies=""/>
+    <Output valueReference="46" dependencies=""/>
+    <Output valueReference="47" dependencies=""/>
+    <Output valueReference="48" dependencies=""/>
+    <Output valueReference="49" dependencies=""/>
+    <Output valueReference="50" dependencies=""/>
+    <Output valueReference="51" dependencies=""/>
+    <Output valueReference="52" dependencies=""/>
+    <Output valueReference="53" dependencies=""/>
+    <Output valueReference="54" dependencies=""/>
+    <Output valueReference="55" dependencies=""/>
+    <Output valueReference="56" dependencies=""/>
+    <Output valueReference="57" dependencies=""/>
+    <Output valueReference="58" dependencies=""/>
+    <Output valueReference="59" dependencies=""/>
+    <Output valueReference="60" dependencies=""/>
+    <Output valueReference="61" dependencies=""/>
+    <Output valueReference="62" dependencies=""/>
+    <Output valueReference="63" dependencies=""/>
+    <Output valueReference="64" dependencies=""/>
+    <Output valueReference="65" dependencies=""/>
+    <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
+    <InitialUnknown valueReference="24"/>
+    <InitialUnknown valueReference="25"/>
+    <InitialUnknown valueReference="26"/>
+    <InitialUnknown valueReference="27"/>
+    <InitialUnknown valueReference="28"/>
+    <InitialUnknown valueReference="29"/>
+    <InitialUnknown valueReference="30"/>
+    <InitialUnknown valueReference="31"/>
+    <InitialUnknown valueReference="32"/>
+    <InitialUnknown valueReference="33"/>
+    <InitialUnknown valueReference="34"/>
+    <InitialUnknown valueReference="35"/>
+    <InitialUnknown valueReference="36"/>
+    <InitialUnknown valueReference="37"/>
+    <InitialUnknown valueReference="38"/>
+    <InitialUnknown valueReference="39"/>
+    <InitialUnknown valueReference="40"/>
+    <InitialUnknown valueReference="41"/>
+    <InitialUnknown valueReference="42"/>
+    <InitialUnknown valueReference="43"/>
+    <InitialUnknown valueReference="44"/>
+    <InitialUnknown valueReference="45"/>
+    <InitialUnknown valueReference="46"/>
+    <InitialUnknown valueReference="47"/>
+    <InitialUnknown valueReference="48"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="64"/>
+    <InitialUnknown valueReference="65"/>
+  </ModelStructure>
+</fmiModelDescription>

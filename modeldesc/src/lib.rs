@@ -1,0 +1,254 @@
+//! The typed model description of MotionCueing.
+//!
+//! [`load`] reads `modelDescription/` — model.xml and variables/*.xml, the one description
+//! people edit — checks it (names, causality/variability pairs, start values and ranges,
+//! units, enumerations; errors name the file and the variable) and adds the Integer alias
+//! of every Enumeration. From that one [`Description`]:
+//!
+//! - [`fmi2::write`] and [`fmi3::write`] give the FMI 2.0 and FMI 3.0 `modelDescription.xml`;
+//!   [`fmi2::parse`] reads the former back (the round trip is tested);
+//! - [`generate::rust`] gives the table the FMU's code includes (value references, variable
+//!   names, enumeration values), [`generate::python`] the module of the Python tests;
+//! - [`guid`] derives the GUID (FMI 3.0: instantiationToken) from the content.
+//!
+//! Used by the FMU's build.rs and by the xtask.
+
+pub mod fmi2;
+pub mod fmi3;
+pub mod generate;
+pub mod model;
+mod source;
+pub mod xml;
+
+pub use model::*;
+pub use source::{alias, load};
+
+/// FNV-1a, 64 bit, with a chosen offset basis: two of them make the 128-bit GUID.
+fn fnv1a(data: &[u8], basis: u64) -> u64 {
+    let mut h = basis;
+    for &b in data {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+/// The GUID: a content hash of the FMI 2.0 description written with neither GUID nor date,
+/// so it changes exactly when the interface changes (`{8-4-4-4-12}` hex digits).
+pub fn guid(d: &Description, version: &str) -> String {
+    let body = fmi2::write(d, "", "", version);
+    let h1 = fnv1a(body.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let h2 = fnv1a(body.as_bytes(), 0x6c62_272e_07bb_0142);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        h1 >> 32,
+        (h1 >> 16) & 0xffff,
+        h1 & 0xffff,
+        h2 >> 48,
+        h2 & 0xffff_ffff_ffff
+    )
+}
+
+/// Days since 1970-01-01 to a civil date (H. Hinnant's algorithm).
+fn civil(days: i64) -> (i64, u32, u32) {
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    (yoe + era * 400 + i64::from(m <= 2), m, d)
+}
+
+/// `secs` since the epoch as an xs:dateTime in UTC.
+pub fn date_time(secs: i64) -> String {
+    let (y, m, d) = civil(secs.div_euclid(86_400));
+    let s = secs.rem_euclid(86_400);
+    format!(
+        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z",
+        s / 3600,
+        s / 60 % 60,
+        s % 60
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::{Path, PathBuf};
+
+    fn repo() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+    }
+
+    fn description() -> Description {
+        load(&repo().join("modelDescription")).unwrap().0
+    }
+
+    #[test]
+    fn fmi2_round_trip_parse_write_parse() {
+        let d = description();
+        let xml = fmi2::write(&d, "{guid}", "2026-01-01T00:00:00Z", "0.1.0");
+        let back = fmi2::parse(&xml).unwrap();
+        assert_eq!(back.description, d);
+        assert_eq!(back.guid, "{guid}");
+        assert_eq!(
+            fmi2::write(&back.description, "{guid}", "2026-01-01T00:00:00Z", "0.1.0"),
+            xml
+        );
+        let outputs: Vec<usize> = (1..=d.variables.len())
+            .filter(|&i| d.variables[i - 1].causality == Causality::Output)
+            .collect();
+        assert_eq!(back.outputs, outputs);
+    }
+
+    #[test]
+    fn both_descriptions_list_every_variable_once_with_its_value_reference() {
+        let d = description();
+        let x2 = fmi2::write(&d, "{g}", "", "0");
+        let x3 = fmi3::write(&d, "{g}", "", "0");
+        let r2 = xml::parse(&x2, "fmi2").unwrap();
+        let r3 = xml::parse(&x3, "fmi3").unwrap();
+        let v2 = &r2.child("ModelVariables").unwrap().children;
+        let v3 = &r3.child("ModelVariables").unwrap().children;
+        assert_eq!(v2.len(), d.variables.len());
+        assert_eq!(v3.len(), d.variables.len());
+        for (i, (v, e)) in d.variables.iter().zip(v3).enumerate() {
+            assert_eq!(e.attr("name"), Some(v.name.as_str()));
+            assert_eq!(e.name, v.kind.fmi3_element());
+            assert_eq!(e.attr("valueReference"), Some(i.to_string().as_str()));
+        }
+        assert_eq!(r3.attr("instantiationToken"), Some("{g}"));
+        // FMI 3.0 value references are unique over all types.
+        let mut vrs: Vec<&str> = v3.iter().filter_map(|e| e.attr("valueReference")).collect();
+        vrs.sort();
+        vrs.dedup();
+        assert_eq!(vrs.len(), v3.len());
+    }
+
+    #[test]
+    fn typed_enums_reject_unknown_spellings_naming_the_values() {
+        assert_eq!(Causality::parse("output"), Ok(Causality::Output));
+        let e = Causality::parse("calculatedParameter").unwrap_err();
+        assert!(
+            e.0.contains("Causality") && e.0.contains("\"input\""),
+            "{e}"
+        );
+        assert!(Variability::parse("constant").is_err());
+        assert_eq!(Kind::parse("Real").unwrap().fmi3_element(), "Float64");
+        for k in Kind::ALL {
+            assert_eq!(Kind::parse(k.as_str()), Ok(*k));
+        }
+    }
+
+    #[test]
+    fn scalars_print_to_text_that_parses_back_to_the_same_value() {
+        for x in [0.05235987755982988, 6.0, 1e-9, -3.2, 57.2957795130823] {
+            let s = Scalar::Real(x).to_string();
+            assert_eq!(Scalar::parse(Kind::Real, &s), Ok(Scalar::Real(x)), "{s}");
+        }
+        assert_eq!(
+            Scalar::parse(Kind::Boolean, "false"),
+            Ok(Scalar::Boolean(false))
+        );
+        assert!(Scalar::parse(Kind::Integer, "1.5").is_err());
+    }
+
+    #[test]
+    fn a_bad_variable_is_refused_naming_file_and_variable() {
+        let dir = std::env::temp_dir().join(format!("modeldesc-test-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("variables")).unwrap();
+        std::fs::copy(
+            repo().join("modelDescription/model.xml"),
+            dir.join("model.xml"),
+        )
+        .unwrap();
+        std::fs::write(
+            dir.join("variables/00-bad.xml"),
+            r#"<Variables><Real name="x.y" causality="parameter" variability="tunable" unit="m" start="5" max="1" description="d"/></Variables>"#,
+        )
+        .unwrap();
+        let e = load(&dir).unwrap_err();
+        assert!(
+            e.0.contains("00-bad.xml: x.y: start outside [min, max]"),
+            "{e}"
+        );
+        std::fs::write(
+            dir.join("variables/00-bad.xml"),
+            r#"<Variables><Enumeration name="algorithmCopy" declaredType="Nope" causality="parameter" variability="fixed" start="1" description="d"/></Variables>"#,
+        )
+        .unwrap();
+        let e = load(&dir).unwrap_err();
+        assert!(
+            e.0.contains("algorithmCopy: type Nope is not defined"),
+            "{e}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn every_enumeration_has_its_integer_alias_right_after_it() {
+        let d = description();
+        for (i, v) in d.variables.iter().enumerate() {
+            if v.kind == Kind::Enumeration {
+                let a = &d.variables[i + 1];
+                assert_eq!(a.name, format!("{}Code", v.name));
+                assert_eq!(a.alias_of.as_deref(), Some(v.name.as_str()));
+                assert_eq!(d.items(a), d.items(v));
+            }
+        }
+    }
+
+    /// The committed generated files equal what the description gives today
+    /// (`MODELDESC_UPDATE=1 cargo test -p modeldesc` rewrites them).
+    #[test]
+    fn committed_generated_files_are_current() {
+        let d = description();
+        let version = env!("CARGO_PKG_VERSION");
+        let g = guid(&d, version);
+        let files = [
+            (
+                repo().join("modelDescription/generated/fmi2/modelDescription.xml"),
+                fmi2::write(&d, &g, "", version),
+            ),
+            (
+                repo().join("modelDescription/generated/fmi3/modelDescription.xml"),
+                fmi3::write(&d, &g, "", version),
+            ),
+            (
+                repo().join("tools/motion_cueing_interface.py"),
+                generate::python(&d),
+            ),
+        ];
+        let update = std::env::var_os("MODELDESC_UPDATE").is_some();
+        for (path, text) in files {
+            if update {
+                std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+                std::fs::write(&path, &text).unwrap();
+            }
+            let committed = std::fs::read_to_string(&path).unwrap_or_default();
+            assert!(
+                committed == text,
+                "{} is not current: run MODELDESC_UPDATE=1 cargo test -p modeldesc and commit it",
+                path.display()
+            );
+        }
+    }
+
+    #[test]
+    fn generated_names() {
+        assert_eq!(
+            generate::const_name("vehicle.angularVelocity.x"),
+            "VEHICLE_ANGULAR_VELOCITY_X"
+        );
+        assert_eq!(generate::const_name("cnsBased"), "CNS_BASED");
+        assert_eq!(
+            generate::module_name("AccelerationKind"),
+            "acceleration_kind"
+        );
+        assert_eq!(date_time(0), "1970-01-01T00:00:00Z");
+        assert_eq!(date_time(1_781_000_000), "2026-06-09T10:13:20Z");
+    }
+}
