@@ -266,6 +266,9 @@ VARIABLES = {
     "fd301.limit.acceleration.pitch": ("Real", "parameter", "tunable", 5.235987755982989, 0.0, 10000.0, "rad/s2", 231, 244),
 }
 
+#: The FMI 3.0 value reference of the independent variable time (FMI 3.0 only).
+FMI3_TIME_VR = 245
+
 #: The Integer alias of each Enumeration (model.xml, "Integer aliases").
 ALIASES = {
     "algorithm": "algorithmCode",

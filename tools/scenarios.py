@@ -7,11 +7,13 @@ drive the packed FMU with exactly the same inputs.
 import math
 
 import numpy as np
+from motion_cueing_interface import ENUMERATIONS
 
 AXES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
-ALGORITHMS = {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4}
-FRAMES = {"iso8855": 1, "aerospace": 2}
+# The enumeration values, from the interface module generated from modelDescription/.
+ALGORITHMS = ENUMERATIONS["Algorithm"]
+FRAMES = ENUMERATIONS["Frame"]
 
 #: name -> (breakpoints of vehicle.acceleration.x as (time s, value m/s2), stop time s).
 #: A repeated time is a step (fmpy applies the later value from that time on).

@@ -13,6 +13,9 @@ fn tf(b: bool) -> &'static str {
     if b { "true" } else { "false" }
 }
 
+/// The name of the independent variable of the FMI 3.0 description.
+pub const TIME_NAME: &str = "time";
+
 /// The FMI 3.0 description with `token` (the same content hash as the FMI 2.0 GUID).
 pub fn write(d: &Description, token: &str, date: &str, version: &str) -> String {
     let m = &d.model;
@@ -92,6 +95,17 @@ pub fn write(d: &Description, token: &str, date: &str, version: &str) -> String 
         e.comment = Some(format!("{} ({})", i + 1, v.file));
         mv.push(e);
     }
+    // FMI 3.0 §2.4.7: exactly one independent variable, the time; its value reference
+    // follows the declared variables (so theirs stay their declaration index).
+    let mut time = Element::new("Float64")
+        .with("name", TIME_NAME)
+        .with("valueReference", d.variables.len())
+        .with("description", "Simulation time (the independent variable)")
+        .with("causality", "independent")
+        .with("variability", "continuous")
+        .with("unit", "s");
+    time.comment = Some("the independent variable (FMI 3.0 only)".into());
+    mv.push(time);
     root.push(mv);
     // As in FMI 2.0: no output depends on an input at the same communication point
     // (dependencies=""), and the initial unknowns are exactly the outputs.

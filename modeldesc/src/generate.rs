@@ -84,6 +84,11 @@ pub fn rust(d: &Description, guid: &str, fmi2_file: &str, fmi3_file: &str) -> St
         w,
         "pub const MODEL_DESCRIPTION_FMI3: &str = include_str!(concat!(env!(\"OUT_DIR\"), \"/{fmi3_file}\"));"
     );
+    let _ = writeln!(
+        w,
+        "/// The FMI 3.0 value reference of the independent variable `time` (after every declared variable)."
+    );
+    let _ = writeln!(w, "pub const FMI3_TIME_VR: u32 = {};", d.variables.len());
     let count = |slot: usize| d.variables.iter().filter(|v| v.slot() == slot).count();
     let _ = writeln!(
         w,
@@ -278,6 +283,11 @@ pub fn python(d: &Description) -> String {
         );
     }
     let _ = writeln!(w, "}}\n");
+    let _ = writeln!(
+        w,
+        "#: The FMI 3.0 value reference of the independent variable time (FMI 3.0 only)."
+    );
+    let _ = writeln!(w, "FMI3_TIME_VR = {}\n", d.variables.len());
     let _ = writeln!(
         w,
         "#: The Integer alias of each Enumeration (model.xml, \"Integer aliases\")."

@@ -114,7 +114,17 @@ mod tests {
         let v2 = &r2.child("ModelVariables").unwrap().children;
         let v3 = &r3.child("ModelVariables").unwrap().children;
         assert_eq!(v2.len(), d.variables.len());
-        assert_eq!(v3.len(), d.variables.len());
+        assert_eq!(
+            v3.len(),
+            d.variables.len() + 1,
+            "and the independent variable"
+        );
+        let time = v3.last().unwrap();
+        assert_eq!(time.attr("causality"), Some("independent"));
+        assert_eq!(
+            time.attr("valueReference"),
+            Some(d.variables.len().to_string().as_str())
+        );
         for (i, (v, e)) in d.variables.iter().zip(v3).enumerate() {
             assert_eq!(e.attr("name"), Some(v.name.as_str()));
             assert_eq!(e.name, v.kind.fmi3_element());

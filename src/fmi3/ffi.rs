@@ -16,6 +16,7 @@
 use super::names::{Fmi3Type, fmi3_message, variable};
 use crate::fmi2::instance::{Instance, LogFn, Status};
 use crate::fmi2::state::{Call, ModelState};
+use crate::variables::FMI3_TIME_VR;
 use std::cell::Cell;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -581,15 +582,62 @@ macro_rules! setter {
     };
 }
 
-getter!(
-    "fmi3GetFloat64",
-    fmi3_get_float64,
-    f64,
-    Fmi3Type::Float64,
-    f64,
-    Instance::get_real,
-    |x| x
-);
+/// `fmi3GetFloat64`: the Float64 variables of the core, and the independent variable `time`
+/// (FMI 3.0 only, value reference [`FMI3_TIME_VR`]).
+#[unsafe(export_name = "fmi3GetFloat64")]
+pub unsafe extern "C" fn fmi3_get_float64(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *mut f64,
+    nvalues: usize,
+) -> Fmi3Status {
+    const F: &str = "fmi3GetFloat64";
+    unsafe {
+        with(c, F, |h| {
+            if let Err(s) = counts(&mut h.inst, F, nvr, nvalues) {
+                return s;
+            }
+            let (Some(vr), Some(out)) = (slice(vr, nvr), slice_mut(values, nvalues)) else {
+                return null_error(&mut h.inst, F, "valueReferences or values");
+            };
+            if !vr.contains(&FMI3_TIME_VR) {
+                return get_chunked::<f64, f64>(
+                    h,
+                    F,
+                    Fmi3Type::Float64,
+                    vr,
+                    out,
+                    Instance::get_real,
+                    |x| x,
+                );
+            }
+            // With the time among them: one by one (the state check is the core's).
+            let mut status = h.inst.get_real(&[], &mut []);
+            for (v, o) in vr.iter().zip(out.iter_mut()) {
+                if status >= Status::Error {
+                    break;
+                }
+                status = status.max(if *v == FMI3_TIME_VR {
+                    *o = h.inst.last_successful_time();
+                    Status::Ok
+                } else {
+                    get_chunked::<f64, f64>(
+                        h,
+                        F,
+                        Fmi3Type::Float64,
+                        std::slice::from_ref(v),
+                        std::slice::from_mut(o),
+                        Instance::get_real,
+                        |x| x,
+                    )
+                });
+            }
+            status
+        })
+    }
+}
+
 getter!(
     "fmi3GetInt32",
     fmi3_get_int32,
@@ -991,10 +1039,15 @@ pub unsafe extern "C" fn fmi3_deserialize_fmu_state(
 }
 
 // ---------------------------------------------------------------------------------------
-// Not offered: derivatives, events, step-mode entry (there is no event mode)
+// Not offered: derivatives, events, step-mode entry (there is no event mode), and the
+// functions of Model Exchange and Scheduled Execution (exported because importers such as
+// fmpy resolve every FMI 3.0 function when they load the library)
+
+/// Why a model-exchange function is refused: no instance of this FMU is a model-exchange one.
+const ME: &str = "this instance is a co-simulation one (Model Exchange is not offered)";
 
 macro_rules! unsupported {
-    ($($export:literal $fn:ident ($($arg:ident: $t:ty),*) $call:expr, $why:literal;)*) => {$(
+    ($($export:literal $fn:ident ($($arg:ident: $t:ty),*) $call:expr, $why:expr;)*) => {$(
         #[unsafe(export_name = $export)]
         pub unsafe extern "C" fn $fn(c: Fmi3Instance, $($arg: $t),*) -> Fmi3Status {
             $(let _ = $arg;)*
@@ -1019,6 +1072,25 @@ unsupported! {
         nvalues: usize
     ) Call::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0";
     "fmi3EnterEventMode" fmi3_enter_event_mode () Call::Get, "hasEventMode is false";
+    "fmi3ActivateModelPartition" fmi3_activate_model_partition (
+        clock_reference: ValueReference, activation_time: f64
+    ) Call::Get, "this instance is a co-simulation one (no Scheduled Execution)";
+    "fmi3EnterContinuousTimeMode" fmi3_enter_continuous_time_mode () Call::Get, ME;
+    "fmi3CompletedIntegratorStep" fmi3_completed_integrator_step (
+        no_prior: Fmi3Boolean, enter_event_mode: *mut Fmi3Boolean, terminate: *mut Fmi3Boolean
+    ) Call::Get, ME;
+    "fmi3SetTime" fmi3_set_time (time: f64) Call::Get, ME;
+    "fmi3SetContinuousStates" fmi3_set_continuous_states (x: *const f64, nx: usize) Call::Get, ME;
+    "fmi3GetContinuousStateDerivatives" fmi3_get_continuous_state_derivatives (
+        dx: *mut f64, nx: usize
+    ) Call::Get, ME;
+    "fmi3GetEventIndicators" fmi3_get_event_indicators (z: *mut f64, nz: usize) Call::Get, ME;
+    "fmi3GetContinuousStates" fmi3_get_continuous_states (x: *mut f64, nx: usize) Call::Get, ME;
+    "fmi3GetNominalsOfContinuousStates" fmi3_get_nominals_of_continuous_states (
+        nominals: *mut f64, nx: usize
+    ) Call::Get, ME;
+    "fmi3GetNumberOfEventIndicators" fmi3_get_number_of_event_indicators (n: *mut usize) Call::Get, ME;
+    "fmi3GetNumberOfContinuousStates" fmi3_get_number_of_continuous_states (n: *mut usize) Call::Get, ME;
     "fmi3EnterStepMode" fmi3_enter_step_mode () Call::Get,
         "hasEventMode is false: fmi3ExitInitializationMode enters Step Mode";
     "fmi3EvaluateDiscreteStates" fmi3_evaluate_discrete_states () Call::Get,
@@ -1142,6 +1214,17 @@ pub(crate) mod tests {
                 0
             );
             assert_eq!((e, term, early, last), (0, 0, 0, 0.01));
+            // The independent variable reads the time; it cannot be set.
+            let mut t = [0.0; 2];
+            assert_eq!(
+                fmi3_get_float64(c, [FMI3_TIME_VR, ax].as_ptr(), 2, t.as_mut_ptr(), 2),
+                0
+            );
+            assert_eq!(t, [0.01, 2.0]);
+            assert_eq!(fmi3_set_float64(c, &FMI3_TIME_VR, 1, &1.0, 1), 3);
+            assert_eq!(fmi3_reset(c), 0);
+            assert_eq!(fmi3_enter_initialization_mode(c, 0, 0.0, 0.0, 1, 1.0), 0);
+            assert_eq!(fmi3_exit_initialization_mode(c), 0);
             let mut alg = 0i64;
             let a = vr3(vars::names::ALGORITHM);
             assert_eq!(fmi3_get_int64(c, &a, 1, &mut alg, 1), 0);

@@ -1,6 +1,7 @@
 //! The FMI 3.0 co-simulation boundary: a thin skin over the same instance core as FMI 2.0.
 //!
-//! - `ffi` — the exported C functions (common and co-simulation); with `fmi2/ffi.rs` the
+//! - `ffi` — the exported C functions (all of FMI 3.0; those of model exchange and
+//!   scheduled execution refuse); with `fmi2/ffi.rs` the
 //!   only `unsafe` code of the crate;
 //! - [`names`] — the FMI 3.0 names of the core's messages, and the value-reference mapping.
 //!
@@ -20,12 +21,16 @@
 mod ffi;
 pub mod names;
 
-/// The exported FMI 3.0 functions: the common ones and those of co-simulation
-/// (fmi3Functions.h), sorted. Model-exchange-only functions are not exported.
-pub const FMI3_CS_FUNCTIONS: [&str; 64] = [
+/// The exported FMI 3.0 functions (fmi3Functions.h), sorted: all of them, since importers
+/// (fmpy among them) resolve every function when loading the library. Those of Model
+/// Exchange and Scheduled Execution return `fmi3Error` (their instantiation returns NULL).
+pub const FMI3_FUNCTIONS: [&str; 75] = [
+    "fmi3ActivateModelPartition",
+    "fmi3CompletedIntegratorStep",
     "fmi3DeserializeFMUState",
     "fmi3DoStep",
     "fmi3EnterConfigurationMode",
+    "fmi3EnterContinuousTimeMode",
     "fmi3EnterEventMode",
     "fmi3EnterInitializationMode",
     "fmi3EnterStepMode",
@@ -38,7 +43,10 @@ pub const FMI3_CS_FUNCTIONS: [&str; 64] = [
     "fmi3GetBinary",
     "fmi3GetBoolean",
     "fmi3GetClock",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetContinuousStates",
     "fmi3GetDirectionalDerivative",
+    "fmi3GetEventIndicators",
     "fmi3GetFMUState",
     "fmi3GetFloat32",
     "fmi3GetFloat64",
@@ -48,6 +56,9 @@ pub const FMI3_CS_FUNCTIONS: [&str; 64] = [
     "fmi3GetInt8",
     "fmi3GetIntervalDecimal",
     "fmi3GetIntervalFraction",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
     "fmi3GetNumberOfVariableDependencies",
     "fmi3GetOutputDerivatives",
     "fmi3GetShiftDecimal",
@@ -68,6 +79,7 @@ pub const FMI3_CS_FUNCTIONS: [&str; 64] = [
     "fmi3SetBinary",
     "fmi3SetBoolean",
     "fmi3SetClock",
+    "fmi3SetContinuousStates",
     "fmi3SetDebugLogging",
     "fmi3SetFMUState",
     "fmi3SetFloat32",
@@ -81,6 +93,7 @@ pub const FMI3_CS_FUNCTIONS: [&str; 64] = [
     "fmi3SetShiftDecimal",
     "fmi3SetShiftFraction",
     "fmi3SetString",
+    "fmi3SetTime",
     "fmi3SetUInt16",
     "fmi3SetUInt32",
     "fmi3SetUInt64",

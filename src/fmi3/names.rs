@@ -1,7 +1,7 @@
 //! What the FMI 3.0 skin translates: the core's function names in messages, and value
 //! references.
 
-use crate::variables::{Kind, VARIABLES, Variable};
+use crate::variables::{FMI3_TIME_VR, Kind, VARIABLES, Variable};
 
 /// The core names its calls as FMI 2.0 does; an FMI 3.0 importer reads them under their
 /// FMI 3.0 names. The leading `fmi2Xxx:` of a message becomes the FMI 3.0 function being
@@ -71,6 +71,9 @@ impl Fmi3Type {
 pub fn variable(ty: Fmi3Type, vr: u32) -> Result<&'static Variable, String> {
     match VARIABLES.get(vr as usize) {
         Some(v) if ty.reaches(v.kind) => Ok(v),
+        None if vr == FMI3_TIME_VR => Err(format!(
+            "value reference {vr} is the independent variable time: it can only be read (fmi3GetFloat64)"
+        )),
         Some(v) => Err(format!(
             "value reference {vr} is {} ({:?}), not of type {}",
             v.name,
@@ -78,7 +81,7 @@ pub fn variable(ty: Fmi3Type, vr: u32) -> Result<&'static Variable, String> {
             ty.name()
         )),
         None => Err(format!(
-            "unknown value reference {vr} (this FMU has {} variables)",
+            "unknown value reference {vr} (this FMU has {} variables and time)",
             VARIABLES.len()
         )),
     }

@@ -24,16 +24,39 @@ from fmpy.fmi2 import (  # noqa: E402
 )
 from fmpy.logging import addLoggerProxy  # noqa: E402
 
-FMU = pathlib.Path(os.environ.get("MOTION_CUEING_FMU", ROOT / "target" / "fmu" / "MotionCueing.fmu"))
+#: The two FMUs `cargo xtask fmu` packs from one build: FMI 2.0 and FMI 3.0 co-simulation.
+FMUS = {
+    "fmi2": pathlib.Path(os.environ.get("MOTION_CUEING_FMU", ROOT / "target" / "fmu" / "MotionCueing.fmu")),
+    "fmi3": pathlib.Path(os.environ.get("MOTION_CUEING_FMU3", ROOT / "target" / "fmu" / "fmi3" / "MotionCueing.fmu")),
+}
+FMU = FMUS["fmi2"]
 
 PLATFORM = [f"platform.{a}" for a in scenarios.AXES]
 
 
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers",
+        "fmi2_only: the test is specific to FMI 2.0 (its calls, its description syntax) and runs on the FMI 2.0 FMU only",
+    )
+
+
+def pytest_generate_tests(metafunc):
+    """Every test of the packed FMU runs against both FMUs (parameter `fmi`), except the
+    FMI-2.0-specific ones: marked `fmi2_only`, or loading the binary with fmi2 calls (the
+    `unzipdir` fixture, FMU2Slave and ctypes fmi2* calls)."""
+    if "fmi" not in metafunc.fixturenames:
+        return
+    fmi2_only = metafunc.definition.get_closest_marker("fmi2_only") is not None or "unzipdir" in metafunc.fixturenames
+    metafunc.parametrize("fmi", ["fmi2"] if fmi2_only else ["fmi2", "fmi3"], scope="session")
+
+
 @pytest.fixture(scope="session")
-def fmu_path():
-    if not FMU.exists():
-        pytest.fail(f"{FMU} does not exist: run `cargo xtask fmu` (cargo xtask test does)")
-    return str(FMU)
+def fmu_path(fmi):
+    path = FMUS[fmi]
+    if not path.exists():
+        pytest.fail(f"{path} does not exist: run `cargo xtask fmu` (cargo xtask test does)")
+    return str(path)
 
 
 @pytest.fixture(scope="session")

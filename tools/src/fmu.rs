@@ -1,7 +1,7 @@
 //! `cargo xtask fmu`: the release build, its checks, and the `.fmu` archive.
 
 use crate::{cargo, root};
-use motion_cueing::fmi3::FMI3_CS_FUNCTIONS;
+use motion_cueing::fmi3::FMI3_FUNCTIONS;
 use motion_cueing::variables::{self as vars, Causality, Kind, VARIABLES};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -123,7 +123,7 @@ pub fn exported_symbols(lib: &Path) -> Result<Vec<String>, String> {
 pub fn exported_functions() -> Vec<&'static str> {
     let mut v: Vec<&str> = FMI2_CS_FUNCTIONS
         .iter()
-        .chain(FMI3_CS_FUNCTIONS.iter())
+        .chain(FMI3_FUNCTIONS.iter())
         .copied()
         .collect();
     v.sort_unstable();
@@ -179,7 +179,7 @@ pub fn build() -> Result<PathBuf, String> {
         return Err(format!(
             "exported symbols differ from the {} FMI 2.0 and {} FMI 3.0 functions: extra {extra:?}, missing {missing:?}",
             FMI2_CS_FUNCTIONS.len(),
-            FMI3_CS_FUNCTIONS.len()
+            FMI3_FUNCTIONS.len()
         ));
     }
     let binary = std::fs::read(&lib).map_err(|e| e.to_string())?;
@@ -408,12 +408,12 @@ mod tests {
     }
 
     #[test]
-    fn the_fmi3_function_list_has_64_unique_sorted_names() {
-        let mut v = super::FMI3_CS_FUNCTIONS.to_vec();
+    fn the_fmi3_function_list_has_75_unique_sorted_names() {
+        let mut v = super::FMI3_FUNCTIONS.to_vec();
         v.sort();
         v.dedup();
-        assert_eq!(v.len(), 64);
-        assert_eq!(v, super::FMI3_CS_FUNCTIONS.to_vec());
+        assert_eq!(v.len(), 75);
+        assert_eq!(v, super::FMI3_FUNCTIONS.to_vec());
         assert!(v.iter().all(|f| f.starts_with("fmi3")));
     }
 }

@@ -574,6 +574,8 @@
     <Float64 name="fd301.limit.acceleration.roll" valueReference="243" description="Symmetric roll angular acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
     <!-- 245 (60-fd301.xml) -->
     <Float64 name="fd301.limit.acceleration.pitch" valueReference="244" description="Symmetric pitch angular acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
+    <!-- the independent variable (FMI 3.0 only) -->
+    <Float64 name="time" valueReference="245" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="18" dependencies=""/>
