@@ -112,6 +112,27 @@ impl Command {
     }
 }
 
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::Command;
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    impl VisitState for Command {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            let Command {
+                heave,
+                roll,
+                pitch,
+                saturated,
+            } = self;
+            v.f64(heave);
+            v.f64(roll);
+            v.f64(pitch);
+            v.bool(saturated);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -46,3 +46,43 @@ pub struct PlatformMotion {
     /// Euler-angle accelerations, rad/s².
     pub attitude_acceleration: Vector3<f64>,
 }
+
+/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+mod state_visit {
+    use super::{PlatformDemand, PlatformMotion};
+    use crate::snapshot::{StateVisitor, VisitState};
+
+    impl VisitState for PlatformDemand {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            let PlatformDemand {
+                position,
+                velocity,
+                attitude,
+                attitude_rate,
+            } = self;
+            position.visit_state(v);
+            velocity.visit_state(v);
+            attitude.visit_state(v);
+            attitude_rate.visit_state(v);
+        }
+    }
+
+    impl VisitState for PlatformMotion {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            let PlatformMotion {
+                position,
+                velocity,
+                acceleration,
+                attitude,
+                attitude_rate,
+                attitude_acceleration,
+            } = self;
+            position.visit_state(v);
+            velocity.visit_state(v);
+            acceleration.visit_state(v);
+            attitude.visit_state(v);
+            attitude_rate.visit_state(v);
+            attitude_acceleration.visit_state(v);
+        }
+    }
+}

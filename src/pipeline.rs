@@ -305,8 +305,51 @@ fn perceive(o: &mut Outputs, vehicle: &Observer, simulator: &Observer) {
 
 /// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
 mod state_visit {
-    use super::{Algorithm, Pipeline, perceive};
+    use super::{Algorithm, Outputs, Pipeline, perceive};
     use crate::snapshot::{StateVisitor, VisitState};
+
+    impl VisitState for Outputs {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            let Outputs {
+                platform,
+                limited,
+                fd301,
+                vehicle,
+                simulator,
+                error_specific_force,
+                error_angular_velocity,
+                error_vor,
+            } = self;
+            platform.visit_state(v);
+            v.bool(limited);
+            fd301.visit_state(v);
+            vehicle.visit_state(v);
+            simulator.visit_state(v);
+            v.f64(error_specific_force);
+            v.f64(error_angular_velocity);
+            v.f64(error_vor);
+        }
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+        use crate::snapshot::test_support::*;
+        use nalgebra::Vector3;
+
+        #[test]
+        fn outputs_visit_all_their_fields() {
+            let mut o = Outputs::default();
+            o.visit_state(&mut Fill(0.0));
+            // 18 platform, 1 flag, FD301 3 + 1 flag, 2 × 17 perception, 3 errors.
+            assert_eq!(bits(&mut o).len(), 18 + 1 + 4 + 2 * 17 + 3);
+            assert!(o.limited && o.fd301.saturated);
+            let last = Vector3::new(16.0, 17.0, 18.0);
+            assert_eq!(o.platform.attitude_acceleration, last);
+            assert_eq!(o.fd301.pitch, 21.0);
+            assert_eq!(o.error_vor, 18.0 + 3.0 + 2.0 * 17.0 + 3.0);
+        }
+    }
 
     /// The dynamic state of every block, in data-flow order, and the last outputs. The
     /// configuration (frame, acceleration kind, step limit, head offset, the FD301 switch,

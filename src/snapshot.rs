@@ -12,11 +12,11 @@
 //! struct naming all fields (`field: _` for those skipped), so a field added later does not
 //! compile until it is visited or knowingly skipped; the FMU-state round-trip tests of
 //! `src/fmi2/snapshot.rs` and `tests/python/test_state.py` check the choice.
+//!
+//! This module knows no block: each state type implements [`VisitState`] beside its own
+//! definition (in a `state_visit` module of its file), so the dependencies run one way,
+//! from the blocks to these traits.
 
-use crate::fd301::Command;
-use crate::motion::{PlatformDemand, PlatformMotion};
-use crate::perception::observer::Perception;
-use crate::pipeline::Outputs;
 use nalgebra::SMatrix;
 
 /// Receives every dynamic-state field once, by mutable reference: a writer reads it, a
@@ -75,99 +75,6 @@ impl<const R: usize, const C: usize> VisitState for SMatrix<f64, R, C> {
     }
 }
 
-impl VisitState for PlatformDemand {
-    fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-        let PlatformDemand {
-            position,
-            velocity,
-            attitude,
-            attitude_rate,
-        } = self;
-        position.visit_state(v);
-        velocity.visit_state(v);
-        attitude.visit_state(v);
-        attitude_rate.visit_state(v);
-    }
-}
-
-impl VisitState for PlatformMotion {
-    fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-        let PlatformMotion {
-            position,
-            velocity,
-            acceleration,
-            attitude,
-            attitude_rate,
-            attitude_acceleration,
-        } = self;
-        position.visit_state(v);
-        velocity.visit_state(v);
-        acceleration.visit_state(v);
-        attitude.visit_state(v);
-        attitude_rate.visit_state(v);
-        attitude_acceleration.visit_state(v);
-    }
-}
-
-impl VisitState for Perception {
-    fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-        let Perception {
-            angular_velocity,
-            specific_force,
-            tilt_roll,
-            tilt_pitch,
-            vor,
-            acceleration,
-            gravity,
-        } = self;
-        angular_velocity.visit_state(v);
-        specific_force.visit_state(v);
-        v.f64(tilt_roll);
-        v.f64(tilt_pitch);
-        vor.visit_state(v);
-        acceleration.visit_state(v);
-        gravity.visit_state(v);
-    }
-}
-
-impl VisitState for Command {
-    fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-        let Command {
-            heave,
-            roll,
-            pitch,
-            saturated,
-        } = self;
-        v.f64(heave);
-        v.f64(roll);
-        v.f64(pitch);
-        v.bool(saturated);
-    }
-}
-
-impl VisitState for Outputs {
-    fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-        let Outputs {
-            platform,
-            limited,
-            fd301,
-            vehicle,
-            simulator,
-            error_specific_force,
-            error_angular_velocity,
-            error_vor,
-        } = self;
-        platform.visit_state(v);
-        v.bool(limited);
-        fd301.visit_state(v);
-        vehicle.visit_state(v);
-        simulator.visit_state(v);
-        v.f64(error_specific_force);
-        v.f64(error_angular_velocity);
-        v.f64(error_vor);
-    }
-}
-
 #[cfg(test)]
 pub(crate) mod test_support {
     use super::*;
@@ -214,25 +121,11 @@ pub(crate) mod test_support {
 mod tests {
     use super::test_support::*;
     use super::*;
-    use nalgebra::Vector3;
 
     #[test]
     fn matrices_visit_every_element_in_column_major_order() {
         let mut m = SMatrix::<f64, 2, 3>::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0);
         let got: Vec<f64> = bits(&mut m).into_iter().map(f64::from_bits).collect();
         assert_eq!(got, [1.0, 4.0, 2.0, 5.0, 3.0, 6.0]);
-    }
-
-    #[test]
-    fn outputs_visit_all_their_fields() {
-        let mut o = Outputs::default();
-        o.visit_state(&mut Fill(0.0));
-        // 18 platform, 1 flag, FD301 3 + 1 flag, 2 × 17 perception, 3 errors.
-        assert_eq!(bits(&mut o).len(), 18 + 1 + 4 + 2 * 17 + 3);
-        assert!(o.limited && o.fd301.saturated);
-        let last = Vector3::new(16.0, 17.0, 18.0);
-        assert_eq!(o.platform.attitude_acceleration, last);
-        assert_eq!(o.fd301.pitch, 21.0);
-        assert_eq!(o.error_vor, 18.0 + 3.0 + 2.0 * 17.0 + 3.0);
     }
 }

@@ -627,8 +627,29 @@ fn canal_output(d: &Discrete<3, 1, 1>, x: &Matrix3<f64>, omega: &V3) -> V3 {
 
 /// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
 mod state_visit {
-    use super::{Internal, Observer};
+    use super::{Internal, Observer, Perception};
     use crate::snapshot::{StateVisitor, VisitState};
+
+    impl VisitState for Perception {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            let Perception {
+                angular_velocity,
+                specific_force,
+                tilt_roll,
+                tilt_pitch,
+                vor,
+                acceleration,
+                gravity,
+            } = self;
+            angular_velocity.visit_state(v);
+            specific_force.visit_state(v);
+            v.f64(tilt_roll);
+            v.f64(tilt_pitch);
+            vor.visit_state(v);
+            acceleration.visit_state(v);
+            gravity.visit_state(v);
+        }
+    }
 
     /// The dynamic state: sensor states, the internal model and the last sensor signals (the
     /// design follows from the parameters; the sensor discretisation is a cache for the last
