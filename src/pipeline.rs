@@ -331,26 +331,6 @@ mod state_visit {
         }
     }
 
-    #[cfg(test)]
-    mod tests {
-        use super::*;
-        use crate::snapshot::test_support::*;
-        use nalgebra::Vector3;
-
-        #[test]
-        fn outputs_visit_all_their_fields() {
-            let mut o = Outputs::default();
-            o.visit_state(&mut Fill(0.0));
-            // 18 platform, 1 flag, FD301 3 + 1 flag, 2 × 17 perception, 3 errors.
-            assert_eq!(bits(&mut o).len(), 18 + 1 + 4 + 2 * 17 + 3);
-            assert!(o.limited && o.fd301.saturated);
-            let last = Vector3::new(16.0, 17.0, 18.0);
-            assert_eq!(o.platform.attitude_acceleration, last);
-            assert_eq!(o.fd301.pitch, 21.0);
-            assert_eq!(o.error_vor, 18.0 + 3.0 + 2.0 * 17.0 + 3.0);
-        }
-    }
-
     /// The dynamic state of every block, in data-flow order, and the last outputs. The
     /// configuration (frame, acceleration kind, step limit, head offset, the FD301 switch,
     /// the algorithm's parameters) follows from the parameter values the pipeline is rebuilt
@@ -392,6 +372,26 @@ mod state_visit {
                 *perception_stale = false;
             }
             outputs.visit_state(v);
+        }
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+        use crate::snapshot::test_support::*;
+        use nalgebra::Vector3;
+
+        #[test]
+        fn outputs_visit_all_their_fields() {
+            let mut o = Outputs::default();
+            o.visit_state(&mut Fill(0.0));
+            // 18 platform, 1 flag, FD301 3 + 1 flag, 2 × 17 perception, 3 errors.
+            assert_eq!(bits(&mut o).len(), 18 + 1 + 4 + 2 * 17 + 3);
+            assert!(o.limited && o.fd301.saturated);
+            let last = Vector3::new(16.0, 17.0, 18.0);
+            assert_eq!(o.platform.attitude_acceleration, last);
+            assert_eq!(o.fd301.pitch, 21.0);
+            assert_eq!(o.error_vor, 18.0 + 3.0 + 2.0 * 17.0 + 3.0);
         }
     }
 }
