@@ -7,6 +7,7 @@ pub mod filters;
 pub mod fmi2;
 pub mod fmi3;
 pub mod frames;
+pub mod instance;
 pub mod limits;
 pub mod motion;
 pub mod params;

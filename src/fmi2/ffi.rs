@@ -18,8 +18,8 @@
 //!   foreign pointers (best effort).
 #![allow(clippy::missing_safety_doc)]
 
-use super::instance::{Instance, LogFn, Status, StatusKind};
-use super::state::Call;
+use crate::instance::state::Call;
+use crate::instance::{Instance, LogFn, Status, StatusKind};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -252,7 +252,7 @@ pub unsafe extern "C" fn fmi2_instantiate(
             return std::ptr::null_mut();
         };
         // This FMU reads no resources; an unusable location is reported, not refused.
-        match resources.as_deref().map(super::instance::resource_path) {
+        match resources.as_deref().map(crate::instance::resource_path) {
             Some(Some(p)) => inst.log(
                 Status::Ok,
                 "logEvents",

@@ -1,12 +1,13 @@
-//! The FMI 2.0 co-simulation boundary.
+//! The FMI 2.0 co-simulation boundary: a thin skin over the instance core
+//! ([`crate::instance`]).
 //!
-//! - `ffi` — the 34 exported C functions; the only module with `unsafe`;
-//! - [`instance`] — one instance in safe Rust: values, the pipeline, logging, the checks;
-//! - [`snapshot`] — FMU states and their serialised format;
-//! - [`state`] — the state machine of the standard, as one table.
+//! - `ffi` — the 34 exported C functions; with `fmi3/ffi.rs` the only `unsafe` code.
+//!
+//! The core's modules are also reachable under their former paths here
+//! (`fmi2::instance`, `fmi2::state`, `fmi2::snapshot`), for code written against them.
 
 #[allow(unsafe_code)]
 mod ffi;
-pub mod instance;
-pub mod snapshot;
-pub mod state;
+
+pub use crate::instance;
+pub use crate::instance::{snapshot, state};

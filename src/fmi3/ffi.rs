@@ -9,13 +9,13 @@
 //! as `!= 0` (never as a Rust `bool`); the instance is a `Box<Handle>` with a magic number.
 //! The logger is `fmi3LogMessageCallback` (not variadic): the message is passed as data.
 //!
-//! The state machine is the core's table (`fmi2::state`, whose states map one to one:
+//! The state machine is the core's table (`instance::state`, whose states map one to one:
 //! StepComplete is Step Mode), plus Configuration Mode kept here.
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use super::names::{Fmi3Type, fmi3_message, variable};
-use crate::fmi2::instance::{Instance, LogFn, Status};
-use crate::fmi2::state::{Call, ModelState};
+use crate::instance::state::{Call, ModelState};
+use crate::instance::{Instance, LogFn, Status};
 use crate::variables::FMI3_TIME_VR;
 use std::cell::Cell;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};

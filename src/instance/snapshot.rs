@@ -36,8 +36,8 @@
 //! overwritten from the payload, which must be consumed exactly. Any failure is a message
 //! for the log and `fmi2Error`; nothing is ever read outside the given bytes.
 
-use super::instance::Values;
 use super::state::ModelState;
+use super::values::Values;
 use crate::pipeline::Pipeline;
 use crate::snapshot::{StateVisitor, VisitState};
 use crate::variables::{self as vars, Causality, Kind, N_BOOLEAN, N_INTEGER, N_REAL, Slot};

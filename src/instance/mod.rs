@@ -1,20 +1,26 @@
-//! One FMU instance, in safe Rust: the FMI 2.0 semantics without a single pointer.
+//! The instance core shared by the FMI 2.0 and FMI 3.0 skins (`src/fmi2/`, `src/fmi3/`):
+//! one FMU instance in safe Rust, without a single pointer — the value store
+//! ([`values`]), the parameter checks, the state machine ([`state`]), step splitting and FMU
+//! state capture and serialisation ([`snapshot`]). Its messages name the FMI 2.0 functions;
+//! the FMI 3.0 skin renames them (`fmi3::names`), as it maps value references and types.
 //!
-//! `ffi.rs` turns each C call into one call of a method here. Every method begins with
+//! Each skin turns each C call into one call of a method here. Every method begins with
 //! [`Instance::begin`], which checks the state machine, and ends in [`Instance::finish`],
 //! which applies the one escalation rule: a call that returns `Error` puts the instance in
 //! the error state, `Fatal` in the fatal state.
 
-use super::snapshot::{self, SavedState};
-use super::state::{Call, ModelState, allowed};
+pub mod snapshot;
+pub mod state;
+pub mod values;
+
 use crate::frames::Frame;
-use crate::params::ParamSource;
 use crate::pipeline::{Inputs, Outputs, Pipeline};
-use crate::variables::{
-    self as vars, Causality, Kind, LOG_CATEGORIES, N_BOOLEAN, N_INTEGER, N_REAL, Slot, Variability,
-};
+use crate::variables::{self as vars, Causality, Kind, LOG_CATEGORIES, Slot, Variability};
 use nalgebra::Vector3;
+use snapshot::SavedState;
+use state::{Call, ModelState, allowed};
 use std::collections::BTreeMap;
+pub use values::Values;
 
 /// `fmi2Status`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -52,54 +58,6 @@ impl StatusKind {
 /// The logger: status, category, message. The FFI layer forwards it to the importer's
 /// callback (with the format `"%s"`); tests capture it.
 pub type LogFn = Box<dyn FnMut(Status, &str, &str)>;
-
-/// The values of every variable, one array per base type, indexed by value reference.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Values {
-    pub real: [f64; N_REAL],
-    pub integer: [i32; N_INTEGER],
-    pub boolean: [bool; N_BOOLEAN],
-}
-
-impl Values {
-    /// The start values of modelDescription.xml ("burned in"); outputs start at 0.
-    pub fn defaults() -> Self {
-        let mut v = Values {
-            real: [0.0; N_REAL],
-            integer: [0; N_INTEGER],
-            boolean: [false; N_BOOLEAN],
-        };
-        for var in vars::VARIABLES.iter() {
-            let start = if var.start.is_nan() { 0.0 } else { var.start };
-            match var.slot() {
-                Slot::Real => v.real[var.vr as usize] = start,
-                Slot::Integer => v.integer[var.vr as usize] = start as i32,
-                Slot::Boolean => v.boolean[var.vr as usize] = start != 0.0,
-            }
-        }
-        v
-    }
-}
-
-impl ParamSource for Values {
-    fn real(&self, name: &str) -> f64 {
-        self.real[declared(name, Slot::Real).vr as usize]
-    }
-    /// An Enumeration reads through its Integer alias when that is set (not 0).
-    fn integer(&self, name: &str) -> i32 {
-        vars::effective_integer(declared(name, Slot::Integer), &self.integer)
-    }
-    fn boolean(&self, name: &str) -> bool {
-        self.boolean[declared(name, Slot::Boolean).vr as usize]
-    }
-}
-
-fn declared(name: &str, slot: Slot) -> &'static vars::Variable {
-    match vars::lookup(name) {
-        Some(v) if v.slot() == slot => v,
-        _ => panic!("parameter {name} ({slot:?}) is not declared in modelDescription/"),
-    }
-}
 
 /// One instance of the FMU.
 pub struct Instance {
