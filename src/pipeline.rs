@@ -67,7 +67,8 @@ fn envelope(src: &dyn ParamSource, fd301: bool) -> Result<Envelope, ParamError> 
     }
 }
 
-/// Everything the FMU reports after a step, in the internal frame.
+/// Everything the FMU reports after a step: in the internal frame inside the pipeline, in
+/// the user's frame ([`Outputs::in_frame`]) where the pipeline hands it out.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
     pub platform: PlatformMotion,
@@ -82,6 +83,40 @@ pub struct Outputs {
     pub error_specific_force: f64,
     pub error_angular_velocity: f64,
     pub error_vor: f64,
+}
+
+impl Outputs {
+    /// These outputs, computed in the internal (aerospace) axes, in the axes of `frame`
+    /// (docs/interface.md, conventions): every vector converts; the FD301 heave converts
+    /// like z, its roll and pitch like the first two Euler angles, and so do the perceived
+    /// tilts; the error norms and the flags stay. The conversion flips signs only, exactly.
+    pub fn in_frame(&self, frame: Frame) -> Outputs {
+        let c = |v: Vector3<f64>| frame.from_aerospace(v);
+        let mut o = *self;
+        let (p, q) = (&mut o.platform, &self.platform);
+        p.position = c(q.position);
+        p.velocity = c(q.velocity);
+        p.acceleration = c(q.acceleration);
+        p.attitude = c(q.attitude);
+        p.attitude_rate = c(q.attitude_rate);
+        p.attitude_acceleration = c(q.attitude_acceleration);
+        o.fd301.heave = c(Vector3::new(0.0, 0.0, self.fd301.heave)).z;
+        let a = c(Vector3::new(self.fd301.roll, self.fd301.pitch, 0.0));
+        (o.fd301.roll, o.fd301.pitch) = (a.x, a.y);
+        for (p, q) in [
+            (&mut o.vehicle, &self.vehicle),
+            (&mut o.simulator, &self.simulator),
+        ] {
+            p.angular_velocity = c(q.angular_velocity);
+            p.specific_force = c(q.specific_force);
+            p.vor = c(q.vor);
+            p.acceleration = c(q.acceleration);
+            p.gravity = c(q.gravity);
+            let t = c(Vector3::new(q.tilt_roll, q.tilt_pitch, 0.0));
+            (p.tilt_roll, p.tilt_pitch) = (t.x, t.y);
+        }
+        o
+    }
 }
 
 /// The configured pipeline and its state.
@@ -183,18 +218,18 @@ impl Pipeline {
         self.frame
     }
 
-    /// The outputs of the last step (neutral before the first), the perception computed
-    /// now if [`Pipeline::advance`] left it.
-    pub fn outputs(&mut self) -> &Outputs {
+    /// The outputs of the last step (neutral before the first) in the user's frame, the
+    /// perception computed now if [`Pipeline::advance`] left it.
+    pub fn outputs(&mut self) -> Outputs {
         self.refresh_perception();
-        &self.outputs
+        self.outputs.in_frame(self.frame)
     }
 
-    /// The outputs of the last step whose perception fields (`vehicle`, `simulator`,
-    /// `error_*`) may be out of date (see [`Pipeline::perception_stale`]); `platform`,
-    /// `limited` and `fd301` always hold.
-    pub fn motion_outputs(&self) -> &Outputs {
-        &self.outputs
+    /// The outputs of the last step in the user's frame, whose perception fields
+    /// (`vehicle`, `simulator`, `error_*`) may be out of date (see
+    /// [`Pipeline::perception_stale`]); `platform`, `limited` and `fd301` always hold.
+    pub fn motion_outputs(&self) -> Outputs {
+        self.outputs.in_frame(self.frame)
     }
 
     /// Whether the perception fields of [`Pipeline::motion_outputs`] are out of date.
@@ -235,7 +270,7 @@ impl Pipeline {
     }
 
     /// Advances one communication step of `h` seconds (h > 0, finite) with the inputs held.
-    pub fn step(&mut self, u: &Inputs, h: f64) -> &Outputs {
+    pub fn step(&mut self, u: &Inputs, h: f64) -> Outputs {
         self.advance(u, h);
         self.outputs()
     }

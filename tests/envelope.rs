@@ -325,7 +325,7 @@ fn run(case: &Case) -> usize {
                 }
             }
         }
-        let o = *p.step(&u, h);
+        let o = p.step(&u, h);
         t += h;
         assert!(all_finite(&o), "{name} t={t}: a non-finite output {o:?}");
         for (i, r) in recovery.iter().enumerate() {
@@ -658,6 +658,9 @@ fn the_simulator_perception_is_that_of_the_fd301_motion() {
         let mut values = Values::defaults();
         set(&mut values, "algorithm", f64::from(algorithm));
         set(&mut values, "fd301.enabled", 1.0);
+        // The pipeline hands out its outputs in the user's frame; the observer here runs in
+        // the internal (aerospace) axes, so the user's frame is aerospace.
+        set(&mut values, "frame", 2.0);
         let mut p = Pipeline::new(&values).unwrap();
         p.initialise(&Inputs::default());
         let mut observer = Observer::new(&values).unwrap();
@@ -674,7 +677,7 @@ fn the_simulator_perception_is_that_of_the_fd301_motion() {
                 acceleration: Vector3::new(ax, 0.0, 0.0),
                 ..Default::default()
             };
-            let o = *p.step(&u, 1e-3);
+            let o = p.step(&u, 1e-3);
             observer.advance(&head_motion(&o.platform, r), 1e-3);
             let mine = observer.perception();
             worst = worst

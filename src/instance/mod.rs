@@ -13,7 +13,6 @@ pub mod snapshot;
 pub mod state;
 pub mod values;
 
-use crate::frames::Frame;
 use crate::pipeline::{Inputs, Outputs, Pipeline};
 use crate::variables::{self as vars, Causality, Kind, LOG_CATEGORIES, Slot, Variability};
 use nalgebra::Vector3;
@@ -674,32 +673,28 @@ impl Instance {
     }
 
     /// Writes the platform outputs, `status.limited` and the FD301 commands of the last
-    /// step, converted to the user's frame, into the values; the `perception.*` ones are
-    /// left to [`Instance::publish_perception`].
+    /// step (in the user's frame, as the pipeline gives them) into the values; the
+    /// `perception.*` ones are left to [`Instance::publish_perception`].
     fn publish_motion(&mut self) {
         self.perception_pending = true;
         let Some(p) = self.pipeline.as_ref() else {
             return;
         };
-        let f = p.frame();
-        let o: &Outputs = p.motion_outputs();
+        let o: Outputs = p.motion_outputs();
         let r = &mut self.values.real;
         use vars::real as R;
         put3(
             r,
-            f,
             [R::PLATFORM_SURGE, R::PLATFORM_SWAY, R::PLATFORM_HEAVE],
             o.platform.position,
         );
         put3(
             r,
-            f,
             [R::PLATFORM_ROLL, R::PLATFORM_PITCH, R::PLATFORM_YAW],
             o.platform.attitude,
         );
         put3(
             r,
-            f,
             [
                 R::PLATFORM_VELOCITY_SURGE,
                 R::PLATFORM_VELOCITY_SWAY,
@@ -709,7 +704,6 @@ impl Instance {
         );
         put3(
             r,
-            f,
             [
                 R::PLATFORM_VELOCITY_ROLL,
                 R::PLATFORM_VELOCITY_PITCH,
@@ -719,7 +713,6 @@ impl Instance {
         );
         put3(
             r,
-            f,
             [
                 R::PLATFORM_ACCELERATION_SURGE,
                 R::PLATFORM_ACCELERATION_SWAY,
@@ -729,7 +722,6 @@ impl Instance {
         );
         put3(
             r,
-            f,
             [
                 R::PLATFORM_ACCELERATION_ROLL,
                 R::PLATFORM_ACCELERATION_PITCH,
@@ -738,12 +730,9 @@ impl Instance {
             o.platform.attitude_acceleration,
         );
         self.values.boolean[vars::boolean::STATUS_LIMITED as usize] = o.limited;
-        // The FD301 commands: heave converts like z, roll and pitch like the Euler angles.
-        let heave = f.from_aerospace(Vector3::new(0.0, 0.0, o.fd301.heave));
-        let att = f.from_aerospace(Vector3::new(o.fd301.roll, o.fd301.pitch, 0.0));
-        r[R::FD301_HEAVE as usize] = heave.z;
-        r[R::FD301_ROLL as usize] = att.x;
-        r[R::FD301_PITCH as usize] = att.y;
+        r[R::FD301_HEAVE as usize] = o.fd301.heave;
+        r[R::FD301_ROLL as usize] = o.fd301.roll;
+        r[R::FD301_PITCH as usize] = o.fd301.pitch;
         self.values.boolean[vars::boolean::FD301_SATURATED as usize] = o.fd301.saturated;
     }
 
@@ -757,8 +746,7 @@ impl Instance {
         let Some(p) = self.pipeline.as_mut() else {
             return;
         };
-        let f = p.frame();
-        let o: &Outputs = p.outputs();
+        let o: Outputs = p.outputs();
         let r = &mut self.values.real;
         use vars::real as R;
         let streams = [
@@ -808,13 +796,11 @@ impl Instance {
             ),
         ];
         for (p, w, sf, vor, tilt) in streams {
-            put3(r, f, w, p.angular_velocity);
-            put3(r, f, sf, p.specific_force);
-            put3(r, f, vor, p.vor);
-            // Roll and pitch convert like the first two Euler angles.
-            let t = f.from_aerospace(Vector3::new(p.tilt_roll, p.tilt_pitch, 0.0));
-            r[tilt[0] as usize] = t.x;
-            r[tilt[1] as usize] = t.y;
+            put3(r, w, p.angular_velocity);
+            put3(r, sf, p.specific_force);
+            put3(r, vor, p.vor);
+            r[tilt[0] as usize] = p.tilt_roll;
+            r[tilt[1] as usize] = p.tilt_pitch;
         }
         r[R::PERCEPTION_ERROR_SPECIFIC_FORCE as usize] = o.error_specific_force;
         r[R::PERCEPTION_ERROR_ANGULAR_VELOCITY as usize] = o.error_angular_velocity;
@@ -1006,9 +992,8 @@ impl Instance {
     }
 }
 
-/// Writes an internal (aerospace) vector to three Real values in the user's frame.
-fn put3(r: &mut [f64], frame: Frame, vrs: [u32; 3], v: Vector3<f64>) {
-    let v = frame.from_aerospace(v);
+/// Writes a vector to three Real values.
+fn put3(r: &mut [f64], vrs: [u32; 3], v: Vector3<f64>) {
     for (vr, x) in vrs.iter().zip(v.iter()) {
         r[*vr as usize] = *x;
     }

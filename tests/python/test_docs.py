@@ -264,5 +264,6 @@ def test_index_html_has_the_conventions_of_interface_md(index_html):
 def test_index_html_lists_every_variable(index_html, model_description):
     raw, page = index_html
     text = set(t.strip() for t in page.text)
-    missing = [v.name for v in model_description.modelVariables if v.name not in text]
+    missing = [v.name for v in model_description.modelVariables
+               if v.name not in text and v.causality != "independent"]  # FMI 3.0's time is not declared by us
     assert not missing, missing

@@ -18,6 +18,7 @@ def test_fmpy_validate_finds_no_problem(fmu_path):
     assert validate_fmu(fmu_path) == []
 
 
+@pytest.mark.fmi2_only  # the FMI 3.0 layout: tests/python/test_fmi3.py
 def test_archive_layout_and_zip_rules(fmu_path):
     with zipfile.ZipFile(fmu_path) as z:
         names = z.namelist()
@@ -45,6 +46,7 @@ def test_exports_exactly_the_34_functions(unzipdir):
     assert len(names) == FMI2_CS_FUNCTIONS and all(n.startswith("fmi2") for n in names), names
 
 
+@pytest.mark.fmi2_only  # FMI 2.0 attributes; the FMI 3.0 description: tests/python/test_fmi3.py
 def test_description_declares_the_interface(model_description):
     md = model_description
     assert md.fmiVersion == "2.0" and md.variableNamingConvention == "structured"
@@ -74,6 +76,7 @@ def test_description_declares_the_interface(model_description):
     assert names["fd301.enabled"].start in ("false", False)
 
 
+@pytest.mark.fmi2_only  # reads ScalarVariable elements (FMI 2.0 syntax)
 def test_checks_fmpy_misses(fmu_path, model_description):
     """docs/fmi-conformance.md §6b A4: no initial on inputs, unique VRs per type, start in range."""
     import xml.etree.ElementTree as ET

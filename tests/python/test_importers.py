@@ -46,7 +46,7 @@ def test_every_enumeration_has_an_integer_alias_with_its_items(model_description
     for e in enums:
         a = byname[f"{e.name}Code"]
         values = items[e.declaredType.name]
-        assert a.type == "Integer", a.name
+        assert a.type == ("Integer" if model_description.fmiVersion == "2.0" else "Int32"), a.name
         assert (a.causality, a.variability) == (e.causality, e.variability), a.name
         assert (int(a.start), int(a.min), int(a.max)) == (0, 0, max(values)), a.name
         assert all(f"{x} {n.name}" in a.description for x, n in
@@ -115,6 +115,7 @@ def libcosim_run(fmu_path, integers=None, reals=None, after=None, outputs=OUT, n
     return np.array(out).T
 
 
+@pytest.mark.fmi2_only  # OSP libcosim (libcosimpy 0.0.6) imports FMI 1.0 and 2.0 only
 def test_libcosim_chooses_the_algorithm_through_the_alias(fmu_path, by_enumeration):
     runs = {a: libcosim_run(fmu_path, integers={"algorithmCode": k}, reals={"vehicle.acceleration.x": 2.0})
             for a, k in ALGORITHM.items()}
