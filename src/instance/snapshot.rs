@@ -6,7 +6,9 @@
 //! state in which it is used again). Logging settings and the instance name are the
 //! importer's, not the simulation's, and are not part of it.
 //!
-//! # Serialised format, version 1
+//! # Serialised format, version 2
+//!
+//! (Version 1 had an FNV-1a hash of the GUID where version 2 has the GUID's first 64 bits.)
 //!
 //! Explicit and little-endian throughout:
 //!
@@ -14,7 +16,7 @@
 //! |---|---|---|
 //! | 0 | 8 | magic `MCueFMUs` |
 //! | 8 | 4 | format version (`u32`, 1) |
-//! | 12 | 8 | FNV-1a 64-bit hash of the GUID |
+//! | 12 | 8 | build identifier: the first 64 bits of the GUID (a content hash), `u64` |
 //! | 20 | 8 | payload length n (`u64`) |
 //! | 28 | n | payload |
 //! | 28 + n | 4 | CRC-32 (IEEE 802.3, as zlib) of bytes 0 .. 28 + n |
@@ -45,7 +47,7 @@ use crate::variables::{self as vars, Causality, Kind, N_BOOLEAN, N_INTEGER, N_RE
 /// `MCueFMUs`.
 pub const MAGIC: [u8; 8] = *b"MCueFMUs";
 /// The format version this build writes and reads.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
 /// Magic, version, GUID hash, length.
 pub const HEADER: usize = 28;
 /// The CRC-32.
@@ -69,47 +71,25 @@ pub struct SavedState {
     pub time: f64,
 }
 
-/// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320), as zlib's `crc32`.
+/// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320), as zlib's `crc32` (crc32fast).
 pub fn crc32(data: &[u8]) -> u32 {
-    const TABLE: [u32; 256] = {
-        let mut t = [0u32; 256];
-        let mut i = 0;
-        while i < 256 {
-            let mut c = i as u32;
-            let mut k = 0;
-            while k < 8 {
-                c = if c & 1 != 0 {
-                    0xEDB8_8320 ^ (c >> 1)
-                } else {
-                    c >> 1
-                };
-                k += 1;
-            }
-            t[i] = c;
-            i += 1;
-        }
-        t
-    };
-    let mut c = !0u32;
-    for &b in data {
-        c = TABLE[((c ^ u32::from(b)) & 0xff) as usize] ^ (c >> 8);
-    }
-    !c
+    crc32fast::hash(data)
 }
 
-/// FNV-1a, 64 bits.
-pub fn fnv1a64(data: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &b in data {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
+/// The build identifier in the header: the first 64 bits of the GUID, which is itself a
+/// content hash of the interface (modeldesc), read as big-endian hex digits.
+pub fn guid_id(guid: &str) -> u64 {
+    let hex: String = guid
+        .chars()
+        .filter(char::is_ascii_hexdigit)
+        .take(16)
+        .collect();
+    u64::from_str_radix(&hex, 16).unwrap_or(0)
 }
 
-/// The GUID hash of this build.
+/// The build identifier of this build's GUID.
 pub fn guid_hash() -> u64 {
-    fnv1a64(vars::GUID.as_bytes())
+    guid_id(vars::GUID)
 }
 
 fn state_code(s: ModelState) -> u8 {
@@ -663,10 +643,11 @@ mod tests {
         longer.push(0);
         assert!(decode(&longer).unwrap_err().contains("payload"));
         let mut v2 = b.clone();
-        v2[8..12].copy_from_slice(&2u32.to_le_bytes());
-        assert!(decode(&reseal(v2)).unwrap_err().contains("version 2"));
+        v2[8..12].copy_from_slice(&1u32.to_le_bytes());
+        assert!(decode(&reseal(v2)).unwrap_err().contains("version 1"));
         let mut foreign = b.clone();
-        foreign[12..20].copy_from_slice(&fnv1a64(b"{another-guid}").to_le_bytes());
+        foreign[12..20]
+            .copy_from_slice(&guid_id("{1ae5e10d-9521-4de3-80b9-d0eaaa7d5af1}").to_le_bytes());
         assert!(
             decode(&reseal(foreign))
                 .unwrap_err()
@@ -784,7 +765,9 @@ mod tests {
         // The check value of CRC-32/ISO-HDLC and the FNV-1a test vectors.
         assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
         assert_eq!(crc32(b""), 0);
-        assert_eq!(fnv1a64(b""), 0xcbf2_9ce4_8422_2325);
-        assert_eq!(fnv1a64(b"a"), 0xaf63_dc4c_8601_ec8c);
+        assert_eq!(
+            guid_id("{1ae5e10d-9521-4de3-80b9-d0eaaa7d5af1}"),
+            0x1ae5_e10d_9521_4de3
+        );
     }
 }

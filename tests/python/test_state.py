@@ -1,7 +1,7 @@
 """FMU state through the packed FMU (docs/fmi-conformance.md §6b D): get, set, free, serialise.
 
-The serialised form (src/fmi2/snapshot.rs) is: magic `MCueFMUs`, format version (u32), FNV-1a
-hash of the GUID (u64), payload length (u64), payload, CRC-32 of all that (zlib's crc32).
+The serialised form (src/instance/snapshot.rs) is: magic `MCueFMUs`, format version (u32, 2),
+the first 64 bits of the GUID (u64), payload length (u64), payload, CRC-32 of all that (zlib's crc32).
 """
 
 import zlib
@@ -37,11 +37,9 @@ def deserialise(r, blob):
     return status, st
 
 
-def fnv1a64(data):
-    h = 0xCBF29CE484222325
-    for b in data:
-        h = ((h ^ b) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
-    return h
+def guid_id(guid):
+    """The build identifier of the header: the first 64 bits of the GUID."""
+    return int(guid.strip("{}").replace("-", "")[:16], 16)
 
 
 def reseal(blob):
@@ -149,11 +147,11 @@ def test_d3_every_flipped_byte_truncation_and_foreign_blob_is_refused(lib, model
         assert deserialise(target, b)[0] == ERROR
         assert words in target.log.messages[n][2], target.log.messages[n:]
 
-    v2 = bytearray(blob)
-    v2[8:12] = (2).to_bytes(4, "little")
-    refused_with(reseal(bytes(v2)), "format version 2")
+    v1 = bytearray(blob)
+    v1[8:12] = (1).to_bytes(4, "little")
+    refused_with(reseal(bytes(v1)), "format version 1")
     foreign = bytearray(blob)
-    foreign[12:20] = fnv1a64(b"{1AE5E10D-9521-4DE3-80B9-D0EAAA7D5AF1}").to_bytes(8, "little")
+    foreign[12:20] = guid_id("{1AE5E10D-9521-4DE3-80B9-D0EAAA7D5AF1}").to_bytes(8, "little")
     refused_with(reseal(bytes(foreign)), "another FMU")
     refused_with(blob + b"\0", "payload")
     refused_with(b"not a state at all, just thirty-two or more bytes", "magic")
