@@ -9,7 +9,7 @@
 //!   [`fmi2::parse`] reads the former back (the round trip is tested);
 //! - [`generate::rust`] gives the table the FMU's code includes (value references, variable
 //!   names, enumeration values), [`generate::python`] the module of the Python tests;
-//! - [`guid`] derives the GUID (FMI 3.0: instantiationToken) from the content.
+//! - [`guid`] derives the GUID (FMI 3.0: instantiationToken) from the content (SHA-256).
 //!
 //! Used by the FMU's build.rs and by the xtask.
 
@@ -23,29 +23,21 @@ pub mod xml;
 pub use model::*;
 pub use source::{alias, load};
 
-/// FNV-1a, 64 bit, with a chosen offset basis: two of them make the 128-bit GUID.
-fn fnv1a(data: &[u8], basis: u64) -> u64 {
-    let mut h = basis;
-    for &b in data {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
-}
-
-/// The GUID: a content hash of the FMI 2.0 description written with neither GUID nor date,
-/// so it changes exactly when the interface changes (`{8-4-4-4-12}` hex digits).
+/// The GUID: the first 128 bits of the SHA-256 of the FMI 2.0 description written with
+/// neither GUID nor date, so it changes exactly when the interface changes
+/// (`{8-4-4-4-12}` hex digits).
 pub fn guid(d: &Description, version: &str) -> String {
+    use sha2::{Digest, Sha256};
     let body = fmi2::write(d, "", "", version);
-    let h1 = fnv1a(body.as_bytes(), 0xcbf2_9ce4_8422_2325);
-    let h2 = fnv1a(body.as_bytes(), 0x6c62_272e_07bb_0142);
+    let h = Sha256::digest(body.as_bytes());
+    let hex: String = h[..16].iter().map(|b| format!("{b:02x}")).collect();
     format!(
-        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
-        h1 >> 32,
-        (h1 >> 16) & 0xffff,
-        h1 & 0xffff,
-        h2 >> 48,
-        h2 & 0xffff_ffff_ffff
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
     )
 }
 
@@ -245,6 +237,18 @@ mod tests {
                 path.display()
             );
         }
+    }
+
+    #[test]
+    fn the_guid_is_braced_hex_and_follows_the_content() {
+        let mut d = description();
+        let g = guid(&d, "0.1.0");
+        assert_eq!(g.len(), 38);
+        assert!(g.starts_with('{') && g.ends_with('}'));
+        assert_eq!(g.matches('-').count(), 4);
+        assert_eq!(guid(&d, "0.1.0"), g);
+        d.variables[0].description.push('!');
+        assert_ne!(guid(&d, "0.1.0"), g);
     }
 
     #[test]

@@ -1,62 +1,18 @@
-//! A minimal PNG writer (RGB, 8 bit, zlib "stored" blocks): enough for the FMU icon
-//! without an image dependency.
+//! The FMU icon, drawn pixel by pixel and encoded with the `png` crate.
 
-fn crc32(data: &[u8]) -> u32 {
-    let mut c = 0xffff_ffffu32;
-    for &b in data {
-        c ^= u32::from(b);
-        for _ in 0..8 {
-            c = if c & 1 != 0 {
-                0xedb8_8320 ^ (c >> 1)
-            } else {
-                c >> 1
-            };
-        }
-    }
-    !c
-}
-
-fn adler32(data: &[u8]) -> u32 {
-    let (mut a, mut b) = (1u32, 0u32);
-    for &x in data {
-        a = (a + u32::from(x)) % 65_521;
-        b = (b + a) % 65_521;
-    }
-    (b << 16) | a
-}
-
-fn chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
-    out.extend_from_slice(&(data.len() as u32).to_be_bytes());
-    let mut c = kind.to_vec();
-    c.extend_from_slice(data);
-    out.extend_from_slice(&c);
-    out.extend_from_slice(&crc32(&c).to_be_bytes());
-}
-
-/// Encodes `rgb` (row-major, 3 bytes a pixel) of `w × h` pixels.
+/// Encodes `rgb` (row-major, 3 bytes a pixel) of `w × h` pixels as an 8-bit RGB PNG.
 pub fn encode(w: u32, h: u32, rgb: &[u8]) -> Vec<u8> {
-    let mut raw = Vec::with_capacity((w as usize * 3 + 1) * h as usize);
-    for row in rgb.chunks(w as usize * 3) {
-        raw.push(0); // filter: none
-        raw.extend_from_slice(row);
-    }
-    let mut z = vec![0x78, 0x01];
-    let blocks: Vec<&[u8]> = raw.chunks(65_535).collect();
-    for (i, b) in blocks.iter().enumerate() {
-        z.push(u8::from(i + 1 == blocks.len()));
-        z.extend_from_slice(&(b.len() as u16).to_le_bytes());
-        z.extend_from_slice(&(!(b.len() as u16)).to_le_bytes());
-        z.extend_from_slice(b);
-    }
-    z.extend_from_slice(&adler32(&raw).to_be_bytes());
-    let mut out = b"\x89PNG\r\n\x1a\n".to_vec();
-    let mut ihdr = Vec::new();
-    ihdr.extend_from_slice(&w.to_be_bytes());
-    ihdr.extend_from_slice(&h.to_be_bytes());
-    ihdr.extend_from_slice(&[8, 2, 0, 0, 0]);
-    chunk(&mut out, b"IHDR", &ihdr);
-    chunk(&mut out, b"IDAT", &z);
-    chunk(&mut out, b"IEND", &[]);
+    let mut out = Vec::new();
+    let mut e = png::Encoder::new(&mut out, w, h);
+    e.set_color(png::ColorType::Rgb);
+    e.set_depth(png::BitDepth::Eight);
+    let mut writer = e
+        .write_header()
+        .expect("a PNG header of a valid size, written to memory");
+    writer
+        .write_image_data(rgb)
+        .expect("w × h × 3 bytes of image data, written to memory");
+    writer.finish().expect("written to memory");
     out
 }
 
@@ -122,15 +78,19 @@ pub fn icon() -> Vec<u8> {
 #[cfg(test)]
 mod tests {
     #[test]
-    fn crc_of_iend_is_the_well_known_value() {
-        assert_eq!(super::crc32(b"IEND"), 0xae42_6082);
-        assert_eq!(super::adler32(b"Wikipedia"), 0x11e6_0398);
-    }
-
-    #[test]
-    fn icon_is_a_png() {
+    fn icon_decodes_to_its_pixels() {
         let p = super::icon();
         assert_eq!(&p[..8], b"\x89PNG\r\n\x1a\n");
-        assert_eq!(&p[p.len() - 8..p.len() - 4], b"IEND");
+        let mut r = png::Decoder::new(std::io::Cursor::new(&p))
+            .read_info()
+            .unwrap();
+        let mut buf = vec![0; r.output_buffer_size().unwrap()];
+        let info = r.next_frame(&mut buf).unwrap();
+        assert_eq!((info.width, info.height), (128, 128));
+        assert_eq!(info.color_type, png::ColorType::Rgb);
+        assert_eq!(&buf[..3], &[0xf4, 0xf4, 0xf4], "the background");
+        // A pixel of the base bar (grey, x 14..114, y 108..116).
+        let i = (110 * 128 + 64) * 3;
+        assert_eq!(&buf[i..i + 3], &[0x50, 0x50, 0x58]);
     }
 }
