@@ -31,9 +31,10 @@ pub enum Frame {
 impl Frame {
     /// The frame for an FMI enumeration value, or `None` if out of range.
     pub fn from_fmi(value: i32) -> Option<Self> {
+        use crate::variables::enums::frame;
         match value {
-            1 => Some(Frame::Iso8855),
-            2 => Some(Frame::Aerospace),
+            frame::ISO8855 => Some(Frame::Iso8855),
+            frame::AEROSPACE => Some(Frame::Aerospace),
             _ => None,
         }
     }

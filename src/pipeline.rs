@@ -20,6 +20,8 @@ use crate::motion::{PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, positive};
 use crate::perception::observer::{Observer, Perception};
 use crate::perception::simulator::{head_motion, head_offset};
+use crate::variables::enums::{acceleration_kind, algorithm};
+use crate::variables::names;
 use crate::washout::adaptive::Adaptive;
 use crate::washout::classical::Classical;
 use crate::washout::optimal::Optimal;
@@ -147,32 +149,40 @@ impl Pipeline {
     /// Reads every parameter, checks it, and designs the selected algorithm (for `optimal`,
     /// this solves its Riccati equations).
     pub fn new(src: &dyn ParamSource) -> Result<Self, ParamError> {
-        let frame = Frame::from_fmi(src.integer("frame")).ok_or_else(|| {
-            ParamError::new("frame", format!("unknown value {}", src.integer("frame")))
+        let frame = Frame::from_fmi(src.integer(names::FRAME)).ok_or_else(|| {
+            ParamError::new(
+                names::FRAME,
+                format!("unknown value {}", src.integer(names::FRAME)),
+            )
         })?;
-        let kind = match src.integer("vehicle.accelerationKind") {
-            1 => AccelerationKind::Kinematic,
-            2 => AccelerationKind::SpecificForce,
+        let kind = match src.integer(names::VEHICLE_ACCELERATION_KIND) {
+            acceleration_kind::KINEMATIC => AccelerationKind::Kinematic,
+            acceleration_kind::SPECIFIC_FORCE => AccelerationKind::SpecificForce,
             v => {
                 return Err(ParamError::new(
-                    "vehicle.accelerationKind",
+                    names::VEHICLE_ACCELERATION_KIND,
                     format!("unknown value {v}"),
                 ));
             }
         };
-        let algorithm = match src.integer("algorithm") {
-            1 => Algorithm::Classical(Box::new(Classical::new(src)?)),
-            2 => Algorithm::Adaptive(Box::new(Adaptive::new(src)?)),
-            3 => Algorithm::Optimal(Box::new(Optimal::new(src)?)),
-            4 => Algorithm::CnsBased(Box::new(Adaptive::new(src)?)),
-            v => return Err(ParamError::new("algorithm", format!("unknown value {v}"))),
+        let algorithm = match src.integer(names::ALGORITHM) {
+            algorithm::CLASSICAL => Algorithm::Classical(Box::new(Classical::new(src)?)),
+            algorithm::ADAPTIVE => Algorithm::Adaptive(Box::new(Adaptive::new(src)?)),
+            algorithm::OPTIMAL => Algorithm::Optimal(Box::new(Optimal::new(src)?)),
+            algorithm::CNS_BASED => Algorithm::CnsBased(Box::new(Adaptive::new(src)?)),
+            v => {
+                return Err(ParamError::new(
+                    names::ALGORITHM,
+                    format!("unknown value {v}"),
+                ));
+            }
         };
         let observer = Observer::new(src)?;
-        let fd301 = src.boolean("fd301.enabled");
+        let fd301 = src.boolean(names::FD301_ENABLED);
         let mut p = Pipeline {
             frame,
             kind,
-            max_step: positive(src, "solver.maxStep")?,
+            max_step: positive(src, names::SOLVER_MAX_STEP)?,
             head_offset: head_offset(src)?,
             algorithm,
             vehicle_observer: observer.clone(),
