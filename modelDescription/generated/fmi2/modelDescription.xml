@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{e144621f-f6a3-8b1e-4133-2be0e1466921}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{d314aff2-1b30-6de0-5eb7-512bca578a34}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -78,6 +78,31 @@
         <Item name="specificForce" value="2" description="Specific force, what an accelerometer reads (gravity included)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="VehicleMotionKind" description="Which input carries the vehicle&apos;s linear motion (docs/vehicle.md)">
+      <Enumeration>
+        <Item name="acceleration" value="1" description="vehicle.acceleration.*, body axes"/>
+        <Item name="bodyVelocity" value="2" description="vehicle.velocity.* in body axes; acceleration = derivative + angular velocity x velocity"/>
+        <Item name="inertialVelocity" value="3" description="vehicle.velocity.* in inertial axes; acceleration = derivative rotated to body axes"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AngularRateKind" description="Which input carries the vehicle&apos;s angular rate">
+      <Enumeration>
+        <Item name="bodyRates" value="1" description="vehicle.angularVelocity.*, body axes"/>
+        <Item name="eulerRates" value="2" description="vehicle.eulerRate.*, 3-2-1 Euler-angle rates"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AttitudeKind" description="Which input carries the vehicle&apos;s attitude">
+      <Enumeration>
+        <Item name="eulerAngles" value="1" description="vehicle.attitude.roll, pitch (and yaw), 3-2-1"/>
+        <Item name="quaternion" value="2" description="vehicle.attitude.quaternion.*, body to inertial"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AngularAccelerationKind" description="Where the angular acceleration of the head-offset term comes from">
+      <Enumeration>
+        <Item name="derived" value="1" description="Derived from the body rates by the derivative filter"/>
+        <Item name="input" value="2" description="vehicle.angularAcceleration.*, body axes"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialisation, reconfiguration and other events"/>
@@ -91,15 +116,15 @@
   <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
   <ModelVariables>
     <!-- 1 (00-interface.xml) -->
-    <ScalarVariable name="vehicle.acceleration.x" valueReference="0" description="Linear acceleration of the driver head point along vehicle body x (see vehicle.accelerationKind)" causality="input" variability="continuous">
+    <ScalarVariable name="vehicle.acceleration.x" valueReference="0" description="Linear acceleration along vehicle body x of the driver head point, or of the vehicle reference point when vehicle.headPosition is set (see vehicle.accelerationKind, vehicle.motionKind)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0" min="-200" max="200"/>
     </ScalarVariable>
     <!-- 2 (00-interface.xml) -->
-    <ScalarVariable name="vehicle.acceleration.y" valueReference="1" description="Linear acceleration of the driver head point along vehicle body y (see vehicle.accelerationKind)" causality="input" variability="continuous">
+    <ScalarVariable name="vehicle.acceleration.y" valueReference="1" description="Linear acceleration along vehicle body y of the driver head point, or of the vehicle reference point when vehicle.headPosition is set (see vehicle.accelerationKind, vehicle.motionKind)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0" min="-200" max="200"/>
     </ScalarVariable>
     <!-- 3 (00-interface.xml) -->
-    <ScalarVariable name="vehicle.acceleration.z" valueReference="2" description="Linear acceleration of the driver head point along vehicle body z (see vehicle.accelerationKind)" causality="input" variability="continuous">
+    <ScalarVariable name="vehicle.acceleration.z" valueReference="2" description="Linear acceleration along vehicle body z of the driver head point, or of the vehicle reference point when vehicle.headPosition is set (see vehicle.accelerationKind, vehicle.motionKind)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0" min="-200" max="200"/>
     </ScalarVariable>
     <!-- 4 (00-interface.xml) -->
@@ -354,720 +379,832 @@
     <ScalarVariable name="status.limited" valueReference="2" description="The 6-DOF output stage limited some axis in the last step" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- 67 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.specificForce.shape" valueReference="6" description="Shape of the specific-force scaling: 1 = linear clamp(K*u, +-limit); 2 = odd cubic K*u - K*u^3/(3*u_max^2) reaching limit with zero slope at u_max = 1.5*limit/K, saturated beyond [source: docs/algorithms.md 2.5 (Telban, Cardullo and Kelly cubic); default linear, calibration 9.1]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 67 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.headPosition.x" valueReference="57" description="Driver&apos;s head relative to the vehicle reference point (the point the motion inputs describe, e.g. the CG), along body x of `frame`" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0" min="-50" max="50"/>
+    </ScalarVariable>
+    <!-- 68 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.headPosition.y" valueReference="58" description="Driver&apos;s head relative to the vehicle reference point, along body y of `frame`" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0" min="-50" max="50"/>
+    </ScalarVariable>
+    <!-- 69 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.headPosition.z" valueReference="59" description="Driver&apos;s head relative to the vehicle reference point, along body z of `frame`" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0" min="-50" max="50"/>
+    </ScalarVariable>
+    <!-- 70 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.motionKind" valueReference="6" description="Linear motion input: acceleration (1, vehicle.acceleration.*), bodyVelocity (2) or inertialVelocity (3, vehicle.velocity.*; the acceleration is derived)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="VehicleMotionKind" start="1"/>
+    </ScalarVariable>
+    <!-- 71 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.motionKindCode" valueReference="7" description="Integer alias of the Enumeration vehicle.motionKind for importers without Enumeration support: 0 (default) leaves the choice to vehicle.motionKind; 1 acceleration, 2 bodyVelocity, 3 inertialVelocity choose and override it" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="3"/>
+    </ScalarVariable>
+    <!-- 72 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.angularRateKind" valueReference="8" description="Angular rate input: bodyRates (1, vehicle.angularVelocity.*) or eulerRates (2, vehicle.eulerRate.*, 3-2-1)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="AngularRateKind" start="1"/>
+    </ScalarVariable>
+    <!-- 73 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.angularRateKindCode" valueReference="9" description="Integer alias of the Enumeration vehicle.angularRateKind for importers without Enumeration support: 0 (default) leaves the choice to vehicle.angularRateKind; 1 bodyRates, 2 eulerRates choose and override it" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="2"/>
+    </ScalarVariable>
+    <!-- 74 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.attitudeKind" valueReference="10" description="Attitude input: eulerAngles (1, vehicle.attitude.roll/pitch/yaw) or quaternion (2, vehicle.attitude.quaternion.*)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="AttitudeKind" start="1"/>
+    </ScalarVariable>
+    <!-- 75 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.attitudeKindCode" valueReference="11" description="Integer alias of the Enumeration vehicle.attitudeKind for importers without Enumeration support: 0 (default) leaves the choice to vehicle.attitudeKind; 1 eulerAngles, 2 quaternion choose and override it" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="2"/>
+    </ScalarVariable>
+    <!-- 76 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.angularAccelerationKind" valueReference="12" description="Angular acceleration for the head offset: derived (1) from the body rates by the derivative filter, or input (2, vehicle.angularAcceleration.*)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="AngularAccelerationKind" start="1"/>
+    </ScalarVariable>
+    <!-- 77 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.angularAccelerationKindCode" valueReference="13" description="Integer alias of the Enumeration vehicle.angularAccelerationKind for importers without Enumeration support: 0 (default) leaves the choice to vehicle.angularAccelerationKind; 1 derived, 2 input choose and override it" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="2"/>
+    </ScalarVariable>
+    <!-- 78 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.derivative.cutoff" valueReference="60" description="Natural frequency of the critically damped derivative filter that derives accelerations from velocities and the angular acceleration from the body rates [source: our choice: 10 Hz, above the motion-cueing band (docs/vehicle.md)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="10" min="0.1" max="1000"/>
+    </ScalarVariable>
+    <!-- 79 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.velocity.maxAcceleration" valueReference="61" description="A velocity change faster than this within one communication step is a discontinuity of the vehicle model (mode switch, reset), not motion: the excess is not differentiated [source: our choice: 2 g, above what a road vehicle or eVTOL manoeuvre reaches (docs/vehicle.md)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="20" min="0.001" max="1000"/>
+    </ScalarVariable>
+    <!-- 80 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.angularVelocity.maxAcceleration" valueReference="62" description="A body-rate change faster than this within one communication step is a discontinuity, not motion: the excess is not differentiated [source: our choice (docs/vehicle.md)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="20" min="0.001" max="10000"/>
+    </ScalarVariable>
+    <!-- 81 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.velocity.x" valueReference="63" description="Velocity of the vehicle reference point along x: body axes (vehicle.motionKind = bodyVelocity) or inertial axes (inertialVelocity) of `frame`" causality="input" variability="continuous">
+      <Real unit="m/s" start="0" min="-1000" max="1000"/>
+    </ScalarVariable>
+    <!-- 82 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.velocity.y" valueReference="64" description="Velocity of the vehicle reference point along y, body or inertial axes (see vehicle.motionKind)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0" min="-1000" max="1000"/>
+    </ScalarVariable>
+    <!-- 83 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.velocity.z" valueReference="65" description="Velocity of the vehicle reference point along z, body or inertial axes (see vehicle.motionKind)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0" min="-1000" max="1000"/>
+    </ScalarVariable>
+    <!-- 84 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.attitude.yaw" valueReference="66" description="Vehicle heading (3-2-1 yaw); used only with vehicle.motionKind = inertialVelocity and vehicle.attitudeKind = eulerAngles" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0" min="-10000" max="10000"/>
+    </ScalarVariable>
+    <!-- 85 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.attitude.quaternion.w" valueReference="67" description="Attitude quaternion, scalar part: the rotation from body to inertial axes of `frame` (normalised; a norm below 0.5 keeps the last good attitude)" causality="input" variability="continuous">
+      <Real unit="1" start="1" min="-2" max="2"/>
+    </ScalarVariable>
+    <!-- 86 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.attitude.quaternion.x" valueReference="68" description="Attitude quaternion, x component (body to inertial)" causality="input" variability="continuous">
+      <Real unit="1" start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <!-- 87 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.attitude.quaternion.y" valueReference="69" description="Attitude quaternion, y component (body to inertial)" causality="input" variability="continuous">
+      <Real unit="1" start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <!-- 88 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.attitude.quaternion.z" valueReference="70" description="Attitude quaternion, z component (body to inertial)" causality="input" variability="continuous">
+      <Real unit="1" start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <!-- 89 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.eulerRate.roll" valueReference="71" description="Roll Euler-angle rate (3-2-1), used when vehicle.angularRateKind = eulerRates" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0" min="-50" max="50"/>
+    </ScalarVariable>
+    <!-- 90 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.eulerRate.pitch" valueReference="72" description="Pitch Euler-angle rate (3-2-1), used when vehicle.angularRateKind = eulerRates" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0" min="-50" max="50"/>
+    </ScalarVariable>
+    <!-- 91 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.eulerRate.yaw" valueReference="73" description="Yaw Euler-angle rate (3-2-1), used when vehicle.angularRateKind = eulerRates" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0" min="-50" max="50"/>
+    </ScalarVariable>
+    <!-- 92 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.angularAcceleration.x" valueReference="74" description="Vehicle body angular acceleration about x, used when vehicle.angularAccelerationKind = input" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0" min="-1000" max="1000"/>
+    </ScalarVariable>
+    <!-- 93 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.angularAcceleration.y" valueReference="75" description="Vehicle body angular acceleration about y, used when vehicle.angularAccelerationKind = input" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0" min="-1000" max="1000"/>
+    </ScalarVariable>
+    <!-- 94 (05-vehicle.xml) -->
+    <ScalarVariable name="vehicle.angularAcceleration.z" valueReference="76" description="Vehicle body angular acceleration about z, used when vehicle.angularAccelerationKind = input" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0" min="-1000" max="1000"/>
+    </ScalarVariable>
+    <!-- 95 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.specificForce.shape" valueReference="14" description="Shape of the specific-force scaling: 1 = linear clamp(K*u, +-limit); 2 = odd cubic K*u - K*u^3/(3*u_max^2) reaching limit with zero slope at u_max = 1.5*limit/K, saturated beyond [source: docs/algorithms.md 2.5 (Telban, Cardullo and Kelly cubic); default linear, calibration 9.1]" causality="parameter" variability="tunable" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
-    <!-- 68 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.specificForce.x.gain" valueReference="57" description="Scale factor K on the motion part of the specific force along vehicle x [source: calibration, K = 1 reproduces [P] Table 5 (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 96 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.specificForce.x.gain" valueReference="77" description="Scale factor K on the motion part of the specific force along vehicle x [source: calibration, K = 1 reproduces [P] Table 5 (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
-    <!-- 69 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.specificForce.y.gain" valueReference="58" description="Scale factor K on the motion part of the specific force along vehicle y [source: calibration, K = 1 as for x (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 97 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.specificForce.y.gain" valueReference="78" description="Scale factor K on the motion part of the specific force along vehicle y [source: calibration, K = 1 as for x (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
-    <!-- 70 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.specificForce.z.gain" valueReference="59" description="Scale factor K on the motion part of the specific force along vehicle z (the -g trim is not scaled) [source: calibration, K = 1 as for x (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 98 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.specificForce.z.gain" valueReference="79" description="Scale factor K on the motion part of the specific force along vehicle z (the -g trim is not scaled) [source: calibration, K = 1 as for x (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
-    <!-- 71 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.specificForce.x.limit" valueReference="60" description="Limit of the scaled specific-force motion along vehicle x [source: calibration: wide open by default (docs/algorithms.md 9.1, no scaling limit in [P])]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 99 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.specificForce.x.limit" valueReference="80" description="Limit of the scaled specific-force motion along vehicle x [source: calibration: wide open by default (docs/algorithms.md 9.1, no scaling limit in [P])]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="1000" min="0.000001"/>
     </ScalarVariable>
-    <!-- 72 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.specificForce.y.limit" valueReference="61" description="Limit of the scaled specific-force motion along vehicle y [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 100 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.specificForce.y.limit" valueReference="81" description="Limit of the scaled specific-force motion along vehicle y [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="1000" min="0.000001"/>
     </ScalarVariable>
-    <!-- 73 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.specificForce.z.limit" valueReference="62" description="Limit of the scaled specific-force motion along vehicle z [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 101 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.specificForce.z.limit" valueReference="82" description="Limit of the scaled specific-force motion along vehicle z [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="1000" min="0.000001"/>
     </ScalarVariable>
-    <!-- 74 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.angularRate.shape" valueReference="7" description="Shape of the angular-rate scaling: 1 = linear clamp(K*u, +-limit); 2 = odd cubic reaching limit with zero slope at u_max = 1.5*limit/K [source: docs/algorithms.md 2.5; default linear, calibration 9.1]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 102 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.angularRate.shape" valueReference="15" description="Shape of the angular-rate scaling: 1 = linear clamp(K*u, +-limit); 2 = odd cubic reaching limit with zero slope at u_max = 1.5*limit/K [source: docs/algorithms.md 2.5; default linear, calibration 9.1]" causality="parameter" variability="tunable" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
-    <!-- 75 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.angularRate.roll.gain" valueReference="63" description="Scale factor K on the vehicle roll rate (body x) [source: calibration, K = 1 (docs/algorithms.md 2.4, 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 103 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.angularRate.roll.gain" valueReference="83" description="Scale factor K on the vehicle roll rate (body x) [source: calibration, K = 1 (docs/algorithms.md 2.4, 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
-    <!-- 76 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.angularRate.pitch.gain" valueReference="64" description="Scale factor K on the vehicle pitch rate (body y) [source: calibration, K = 1 (docs/algorithms.md 2.4, 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 104 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.angularRate.pitch.gain" valueReference="84" description="Scale factor K on the vehicle pitch rate (body y) [source: calibration, K = 1 (docs/algorithms.md 2.4, 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
-    <!-- 77 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.angularRate.yaw.gain" valueReference="65" description="Scale factor K on the vehicle yaw rate (body z) [source: calibration, K = 1 (docs/algorithms.md 2.4, 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 105 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.angularRate.yaw.gain" valueReference="85" description="Scale factor K on the vehicle yaw rate (body z) [source: calibration, K = 1 (docs/algorithms.md 2.4, 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
-    <!-- 78 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.angularRate.roll.limit" valueReference="66" description="Limit of the scaled roll rate [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 106 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.angularRate.roll.limit" valueReference="86" description="Limit of the scaled roll rate [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="1000" min="0.000001"/>
     </ScalarVariable>
-    <!-- 79 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.angularRate.pitch.limit" valueReference="67" description="Limit of the scaled pitch rate [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 107 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.angularRate.pitch.limit" valueReference="87" description="Limit of the scaled pitch rate [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="1000" min="0.000001"/>
     </ScalarVariable>
-    <!-- 80 (10-classical.xml) -->
-    <ScalarVariable name="classical.scaling.angularRate.yaw.limit" valueReference="68" description="Limit of the scaled yaw rate [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 108 (10-classical.xml) -->
+    <ScalarVariable name="classical.scaling.angularRate.yaw.limit" valueReference="88" description="Limit of the scaled yaw rate [source: calibration: wide open by default (docs/algorithms.md 9.1)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="1000" min="0.000001"/>
     </ScalarVariable>
-    <!-- 81 (10-classical.xml) -->
-    <ScalarVariable name="classical.translation.zeta" valueReference="69" description="Damping of the translational high-pass HP_TR (all axes) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 109 (10-classical.xml) -->
+    <ScalarVariable name="classical.translation.zeta" valueReference="89" description="Damping of the translational high-pass HP_TR (all axes) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.75" min="0.000001"/>
     </ScalarVariable>
-    <!-- 82 (10-classical.xml) -->
-    <ScalarVariable name="classical.translation.omega" valueReference="70" description="Natural frequency of the translational high-pass HP_TR (all axes) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 110 (10-classical.xml) -->
+    <ScalarVariable name="classical.translation.omega" valueReference="90" description="Natural frequency of the translational high-pass HP_TR (all axes) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="1" min="0.000001"/>
     </ScalarVariable>
-    <!-- 83 (10-classical.xml) -->
+    <!-- 111 (10-classical.xml) -->
     <ScalarVariable name="classical.translation.thirdOrder" valueReference="3" description="Multiply HP_TR by s/(s + classical.translation.omegaB) so that a sustained acceleration returns the platform to its neutral position [source: docs/algorithms.md 2.1, 2.3; off in [P]]" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 84 (10-classical.xml) -->
-    <ScalarVariable name="classical.translation.omegaB" valueReference="71" description="Break frequency of the optional third-order term s/(s + omegaB) of HP_TR [source: inference, 0.1 to 0.5 rad/s typical (docs/algorithms.md 2.4)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 112 (10-classical.xml) -->
+    <ScalarVariable name="classical.translation.omegaB" valueReference="91" description="Break frequency of the optional third-order term s/(s + omegaB) of HP_TR [source: inference, 0.1 to 0.5 rad/s typical (docs/algorithms.md 2.4)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.2" min="0.000001"/>
     </ScalarVariable>
-    <!-- 85 (10-classical.xml) -->
-    <ScalarVariable name="classical.tilt.zeta" valueReference="72" description="Damping of the tilt-coordination low-pass LP (x and y) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 113 (10-classical.xml) -->
+    <ScalarVariable name="classical.tilt.zeta" valueReference="92" description="Damping of the tilt-coordination low-pass LP (x and y) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.75" min="0.000001"/>
     </ScalarVariable>
-    <!-- 86 (10-classical.xml) -->
-    <ScalarVariable name="classical.tilt.omega" valueReference="73" description="Natural frequency of the tilt-coordination low-pass LP (x and y) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 114 (10-classical.xml) -->
+    <ScalarVariable name="classical.tilt.omega" valueReference="93" description="Natural frequency of the tilt-coordination low-pass LP (x and y) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="1" min="0.000001"/>
     </ScalarVariable>
-    <!-- 87 (10-classical.xml) -->
-    <ScalarVariable name="classical.tilt.law" valueReference="8" description="Tilt from the low-passed specific force: 1 = small angle (theta = f_x/g, phi = -f_y/g); 2 = asin (theta = asin(f_x/g), phi = -asin(f_y/(g cos theta))); 3 = atan of [P] Eq. 4 (theta = atan(f_x/g), phi = -atan(f_y/g)) [source: docs/algorithms.md 1 and 9.1: small angle reproduces [P] Table 5 (calibration)]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 115 (10-classical.xml) -->
+    <ScalarVariable name="classical.tilt.law" valueReference="16" description="Tilt from the low-passed specific force: 1 = small angle (theta = f_x/g, phi = -f_y/g); 2 = asin (theta = asin(f_x/g), phi = -asin(f_y/(g cos theta))); 3 = atan of [P] Eq. 4 (theta = atan(f_x/g), phi = -atan(f_y/g)) [source: docs/algorithms.md 1 and 9.1: small angle reproduces [P] Table 5 (calibration)]" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
-    <!-- 88 (10-classical.xml) -->
-    <ScalarVariable name="classical.rotation.omega" valueReference="74" description="Break frequency of the rotational high-pass HP_RO (roll, pitch and yaw Euler rates) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 116 (10-classical.xml) -->
+    <ScalarVariable name="classical.rotation.omega" valueReference="94" description="Break frequency of the rotational high-pass HP_RO (roll, pitch and yaw Euler rates) [source: [P] Table 3]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="1" min="0.000001"/>
     </ScalarVariable>
-    <!-- 89 (20-cns.xml) -->
-    <ScalarVariable name="cns.canal.timeConstant" valueReference="75" description="Canal cupula time constant tau_d of the physical canal model s^2/((s+1/tau_d)(s+1/tau_a)) (Observer set: 5.7) [source: Rader, Oman and Merfeld 2009 Table 4; [P] Eq. 39 (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 117 (20-cns.xml) -->
+    <ScalarVariable name="cns.canal.timeConstant" valueReference="95" description="Canal cupula time constant tau_d of the physical canal model s^2/((s+1/tau_d)(s+1/tau_a)) (Observer set: 5.7) [source: Rader, Oman and Merfeld 2009 Table 4; [P] Eq. 39 (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="5.7" min="0.01"/>
     </ScalarVariable>
-    <!-- 90 (20-cns.xml) -->
-    <ScalarVariable name="cns.canal.adaptationTimeConstant" valueReference="76" description="Canal adaptation time constant tau_a of the physical canal model (Observer set: 80) [source: Rader, Oman and Merfeld 2009 Table 4; [P] Eq. 39 (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 118 (20-cns.xml) -->
+    <ScalarVariable name="cns.canal.adaptationTimeConstant" valueReference="96" description="Canal adaptation time constant tau_a of the physical canal model (Observer set: 80) [source: Rader, Oman and Merfeld 2009 Table 4; [P] Eq. 39 (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="80" min="0.01"/>
     </ScalarVariable>
-    <!-- 91 (20-cns.xml) -->
-    <ScalarVariable name="cns.canal.internalTimeConstant" valueReference="77" description="Time constant tau_hat of the internal canal model s/(s+1/tau_hat) (Observer set: 5.7, tau_hat = tau_d) [source: Rader, Oman and Merfeld 2009 Table 4; [P] Eq. 40 (docs/algorithms.md 5.1)]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 119 (20-cns.xml) -->
+    <ScalarVariable name="cns.canal.internalTimeConstant" valueReference="97" description="Time constant tau_hat of the internal canal model s/(s+1/tau_hat) (Observer set: 5.7, tau_hat = tau_d) [source: Rader, Oman and Merfeld 2009 Table 4; [P] Eq. 40 (docs/algorithms.md 5.1)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="5.7" min="0.01"/>
     </ScalarVariable>
-    <!-- 92 (20-cns.xml) -->
-    <ScalarVariable name="cns.canal.lowPassFrequency" valueReference="78" description="Corner frequency of an optional first-order low-pass on the physical canal signal; 0 = off as in [P] Eq. 39 (Observer set: 2) [source: [P] Eq. 39 (none); Observer code f_scc = 2 Hz (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 120 (20-cns.xml) -->
+    <ScalarVariable name="cns.canal.lowPassFrequency" valueReference="98" description="Corner frequency of an optional first-order low-pass on the physical canal signal; 0 = off as in [P] Eq. 39 (Observer set: 2) [source: [P] Eq. 39 (none); Observer code f_scc = 2 Hz (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="0" min="0" max="20"/>
     </ScalarVariable>
-    <!-- 93 (20-cns.xml) -->
-    <ScalarVariable name="cns.otolith.lowPassFrequency" valueReference="79" description="Corner frequency of an optional first-order low-pass on the otolith signal, physical and internal model alike; 0 = off (unity otolith as in [P] and Merfeld) (Observer set: 2) [source: [P] 3 (unity graviceptor); Observer code f_oto = 2 Hz (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 121 (20-cns.xml) -->
+    <ScalarVariable name="cns.otolith.lowPassFrequency" valueReference="99" description="Corner frequency of an optional first-order low-pass on the otolith signal, physical and internal model alike; 0 = off (unity otolith as in [P] and Merfeld) (Observer set: 2) [source: [P] 3 (unity graviceptor); Observer code f_oto = 2 Hz (docs/algorithms.md 5.2)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="0" min="0" max="20"/>
     </ScalarVariable>
-    <!-- 94 (20-cns.xml) -->
-    <ScalarVariable name="cns.gain.omega" valueReference="80" description="K_omega, gain of the canal error e_omega on the estimated angular velocity (Observer set: 8) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 122 (20-cns.xml) -->
+    <ScalarVariable name="cns.gain.omega" valueReference="100" description="K_omega, gain of the canal error e_omega on the estimated angular velocity (Observer set: 8) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="3" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 95 (20-cns.xml) -->
-    <ScalarVariable name="cns.gain.f" valueReference="81" description="K_f, gain of the GIF direction error e_f (rad) on the rotation of the estimated gravity (Observer set: 4) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 123 (20-cns.xml) -->
+    <ScalarVariable name="cns.gain.f" valueReference="101" description="K_f, gain of the GIF direction error e_f (rad) on the rotation of the estimated gravity (Observer set: 4) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" start="2" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 96 (20-cns.xml) -->
-    <ScalarVariable name="cns.gain.fOmega" valueReference="82" description="K_fomega, gain of the GIF direction error e_f (rad) on the estimated angular velocity (Observer set: 8) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 124 (20-cns.xml) -->
+    <ScalarVariable name="cns.gain.fOmega" valueReference="102" description="K_fomega, gain of the GIF direction error e_f (rad) on the estimated angular velocity (Observer set: 8) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" start="2" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 97 (20-cns.xml) -->
-    <ScalarVariable name="cns.gain.a" valueReference="83" description="K_a, gain of the otolith error e_a on the estimated acceleration, a_hat = K_a e_a; must be negative or 0 (Observer set: -4; the fitted RunObserver.m uses -0.5) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 125 (20-cns.xml) -->
+    <ScalarVariable name="cns.gain.a" valueReference="103" description="K_a, gain of the otolith error e_a on the estimated acceleration, a_hat = K_a e_a; must be negative or 0 (Observer set: -4; the fitted RunObserver.m uses -0.5) [source: Rader, Oman and Merfeld 2009 Table 4 (docs/algorithms.md 5.2)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="-2" min="-1000" max="0"/>
     </ScalarVariable>
-    <!-- 98 (20-cns.xml) -->
-    <ScalarVariable name="cns.vor.velocityTimeConstant" valueReference="84" description="Time constant tau_v of the leaky integration of the estimated acceleration into the velocity of the translational VOR [source: [P] 3, 0.1 s (docs/algorithms.md 5.3)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 126 (20-cns.xml) -->
+    <ScalarVariable name="cns.vor.velocityTimeConstant" valueReference="104" description="Time constant tau_v of the leaky integration of the estimated acceleration into the velocity of the translational VOR [source: [P] 3, 0.1 s (docs/algorithms.md 5.3)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" start="0.1" min="0.001"/>
     </ScalarVariable>
-    <!-- 99 (20-cns.xml) -->
-    <ScalarVariable name="cns.vor.translationalGain" valueReference="85" description="Gain of the translational VOR v_hat x p_hat; 1 as in [P], about 0.6 is the measured human compensation gain (Liao et al. 2009) [source: [P] 3 (gain 1); Liao et al. 2009 Ann NY Acad Sci 1164:68-75 for 0.6 (docs/algorithms.md 5.3)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 127 (20-cns.xml) -->
+    <ScalarVariable name="cns.vor.translationalGain" valueReference="105" description="Gain of the translational VOR v_hat x p_hat; 1 as in [P], about 0.6 is the measured human compensation gain (Liao et al. 2009) [source: [P] 3 (gain 1); Liao et al. 2009 Ann NY Acad Sci 1164:68-75 for 0.6 (docs/algorithms.md 5.3)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0" max="10"/>
     </ScalarVariable>
-    <!-- 100 (20-cns.xml) -->
-    <ScalarVariable name="cns.headOffset.x" valueReference="86" description="Driver head position relative to the platform motion reference point, along platform body x, in the axes chosen by frame [source: docs/algorithms.md 6 (r); 0 = head at the reference point]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 128 (20-cns.xml) -->
+    <ScalarVariable name="cns.headOffset.x" valueReference="106" description="Driver head position relative to the platform motion reference point, along platform body x, in the axes chosen by frame [source: docs/algorithms.md 6 (r); 0 = head at the reference point]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- 101 (20-cns.xml) -->
-    <ScalarVariable name="cns.headOffset.y" valueReference="87" description="Driver head position relative to the platform motion reference point, along platform body y, in the axes chosen by frame [source: docs/algorithms.md 6 (r); 0 = head at the reference point]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 129 (20-cns.xml) -->
+    <ScalarVariable name="cns.headOffset.y" valueReference="107" description="Driver head position relative to the platform motion reference point, along platform body y, in the axes chosen by frame [source: docs/algorithms.md 6 (r); 0 = head at the reference point]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- 102 (20-cns.xml) -->
-    <ScalarVariable name="cns.headOffset.z" valueReference="88" description="Driver head position relative to the platform motion reference point, along platform body z, in the axes chosen by frame [source: docs/algorithms.md 6 (r); 0 = head at the reference point]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 130 (20-cns.xml) -->
+    <ScalarVariable name="cns.headOffset.z" valueReference="108" description="Driver head position relative to the platform motion reference point, along platform body z, in the axes chosen by frame [source: docs/algorithms.md 6 (r); 0 = head at the reference point]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0" min="-10" max="10"/>
-    </ScalarVariable>
-    <!-- 103 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.d" valueReference="89" description="d_x: velocity feedback of the surge filter S&apos;&apos;=lambda a_I - d S&apos; - e S, [P] Eq. 7 [source: [P] Table 3 (zeta 0.75, omega_n 1 rad/s), d = 2 zeta omega_n (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="1.5" min="0"/>
-    </ScalarVariable>
-    <!-- 104 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.e" valueReference="90" description="e_x: position feedback of the surge filter, [P] Eq. 7 [source: [P] Table 3 (omega_n 1 rad/s), e = omega_n^2 (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 105 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.w1" valueReference="91" description="W_x1: weight of the pitch-rate error (rate_A - rate_S)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 106 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.w2" valueReference="92" description="W_x2: weight of the surge velocity squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 107 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.w3" valueReference="93" description="W_x3: weight of the surge position squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 108 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.w4" valueReference="94" description="W_x4: weight of the simulator pitch rate squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 109 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.w5" valueReference="95" description="W_x5: weight of the simulator pitch angle squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 110 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.w6" valueReference="96" description="W_x6: weight of (lambda_x - P_lambda)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 111 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.w7" valueReference="97" description="W_x7: weight of (gamma_x - P_gamma)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 112 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.w8" valueReference="98" description="W_x8: weight of (delta_x - P_delta)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 113 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.rho" valueReference="99" description="rho_x: workspace weight multiplying W_x2..W_x5 in J_x, [P] Eq. 9 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 114 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.gain.lambda" valueReference="100" description="G_lambdax: steepest-descent gain of the translational scale lambda_x, [P] Eq. 10 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 115 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.gain.gamma" valueReference="101" description="G_gammax: steepest-descent gain of the tilt gain gamma_x, [P] Eq. 11 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 116 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.gain.delta" valueReference="102" description="G_deltax: steepest-descent gain of the rotational scale delta_x, [P] Eq. 12 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 117 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.initial.lambda" valueReference="103" description="P_lambda: initial value of lambda_x and its reference in J_x, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 118 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.initial.gamma" valueReference="104" description="P_gamma: initial value of the tilt gain gamma_x (tilt rate per m/s2 of inertial specific force) and its reference in J_x, [P] Eq. 9 [source: calibrated to [P] Table 5, docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s/m" displayUnit="deg.s/m" start="2" min="0"/>
-    </ScalarVariable>
-    <!-- 119 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.initial.delta" valueReference="105" description="P_delta: initial value of delta_x and its reference in J_x, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0" max="1"/>
-    </ScalarVariable>
-    <!-- 120 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.d" valueReference="106" description="d_y: velocity feedback of the sway filter S&apos;&apos;=lambda a_I - d S&apos; - e S, [P] Eq. 7 [source: [P] Table 3 (zeta 0.75, omega_n 1 rad/s), d = 2 zeta omega_n (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="1.5" min="0"/>
-    </ScalarVariable>
-    <!-- 121 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.e" valueReference="107" description="e_y: position feedback of the sway filter, [P] Eq. 7 [source: [P] Table 3 (omega_n 1 rad/s), e = omega_n^2 (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 122 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.w1" valueReference="108" description="W_y1: weight of the roll-rate error (rate_A - rate_S)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 123 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.w2" valueReference="109" description="W_y2: weight of the sway velocity squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 124 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.w3" valueReference="110" description="W_y3: weight of the sway position squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 125 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.w4" valueReference="111" description="W_y4: weight of the simulator roll rate squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 126 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.w5" valueReference="112" description="W_y5: weight of the simulator roll angle squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 127 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.w6" valueReference="113" description="W_y6: weight of (lambda_y - P_lambda)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 128 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.w7" valueReference="114" description="W_y7: weight of (gamma_y - P_gamma)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 129 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.w8" valueReference="115" description="W_y8: weight of (delta_y - P_delta)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 130 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.rho" valueReference="116" description="rho_y: workspace weight multiplying W_y2..W_y5 in J_y, [P] Eq. 9 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 131 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.gain.lambda" valueReference="117" description="G_lambday: steepest-descent gain of the translational scale lambda_y, [P] Eq. 10 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="adaptive.x.d" valueReference="109" description="d_x: velocity feedback of the surge filter S&apos;&apos;=lambda a_I - d S&apos; - e S, [P] Eq. 7 [source: [P] Table 3 (zeta 0.75, omega_n 1 rad/s), d = 2 zeta omega_n (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="1.5" min="0"/>
     </ScalarVariable>
     <!-- 132 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.gain.gamma" valueReference="118" description="G_gammay: steepest-descent gain of the tilt gain gamma_y, [P] Eq. 11 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="adaptive.x.e" valueReference="110" description="e_x: position feedback of the surge filter, [P] Eq. 7 [source: [P] Table 3 (omega_n 1 rad/s), e = omega_n^2 (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="1" min="0"/>
     </ScalarVariable>
     <!-- 133 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.gain.delta" valueReference="119" description="G_deltay: steepest-descent gain of the rotational scale delta_y, [P] Eq. 12 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adaptive.x.w1" valueReference="111" description="W_x1: weight of the pitch-rate error (rate_A - rate_S)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 134 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.initial.lambda" valueReference="120" description="P_lambda: initial value of lambda_y and its reference in J_y, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="adaptive.x.w2" valueReference="112" description="W_x2: weight of the surge velocity squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 135 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.initial.gamma" valueReference="121" description="P_gamma: initial value of the tilt gain gamma_y (tilt rate per m/s2 of inertial specific force) and its reference in J_y, [P] Eq. 9 [source: calibrated to [P] Table 5, docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s/m" displayUnit="deg.s/m" start="2" min="0"/>
+    <ScalarVariable name="adaptive.x.w3" valueReference="113" description="W_x3: weight of the surge position squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 136 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.initial.delta" valueReference="122" description="P_delta: initial value of delta_y and its reference in J_y, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0" max="1"/>
+    <ScalarVariable name="adaptive.x.w4" valueReference="114" description="W_x4: weight of the simulator pitch rate squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 137 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.yaw.k1" valueReference="123" description="k_psi1: feedback of the yaw-angle integral, psi&apos;_S = delta_psi psi&apos;_A - k_psi1 int(psi_S) - k_psi2 psi_S, [P] Eq. 13 [source: docs/algorithms.md §3.3 (inference, no source found)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" start="0.1" min="0"/>
+    <ScalarVariable name="adaptive.x.w5" valueReference="115" description="W_x5: weight of the simulator pitch angle squared in J_x (times rho_x), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 138 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.yaw.k2" valueReference="124" description="k_psi2: feedback of the yaw angle, [P] Eq. 13 [source: docs/algorithms.md §3.3 (inference, no source found)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="1" min="0"/>
+    <ScalarVariable name="adaptive.x.w6" valueReference="116" description="W_x6: weight of (lambda_x - P_lambda)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 139 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.yaw.w1" valueReference="125" description="W_psi1: weight of the simulator yaw rate squared in J_psi (times rho_psi), [P] Eq. 14 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adaptive.x.w7" valueReference="117" description="W_x7: weight of (gamma_x - P_gamma)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 140 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.yaw.w2" valueReference="126" description="W_psi2: weight of the simulator yaw angle squared in J_psi (times rho_psi), [P] Eq. 14 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adaptive.x.w8" valueReference="118" description="W_x8: weight of (delta_x - P_delta)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 141 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.yaw.w3" valueReference="127" description="W_psi3: weight of (delta_psi - P_psi)^2 in J_psi, [P] Eq. 14 [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adaptive.x.rho" valueReference="119" description="rho_x: workspace weight multiplying W_x2..W_x5 in J_x, [P] Eq. 9 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 142 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.yaw.rho" valueReference="128" description="rho_psi: workspace weight multiplying W_psi1, W_psi2 in J_psi, [P] Eq. 14 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adaptive.x.gain.lambda" valueReference="120" description="G_lambdax: steepest-descent gain of the translational scale lambda_x, [P] Eq. 10 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 143 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.yaw.gain.delta" valueReference="129" description="G_delta_psi: steepest-descent gain of the yaw scale delta_psi, [P] Eq. 15 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adaptive.x.gain.gamma" valueReference="121" description="G_gammax: steepest-descent gain of the tilt gain gamma_x, [P] Eq. 11 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 144 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.yaw.initial.delta" valueReference="130" description="P_psi: initial value of delta_psi and its reference in J_psi, [P] Eq. 14 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0" max="1"/>
+    <ScalarVariable name="adaptive.x.gain.delta" valueReference="122" description="G_deltax: steepest-descent gain of the rotational scale delta_x, [P] Eq. 12 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 145 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.z.k1" valueReference="131" description="k_z1: feedback of the heave-position integral, S&apos;&apos;_z = lambda_z a_I^z - k_z1 int(S_z) - k_z2 S_z - k_z3 S&apos;_z, [P] Eq. 16 [source: docs/algorithms.md §3.3 and §9.2, reproduces [P] Table 5 heave (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s3" start="0" min="0"/>
+    <ScalarVariable name="adaptive.x.initial.lambda" valueReference="123" description="P_lambda: initial value of lambda_x and its reference in J_x, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 146 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.z.k2" valueReference="132" description="k_z2: feedback of the heave position, [P] Eq. 16 [source: docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" start="1" min="0"/>
+    <ScalarVariable name="adaptive.x.initial.gamma" valueReference="124" description="P_gamma: initial value of the tilt gain gamma_x (tilt rate per m/s2 of inertial specific force) and its reference in J_x, [P] Eq. 9 [source: calibrated to [P] Table 5, docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" displayUnit="deg.s/m" start="2" min="0"/>
     </ScalarVariable>
     <!-- 147 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.z.k3" valueReference="133" description="k_z3: feedback of the heave velocity, [P] Eq. 16 [source: docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="1.5" min="0"/>
+    <ScalarVariable name="adaptive.x.initial.delta" valueReference="125" description="P_delta: initial value of delta_x and its reference in J_x, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0" max="1"/>
     </ScalarVariable>
     <!-- 148 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.z.w1" valueReference="134" description="W_z1: weight of the heave velocity squared in J_z (times rho_z), [P] Eq. 17 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="adaptive.y.d" valueReference="126" description="d_y: velocity feedback of the sway filter S&apos;&apos;=lambda a_I - d S&apos; - e S, [P] Eq. 7 [source: [P] Table 3 (zeta 0.75, omega_n 1 rad/s), d = 2 zeta omega_n (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="1.5" min="0"/>
     </ScalarVariable>
     <!-- 149 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.z.w2" valueReference="135" description="W_z2: weight of the heave position squared in J_z (times rho_z), [P] Eq. 17 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="adaptive.y.e" valueReference="127" description="e_y: position feedback of the sway filter, [P] Eq. 7 [source: [P] Table 3 (omega_n 1 rad/s), e = omega_n^2 (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="1" min="0"/>
     </ScalarVariable>
     <!-- 150 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.z.w3" valueReference="136" description="W_z3: weight of (lambda_z - P_z)^2 in J_z, [P] Eq. 17 (read lambda_z for delta_z) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adaptive.y.w1" valueReference="128" description="W_y1: weight of the roll-rate error (rate_A - rate_S)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 151 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.z.rho" valueReference="137" description="rho_z: workspace weight multiplying W_z1, W_z2 in J_z, [P] Eq. 17 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adaptive.y.w2" valueReference="129" description="W_y2: weight of the sway velocity squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 152 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.z.gain.lambda" valueReference="138" description="G_lambda_z: steepest-descent gain of the heave scale lambda_z, [P] Eq. 18 (0: lambda_z frozen at P_z) [source: docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0" min="0"/>
+    <ScalarVariable name="adaptive.y.w3" valueReference="130" description="W_y3: weight of the sway position squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 153 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.z.initial.lambda" valueReference="139" description="P_z: initial value of lambda_z and its reference in J_z, [P] Eq. 17 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="adaptive.y.w4" valueReference="131" description="W_y4: weight of the simulator roll rate squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 154 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.bound.lambdaMax" valueReference="140" description="Upper bound of the translational scales lambda_x, lambda_y, lambda_z (lower bound 0) [source: calibration, docs/algorithms.md §3.1 and §10 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="2" min="0"/>
+    <ScalarVariable name="adaptive.y.w5" valueReference="132" description="W_y5: weight of the simulator roll angle squared in J_y (times rho_y), [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 155 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.bound.gammaMax" valueReference="141" description="Upper bound of the tilt gains gamma_x, gamma_y (lower bound 0); the deltas are bounded to [0, 1] [source: calibration, docs/algorithms.md §3.1 and §10 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad.s/m" displayUnit="deg.s/m" start="5" min="0"/>
+    <ScalarVariable name="adaptive.y.w6" valueReference="133" description="W_y6: weight of (lambda_y - P_lambda)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 156 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.bound.sweepTime" valueReference="142" description="Shortest time in which an adaptive parameter may cross its whole range: |dp/dt| is clamped to (p_max - p_min)/sweepTime, a guard against blow-up under violent inputs [source: calibration, docs/algorithms.md §10 (inference); above the step4 adaptation rates]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" start="0.02" min="0"/>
+    <ScalarVariable name="adaptive.y.w7" valueReference="134" description="W_y7: weight of (gamma_y - P_gamma)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 157 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.bound.tiltMax" valueReference="143" description="Largest simulator roll and pitch angle the adaptive washout commands (keeps the Euler rates far from the 90 deg singularity) [source: calibration, docs/algorithms.md §2.2 (inference)]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adaptive.y.w8" valueReference="135" description="W_y8: weight of (delta_y - P_delta)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 158 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.y.rho" valueReference="136" description="rho_y: workspace weight multiplying W_y2..W_y5 in J_y, [P] Eq. 9 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 159 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.y.gain.lambda" valueReference="137" description="G_lambday: steepest-descent gain of the translational scale lambda_y, [P] Eq. 10 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 160 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.y.gain.gamma" valueReference="138" description="G_gammay: steepest-descent gain of the tilt gain gamma_y, [P] Eq. 11 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 161 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.y.gain.delta" valueReference="139" description="G_deltay: steepest-descent gain of the rotational scale delta_y, [P] Eq. 12 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 162 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.y.initial.lambda" valueReference="140" description="P_lambda: initial value of lambda_y and its reference in J_y, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 163 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.y.initial.gamma" valueReference="141" description="P_gamma: initial value of the tilt gain gamma_y (tilt rate per m/s2 of inertial specific force) and its reference in J_y, [P] Eq. 9 [source: calibrated to [P] Table 5, docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" displayUnit="deg.s/m" start="2" min="0"/>
+    </ScalarVariable>
+    <!-- 164 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.y.initial.delta" valueReference="142" description="P_delta: initial value of delta_y and its reference in J_y, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- 165 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.yaw.k1" valueReference="143" description="k_psi1: feedback of the yaw-angle integral, psi&apos;_S = delta_psi psi&apos;_A - k_psi1 int(psi_S) - k_psi2 psi_S, [P] Eq. 13 [source: docs/algorithms.md §3.3 (inference, no source found)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="0.1" min="0"/>
+    </ScalarVariable>
+    <!-- 166 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.yaw.k2" valueReference="144" description="k_psi2: feedback of the yaw angle, [P] Eq. 13 [source: docs/algorithms.md §3.3 (inference, no source found)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 167 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.yaw.w1" valueReference="145" description="W_psi1: weight of the simulator yaw rate squared in J_psi (times rho_psi), [P] Eq. 14 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 168 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.yaw.w2" valueReference="146" description="W_psi2: weight of the simulator yaw angle squared in J_psi (times rho_psi), [P] Eq. 14 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 169 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.yaw.w3" valueReference="147" description="W_psi3: weight of (delta_psi - P_psi)^2 in J_psi, [P] Eq. 14 [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 170 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.yaw.rho" valueReference="148" description="rho_psi: workspace weight multiplying W_psi1, W_psi2 in J_psi, [P] Eq. 14 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 171 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.yaw.gain.delta" valueReference="149" description="G_delta_psi: steepest-descent gain of the yaw scale delta_psi, [P] Eq. 15 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 172 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.yaw.initial.delta" valueReference="150" description="P_psi: initial value of delta_psi and its reference in J_psi, [P] Eq. 14 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- 173 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.z.k1" valueReference="151" description="k_z1: feedback of the heave-position integral, S&apos;&apos;_z = lambda_z a_I^z - k_z1 int(S_z) - k_z2 S_z - k_z3 S&apos;_z, [P] Eq. 16 [source: docs/algorithms.md §3.3 and §9.2, reproduces [P] Table 5 heave (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s3" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- 174 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.z.k2" valueReference="152" description="k_z2: feedback of the heave position, [P] Eq. 16 [source: docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 175 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.z.k3" valueReference="153" description="k_z3: feedback of the heave velocity, [P] Eq. 16 [source: docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="1.5" min="0"/>
+    </ScalarVariable>
+    <!-- 176 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.z.w1" valueReference="154" description="W_z1: weight of the heave velocity squared in J_z (times rho_z), [P] Eq. 17 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 177 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.z.w2" valueReference="155" description="W_z2: weight of the heave position squared in J_z (times rho_z), [P] Eq. 17 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 178 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.z.w3" valueReference="156" description="W_z3: weight of (lambda_z - P_z)^2 in J_z, [P] Eq. 17 (read lambda_z for delta_z) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 179 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.z.rho" valueReference="157" description="rho_z: workspace weight multiplying W_z1, W_z2 in J_z, [P] Eq. 17 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 180 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.z.gain.lambda" valueReference="158" description="G_lambda_z: steepest-descent gain of the heave scale lambda_z, [P] Eq. 18 (0: lambda_z frozen at P_z) [source: docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- 181 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.z.initial.lambda" valueReference="159" description="P_z: initial value of lambda_z and its reference in J_z, [P] Eq. 17 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 182 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.bound.lambdaMax" valueReference="160" description="Upper bound of the translational scales lambda_x, lambda_y, lambda_z (lower bound 0) [source: calibration, docs/algorithms.md §3.1 and §10 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="2" min="0"/>
+    </ScalarVariable>
+    <!-- 183 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.bound.gammaMax" valueReference="161" description="Upper bound of the tilt gains gamma_x, gamma_y (lower bound 0); the deltas are bounded to [0, 1] [source: calibration, docs/algorithms.md §3.1 and §10 (inference)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad.s/m" displayUnit="deg.s/m" start="5" min="0"/>
+    </ScalarVariable>
+    <!-- 184 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.bound.sweepTime" valueReference="162" description="Shortest time in which an adaptive parameter may cross its whole range: |dp/dt| is clamped to (p_max - p_min)/sweepTime, a guard against blow-up under violent inputs [source: calibration, docs/algorithms.md §10 (inference); above the step4 adaptation rates]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.02" min="0"/>
+    </ScalarVariable>
+    <!-- 185 (30-adaptive.xml) -->
+    <ScalarVariable name="adaptive.bound.tiltMax" valueReference="163" description="Largest simulator roll and pitch angle the adaptive washout commands (keeps the Euler rates far from the 90 deg singularity) [source: calibration, docs/algorithms.md §2.2 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.0471975511965976" min="0" max="1.5"/>
     </ScalarVariable>
-    <!-- 158 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.Q.canal" valueReference="144" description="Weight Q on the squared pitch canal perception error (threshold multiples) [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="5" min="0"/>
-    </ScalarVariable>
-    <!-- 159 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.Q.otolith" valueReference="145" description="Weight Q on the squared surge (x) otolith perception error (threshold multiples) [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 160 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.R.tiltRate" valueReference="146" description="Weight R on the squared platform pitch rate (rad/s)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 161 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.R.acceleration" valueReference="147" description="Weight R on the squared platform surge (x) acceleration (m/s2)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="3" min="0"/>
-    </ScalarVariable>
-    <!-- 162 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.Rd.integral" valueReference="148" description="Weight R_d on the squared time integral of the platform surge (x) position (m.s)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1" min="0"/>
-    </ScalarVariable>
-    <!-- 163 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.Rd.position" valueReference="149" description="Weight R_d on the squared platform surge (x) position (m)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="3" min="0"/>
-    </ScalarVariable>
-    <!-- 164 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.Rd.velocity" valueReference="150" description="Weight R_d on the squared platform surge (x) velocity (m/s)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 165 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.gamma.tiltRate" valueReference="151" description="Break frequency gamma_1 of the input-noise filter of the vehicle pitch rate, [P] Eq. 26 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.3" min="0"/>
-    </ScalarVariable>
-    <!-- 166 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.gamma.acceleration" valueReference="152" description="Break frequency gamma_2 of the input-noise filter of the vehicle surge (x) specific force, [P] Eq. 26 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.3" min="0"/>
-    </ScalarVariable>
-    <!-- 167 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.canal.threshold" valueReference="153" description="Perception threshold of the pitch canal; the canal gain is G_SCC = 1/threshold = 28.6479 per rad/s [source: [P] Table 4: 2 deg/s, G_SCC = 28.6479 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.03490658503988659" min="0"/>
-    </ScalarVariable>
-    <!-- 168 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.canal.tau1" valueReference="154" description="Long (cupula) time constant tau_1 of the pitch canal [source: [P] Table 4: 5.73 (the Pitch/Surge column&apos;s 5.37 is a typo, docs/algorithms.md 9.5)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="5.73" min="0"/>
-    </ScalarVariable>
-    <!-- 169 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.canal.tau2" valueReference="155" description="Short time constant tau_2 of the pitch canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.005" min="0"/>
-    </ScalarVariable>
-    <!-- 170 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.canal.tauAdaptation" valueReference="156" description="Adaptation time constant tau_a of the pitch canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="80" min="0"/>
-    </ScalarVariable>
-    <!-- 171 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.canal.tauLead" valueReference="157" description="Lead (rate-sensitivity) time constant tau_L of the pitch canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.06" min="0"/>
-    </ScalarVariable>
-    <!-- 172 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.otolith.gain" valueReference="158" description="Mid-band gain K = G_OTO/B_1 of the surge (x) otolith, per m/s2 (0.8/threshold, threshold 0.17 m/s2) [source: [P] Table 4: G_OTO = 4.71*B_1 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m" start="4.71" min="0"/>
-    </ScalarVariable>
-    <!-- 173 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.otolith.kPrime" valueReference="159" description="Factor K&apos;_OTO of the surge (x) otolith gain (multiplies the gain) [source: [P] Table 4 prints 0.0032, which makes the otolith error negligible and the design produce no motion; set to 1 (inference, docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 174 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.otolith.a0" valueReference="160" description="Zero A_0 of the surge (x) otolith (10 s lead) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.1" min="0"/>
-    </ScalarVariable>
-    <!-- 175 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.otolith.b0" valueReference="161" description="Slow pole B_0 of the surge (x) otolith (5 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.2" min="0"/>
-    </ScalarVariable>
-    <!-- 176 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.pitch.otolith.b1" valueReference="162" description="Fast pole B_1 of the surge (x) otolith (0.016 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="62.5" min="0"/>
-    </ScalarVariable>
-    <!-- 177 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.Q.canal" valueReference="163" description="Weight Q on the squared roll canal perception error (threshold multiples) [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="5" min="0"/>
-    </ScalarVariable>
-    <!-- 178 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.Q.otolith" valueReference="164" description="Weight Q on the squared sway (y) otolith perception error (threshold multiples) [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 179 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.R.tiltRate" valueReference="165" description="Weight R on the squared platform roll rate (rad/s)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 180 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.R.acceleration" valueReference="166" description="Weight R on the squared platform sway (y) acceleration (m/s2)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="3" min="0"/>
-    </ScalarVariable>
-    <!-- 181 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.Rd.integral" valueReference="167" description="Weight R_d on the squared time integral of the platform sway (y) position (m.s)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1" min="0"/>
-    </ScalarVariable>
-    <!-- 182 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.Rd.position" valueReference="168" description="Weight R_d on the squared platform sway (y) position (m)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="3" min="0"/>
-    </ScalarVariable>
-    <!-- 183 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.Rd.velocity" valueReference="169" description="Weight R_d on the squared platform sway (y) velocity (m/s)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 184 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.gamma.tiltRate" valueReference="170" description="Break frequency gamma_1 of the input-noise filter of the vehicle roll rate, [P] Eq. 26 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.3" min="0"/>
-    </ScalarVariable>
-    <!-- 185 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.gamma.acceleration" valueReference="171" description="Break frequency gamma_2 of the input-noise filter of the vehicle sway (y) specific force, [P] Eq. 26 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.3" min="0"/>
-    </ScalarVariable>
     <!-- 186 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.canal.threshold" valueReference="172" description="Perception threshold of the roll canal; the canal gain is G_SCC = 1/threshold = 28.6479 per rad/s [source: [P] Table 4: 2 deg/s, G_SCC = 28.6479 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.03490658503988659" min="0"/>
+    <ScalarVariable name="optimal.pitch.Q.canal" valueReference="164" description="Weight Q on the squared pitch canal perception error (threshold multiples) [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="5" min="0"/>
     </ScalarVariable>
     <!-- 187 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.canal.tau1" valueReference="173" description="Long (cupula) time constant tau_1 of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="5.73" min="0"/>
+    <ScalarVariable name="optimal.pitch.Q.otolith" valueReference="165" description="Weight Q on the squared surge (x) otolith perception error (threshold multiples) [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 188 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.canal.tau2" valueReference="174" description="Short time constant tau_2 of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.005" min="0"/>
+    <ScalarVariable name="optimal.pitch.R.tiltRate" valueReference="166" description="Weight R on the squared platform pitch rate (rad/s)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 189 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.canal.tauAdaptation" valueReference="175" description="Adaptation time constant tau_a of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="80" min="0"/>
+    <ScalarVariable name="optimal.pitch.R.acceleration" valueReference="167" description="Weight R on the squared platform surge (x) acceleration (m/s2)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="3" min="0"/>
     </ScalarVariable>
     <!-- 190 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.canal.tauLead" valueReference="176" description="Lead (rate-sensitivity) time constant tau_L of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.06" min="0"/>
+    <ScalarVariable name="optimal.pitch.Rd.integral" valueReference="168" description="Weight R_d on the squared time integral of the platform surge (x) position (m.s)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0"/>
     </ScalarVariable>
     <!-- 191 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.otolith.gain" valueReference="177" description="Mid-band gain K = G_OTO/B_1 of the sway (y) otolith, per m/s2 (0.8/threshold, threshold 0.17 m/s2) [source: [P] Table 4: G_OTO = 4.71*B_1 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m" start="4.71" min="0"/>
+    <ScalarVariable name="optimal.pitch.Rd.position" valueReference="169" description="Weight R_d on the squared platform surge (x) position (m)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="3" min="0"/>
     </ScalarVariable>
     <!-- 192 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.otolith.kPrime" valueReference="178" description="Factor K&apos;_OTO of the sway (y) otolith gain (multiplies the gain) [source: [P] Table 4 prints 0.0032, which makes the otolith error negligible and the design produce no motion; set to 1 (inference, docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="optimal.pitch.Rd.velocity" valueReference="170" description="Weight R_d on the squared platform surge (x) velocity (m/s)^2 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 193 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.otolith.a0" valueReference="179" description="Zero A_0 of the sway (y) otolith (10 s lead) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.1" min="0"/>
-    </ScalarVariable>
-    <!-- 194 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.otolith.b0" valueReference="180" description="Slow pole B_0 of the sway (y) otolith (5 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.2" min="0"/>
-    </ScalarVariable>
-    <!-- 195 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.roll.otolith.b1" valueReference="181" description="Fast pole B_1 of the sway (y) otolith (0.016 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="62.5" min="0"/>
-    </ScalarVariable>
-    <!-- 196 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.yaw.Q.canal" valueReference="182" description="Weight Q on the squared yaw canal perception error (threshold multiples) [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="5" min="0"/>
-    </ScalarVariable>
-    <!-- 197 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.yaw.R.rate" valueReference="183" description="Weight R on the squared platform yaw rate (rad/s)^2 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
-    </ScalarVariable>
-    <!-- 198 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.yaw.Rd.integral" valueReference="184" description="Weight R_d on the squared time integral of the platform yaw angle (rad.s)^2 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1" min="0"/>
-    </ScalarVariable>
-    <!-- 199 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.yaw.Rd.angle" valueReference="185" description="Weight R_d on the squared platform yaw angle (rad)^2 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="3" min="0"/>
-    </ScalarVariable>
-    <!-- 200 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.yaw.gamma.rate" valueReference="186" description="Break frequency of the input-noise filter of the vehicle yaw rate, [P] Eq. 26 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="optimal.pitch.gamma.tiltRate" valueReference="171" description="Break frequency gamma_1 of the input-noise filter of the vehicle pitch rate, [P] Eq. 26 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3" min="0"/>
     </ScalarVariable>
-    <!-- 201 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.yaw.canal.threshold" valueReference="187" description="Perception threshold of the yaw canal; the canal gain is G_SCC = 1/threshold = 35.8099 per rad/s [source: [P] Table 4: 1.6 deg/s, G_SCC = 35.8099 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.027925268031909273" min="0"/>
+    <!-- 194 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.gamma.acceleration" valueReference="172" description="Break frequency gamma_2 of the input-noise filter of the vehicle surge (x) specific force, [P] Eq. 26 [source: calibration, docs/algorithms.md 4.3 and 9.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.3" min="0"/>
     </ScalarVariable>
-    <!-- 202 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.yaw.canal.tau1" valueReference="188" description="Long (cupula) time constant tau_1 of the yaw canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 195 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.canal.threshold" valueReference="173" description="Perception threshold of the pitch canal; the canal gain is G_SCC = 1/threshold = 28.6479 per rad/s [source: [P] Table 4: 2 deg/s, G_SCC = 28.6479 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.03490658503988659" min="0"/>
+    </ScalarVariable>
+    <!-- 196 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.canal.tau1" valueReference="174" description="Long (cupula) time constant tau_1 of the pitch canal [source: [P] Table 4: 5.73 (the Pitch/Surge column&apos;s 5.37 is a typo, docs/algorithms.md 9.5)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="5.73" min="0"/>
     </ScalarVariable>
-    <!-- 203 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.yaw.canal.tau2" valueReference="189" description="Short time constant tau_2 of the yaw canal [source: [P] Table 4: 0.005 (the 0.05 printed is a typo, docs/algorithms.md 9.5)]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 197 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.canal.tau2" valueReference="175" description="Short time constant tau_2 of the pitch canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.005" min="0"/>
     </ScalarVariable>
-    <!-- 204 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.yaw.canal.tauAdaptation" valueReference="190" description="Adaptation time constant tau_a of the yaw canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 198 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.canal.tauAdaptation" valueReference="176" description="Adaptation time constant tau_a of the pitch canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="80" min="0"/>
     </ScalarVariable>
-    <!-- 205 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.yaw.canal.tauLead" valueReference="191" description="Lead (rate-sensitivity) time constant tau_L of the yaw canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 199 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.canal.tauLead" valueReference="177" description="Lead (rate-sensitivity) time constant tau_L of the pitch canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.06" min="0"/>
     </ScalarVariable>
+    <!-- 200 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.otolith.gain" valueReference="178" description="Mid-band gain K = G_OTO/B_1 of the surge (x) otolith, per m/s2 (0.8/threshold, threshold 0.17 m/s2) [source: [P] Table 4: G_OTO = 4.71*B_1 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m" start="4.71" min="0"/>
+    </ScalarVariable>
+    <!-- 201 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.otolith.kPrime" valueReference="179" description="Factor K&apos;_OTO of the surge (x) otolith gain (multiplies the gain) [source: [P] Table 4 prints 0.0032, which makes the otolith error negligible and the design produce no motion; set to 1 (inference, docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 202 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.otolith.a0" valueReference="180" description="Zero A_0 of the surge (x) otolith (10 s lead) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.1" min="0"/>
+    </ScalarVariable>
+    <!-- 203 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.otolith.b0" valueReference="181" description="Slow pole B_0 of the surge (x) otolith (5 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.2" min="0"/>
+    </ScalarVariable>
+    <!-- 204 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.pitch.otolith.b1" valueReference="182" description="Fast pole B_1 of the surge (x) otolith (0.016 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="62.5" min="0"/>
+    </ScalarVariable>
+    <!-- 205 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.Q.canal" valueReference="183" description="Weight Q on the squared roll canal perception error (threshold multiples) [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="5" min="0"/>
+    </ScalarVariable>
     <!-- 206 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.Q.otolith" valueReference="192" description="Weight Q on the squared heave otolith perception error (threshold multiples) [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="optimal.roll.Q.otolith" valueReference="184" description="Weight Q on the squared sway (y) otolith perception error (threshold multiples) [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 207 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.R.acceleration" valueReference="193" description="Weight R on the squared platform heave acceleration (m/s2)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="3" min="0"/>
+    <ScalarVariable name="optimal.roll.R.tiltRate" valueReference="185" description="Weight R on the squared platform roll rate (rad/s)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 208 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.Rd.integral" valueReference="194" description="Weight R_d on the squared time integral of the platform heave position (m.s)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1" min="0"/>
-    </ScalarVariable>
-    <!-- 209 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.Rd.position" valueReference="195" description="Weight R_d on the squared platform heave position (m)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="optimal.roll.R.acceleration" valueReference="186" description="Weight R on the squared platform sway (y) acceleration (m/s2)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="3" min="0"/>
     </ScalarVariable>
+    <!-- 209 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.Rd.integral" valueReference="187" description="Weight R_d on the squared time integral of the platform sway (y) position (m.s)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0"/>
+    </ScalarVariable>
     <!-- 210 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.Rd.velocity" valueReference="196" description="Weight R_d on the squared platform heave velocity (m/s)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="optimal.roll.Rd.position" valueReference="188" description="Weight R_d on the squared platform sway (y) position (m)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="3" min="0"/>
     </ScalarVariable>
     <!-- 211 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.gamma.acceleration" valueReference="197" description="Break frequency of the input-noise filter of the vehicle heave specific force, [P] Eq. 26 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.3" min="0"/>
-    </ScalarVariable>
-    <!-- 212 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.otolith.gain" valueReference="198" description="Mid-band gain K of the heave otolith, per m/s2 (0.8/threshold, threshold 0.28 m/s2) [source: [P] Table 4: G_OTO = 2.8571, read as the mid-band gain (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m" start="2.8571" min="0"/>
-    </ScalarVariable>
-    <!-- 213 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.otolith.kPrime" valueReference="199" description="Factor K&apos;_OTO of the heave otolith gain (multiplies the gain) [source: [P] Table 4 prints 0.0032; set to 1 as for surge (inference, docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="optimal.roll.Rd.velocity" valueReference="189" description="Weight R_d on the squared platform sway (y) velocity (m/s)^2 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
+    <!-- 212 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.gamma.tiltRate" valueReference="190" description="Break frequency gamma_1 of the input-noise filter of the vehicle roll rate, [P] Eq. 26 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.3" min="0"/>
+    </ScalarVariable>
+    <!-- 213 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.gamma.acceleration" valueReference="191" description="Break frequency gamma_2 of the input-noise filter of the vehicle sway (y) specific force, [P] Eq. 26 [source: calibration: the pitch/surge value of docs/algorithms.md 4.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.3" min="0"/>
+    </ScalarVariable>
     <!-- 214 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.otolith.a0" valueReference="200" description="Zero A_0 of the heave otolith [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.1" min="0"/>
+    <ScalarVariable name="optimal.roll.canal.threshold" valueReference="192" description="Perception threshold of the roll canal; the canal gain is G_SCC = 1/threshold = 28.6479 per rad/s [source: [P] Table 4: 2 deg/s, G_SCC = 28.6479 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.03490658503988659" min="0"/>
     </ScalarVariable>
     <!-- 215 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.otolith.b0" valueReference="201" description="Slow pole B_0 of the heave otolith [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.2" min="0"/>
+    <ScalarVariable name="optimal.roll.canal.tau1" valueReference="193" description="Long (cupula) time constant tau_1 of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="5.73" min="0"/>
     </ScalarVariable>
     <!-- 216 (40-optimal.xml) -->
-    <ScalarVariable name="optimal.heave.otolith.b1" valueReference="202" description="Fast pole B_1 of the heave otolith [source: inference: [P] Table 4 gives no B_1 for heave; the surge value 62.5 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="optimal.roll.canal.tau2" valueReference="194" description="Short time constant tau_2 of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.005" min="0"/>
+    </ScalarVariable>
+    <!-- 217 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.canal.tauAdaptation" valueReference="195" description="Adaptation time constant tau_a of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="80" min="0"/>
+    </ScalarVariable>
+    <!-- 218 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.canal.tauLead" valueReference="196" description="Lead (rate-sensitivity) time constant tau_L of the roll canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.06" min="0"/>
+    </ScalarVariable>
+    <!-- 219 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.otolith.gain" valueReference="197" description="Mid-band gain K = G_OTO/B_1 of the sway (y) otolith, per m/s2 (0.8/threshold, threshold 0.17 m/s2) [source: [P] Table 4: G_OTO = 4.71*B_1 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m" start="4.71" min="0"/>
+    </ScalarVariable>
+    <!-- 220 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.otolith.kPrime" valueReference="198" description="Factor K&apos;_OTO of the sway (y) otolith gain (multiplies the gain) [source: [P] Table 4 prints 0.0032, which makes the otolith error negligible and the design produce no motion; set to 1 (inference, docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 221 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.otolith.a0" valueReference="199" description="Zero A_0 of the sway (y) otolith (10 s lead) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.1" min="0"/>
+    </ScalarVariable>
+    <!-- 222 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.otolith.b0" valueReference="200" description="Slow pole B_0 of the sway (y) otolith (5 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.2" min="0"/>
+    </ScalarVariable>
+    <!-- 223 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.roll.otolith.b1" valueReference="201" description="Fast pole B_1 of the sway (y) otolith (0.016 s) [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="62.5" min="0"/>
     </ScalarVariable>
-    <!-- 217 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.surge" valueReference="203" description="Symmetric surge excursion limit of the 6-DOF platform [source: docs/interface.md]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 224 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.yaw.Q.canal" valueReference="202" description="Weight Q on the squared yaw canal perception error (threshold multiples) [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="5" min="0"/>
+    </ScalarVariable>
+    <!-- 225 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.yaw.R.rate" valueReference="203" description="Weight R on the squared platform yaw rate (rad/s)^2 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 226 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.yaw.Rd.integral" valueReference="204" description="Weight R_d on the squared time integral of the platform yaw angle (rad.s)^2 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0"/>
+    </ScalarVariable>
+    <!-- 227 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.yaw.Rd.angle" valueReference="205" description="Weight R_d on the squared platform yaw angle (rad)^2 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="3" min="0"/>
+    </ScalarVariable>
+    <!-- 228 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.yaw.gamma.rate" valueReference="206" description="Break frequency of the input-noise filter of the vehicle yaw rate, [P] Eq. 26 [source: our choice by analogy with the pitch/surge calibration of docs/algorithms.md 4.3: the yaw channel (canal only) is not calibrated by [P] (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.3" min="0"/>
+    </ScalarVariable>
+    <!-- 229 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.yaw.canal.threshold" valueReference="207" description="Perception threshold of the yaw canal; the canal gain is G_SCC = 1/threshold = 35.8099 per rad/s [source: [P] Table 4: 1.6 deg/s, G_SCC = 35.8099 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.027925268031909273" min="0"/>
+    </ScalarVariable>
+    <!-- 230 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.yaw.canal.tau1" valueReference="208" description="Long (cupula) time constant tau_1 of the yaw canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="5.73" min="0"/>
+    </ScalarVariable>
+    <!-- 231 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.yaw.canal.tau2" valueReference="209" description="Short time constant tau_2 of the yaw canal [source: [P] Table 4: 0.005 (the 0.05 printed is a typo, docs/algorithms.md 9.5)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.005" min="0"/>
+    </ScalarVariable>
+    <!-- 232 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.yaw.canal.tauAdaptation" valueReference="210" description="Adaptation time constant tau_a of the yaw canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="80" min="0"/>
+    </ScalarVariable>
+    <!-- 233 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.yaw.canal.tauLead" valueReference="211" description="Lead (rate-sensitivity) time constant tau_L of the yaw canal [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.06" min="0"/>
+    </ScalarVariable>
+    <!-- 234 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.Q.otolith" valueReference="212" description="Weight Q on the squared heave otolith perception error (threshold multiples) [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 235 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.R.acceleration" valueReference="213" description="Weight R on the squared platform heave acceleration (m/s2)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="3" min="0"/>
+    </ScalarVariable>
+    <!-- 236 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.Rd.integral" valueReference="214" description="Weight R_d on the squared time integral of the platform heave position (m.s)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0"/>
+    </ScalarVariable>
+    <!-- 237 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.Rd.position" valueReference="215" description="Weight R_d on the squared platform heave position (m)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="3" min="0"/>
+    </ScalarVariable>
+    <!-- 238 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.Rd.velocity" valueReference="216" description="Weight R_d on the squared platform heave velocity (m/s)^2 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 239 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.gamma.acceleration" valueReference="217" description="Break frequency of the input-noise filter of the vehicle heave specific force, [P] Eq. 26 [source: our design: [P] does not give the heave form (docs/algorithms.md 9.3); a 1-axis LQ on the heave otolith with the pitch/surge weights (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.3" min="0"/>
+    </ScalarVariable>
+    <!-- 240 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.otolith.gain" valueReference="218" description="Mid-band gain K of the heave otolith, per m/s2 (0.8/threshold, threshold 0.28 m/s2) [source: [P] Table 4: G_OTO = 2.8571, read as the mid-band gain (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m" start="2.8571" min="0"/>
+    </ScalarVariable>
+    <!-- 241 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.otolith.kPrime" valueReference="219" description="Factor K&apos;_OTO of the heave otolith gain (multiplies the gain) [source: [P] Table 4 prints 0.0032; set to 1 as for surge (inference, docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- 242 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.otolith.a0" valueReference="220" description="Zero A_0 of the heave otolith [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.1" min="0"/>
+    </ScalarVariable>
+    <!-- 243 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.otolith.b0" valueReference="221" description="Slow pole B_0 of the heave otolith [source: [P] Table 4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.2" min="0"/>
+    </ScalarVariable>
+    <!-- 244 (40-optimal.xml) -->
+    <ScalarVariable name="optimal.heave.otolith.b1" valueReference="222" description="Fast pole B_1 of the heave otolith [source: inference: [P] Table 4 gives no B_1 for heave; the surge value 62.5 (docs/algorithms.md 4.1)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="62.5" min="0"/>
+    </ScalarVariable>
+    <!-- 245 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.surge" valueReference="223" description="Symmetric surge excursion limit of the 6-DOF platform [source: docs/interface.md]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="1" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 218 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.sway" valueReference="204" description="Symmetric sway excursion limit of the 6-DOF platform [source: docs/interface.md]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 246 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.sway" valueReference="224" description="Symmetric sway excursion limit of the 6-DOF platform [source: docs/interface.md]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="1" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 219 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.heave" valueReference="205" description="Symmetric heave excursion limit of the 6-DOF platform [source: docs/interface.md]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 247 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.heave" valueReference="225" description="Symmetric heave excursion limit of the 6-DOF platform [source: docs/interface.md]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.5" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 220 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.roll" valueReference="206" description="Symmetric roll excursion limit of the 6-DOF platform [source: docs/interface.md (30 deg)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 248 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.roll" valueReference="226" description="Symmetric roll excursion limit of the 6-DOF platform [source: docs/interface.md (30 deg)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 221 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.pitch" valueReference="207" description="Symmetric pitch excursion limit of the 6-DOF platform [source: docs/interface.md (30 deg)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 249 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.pitch" valueReference="227" description="Symmetric pitch excursion limit of the 6-DOF platform [source: docs/interface.md (30 deg)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 222 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.yaw" valueReference="208" description="Symmetric yaw excursion limit of the 6-DOF platform [source: docs/interface.md (30 deg)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 250 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.yaw" valueReference="228" description="Symmetric yaw excursion limit of the 6-DOF platform [source: docs/interface.md (30 deg)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 223 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.velocity.surge" valueReference="209" description="Symmetric surge velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 251 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.velocity.surge" valueReference="229" description="Symmetric surge velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="1" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 224 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.velocity.sway" valueReference="210" description="Symmetric sway velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 252 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.velocity.sway" valueReference="230" description="Symmetric sway velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="1" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 225 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.velocity.heave" valueReference="211" description="Symmetric heave velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 253 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.velocity.heave" valueReference="231" description="Symmetric heave velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0.5" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 226 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.velocity.roll" valueReference="212" description="Symmetric roll velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 254 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.velocity.roll" valueReference="232" description="Symmetric roll velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.6981317007977318" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 227 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.velocity.pitch" valueReference="213" description="Symmetric pitch velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 255 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.velocity.pitch" valueReference="233" description="Symmetric pitch velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.6981317007977318" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 228 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.velocity.yaw" valueReference="214" description="Symmetric yaw velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 256 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.velocity.yaw" valueReference="234" description="Symmetric yaw velocity limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 40 deg/s for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.6981317007977318" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 229 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.acceleration.surge" valueReference="215" description="Symmetric surge acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 257 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.acceleration.surge" valueReference="235" description="Symmetric surge acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="6" min="0" max="10000"/>
     </ScalarVariable>
-    <!-- 230 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.acceleration.sway" valueReference="216" description="Symmetric sway acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 258 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.acceleration.sway" valueReference="236" description="Symmetric sway acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="6" min="0" max="10000"/>
     </ScalarVariable>
-    <!-- 231 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.acceleration.heave" valueReference="217" description="Symmetric heave acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 259 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.acceleration.heave" valueReference="237" description="Symmetric heave acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="6" min="0" max="10000"/>
     </ScalarVariable>
-    <!-- 232 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.acceleration.roll" valueReference="218" description="Symmetric roll acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 260 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.acceleration.roll" valueReference="238" description="Symmetric roll acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
     </ScalarVariable>
-    <!-- 233 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.acceleration.pitch" valueReference="219" description="Symmetric pitch acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 261 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.acceleration.pitch" valueReference="239" description="Symmetric pitch acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
     </ScalarVariable>
-    <!-- 234 (50-platform.xml) -->
-    <ScalarVariable name="platform.limit.acceleration.yaw" valueReference="220" description="Symmetric yaw acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 262 (50-platform.xml) -->
+    <ScalarVariable name="platform.limit.acceleration.yaw" valueReference="240" description="Symmetric yaw acceleration limit of the 6-DOF platform [source: our default for a mid-size hexapod (inference); 300 deg/s2 for rotations]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
     </ScalarVariable>
-    <!-- 235 (50-platform.xml) -->
-    <ScalarVariable name="platform.softZone" valueReference="221" description="Width of the soft zone below each position limit, as a fraction of the limit: inside it the command bends smoothly towards the limit [source: our choice (inference)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 263 (50-platform.xml) -->
+    <ScalarVariable name="platform.softZone" valueReference="241" description="Width of the soft zone below each position limit, as a fraction of the limit: inside it the command bends smoothly towards the limit [source: our choice (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.2" min="0.01" max="0.99"/>
     </ScalarVariable>
-    <!-- 236 (50-platform.xml) -->
-    <ScalarVariable name="platform.trackingBandwidth" valueReference="222" description="Bandwidth of the critically damped tracking of the demand by the output stage [source: our choice (inference); must stay well below 1/(2 pi solver.maxStep)]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 264 (50-platform.xml) -->
+    <ScalarVariable name="platform.trackingBandwidth" valueReference="242" description="Bandwidth of the critically damped tracking of the demand by the output stage [source: our choice (inference); must stay well below 1/(2 pi solver.maxStep)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Hz" start="5" min="0.1" max="100"/>
     </ScalarVariable>
-    <!-- 237 (60-fd301.xml) -->
-    <ScalarVariable name="fd301.limit.heave" valueReference="223" description="Symmetric heave excursion limit of the Force Dynamics 301 [source: [P] Table 1: +-0.8 ft]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 265 (60-fd301.xml) -->
+    <ScalarVariable name="fd301.limit.heave" valueReference="243" description="Symmetric heave excursion limit of the Force Dynamics 301 [source: [P] Table 1: +-0.8 ft]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.24384" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 238 (60-fd301.xml) -->
-    <ScalarVariable name="fd301.limit.roll" valueReference="224" description="Symmetric roll limit of the Force Dynamics 301 [source: [P] Table 1: +-30 deg]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 266 (60-fd301.xml) -->
+    <ScalarVariable name="fd301.limit.roll" valueReference="244" description="Symmetric roll limit of the Force Dynamics 301 [source: [P] Table 1: +-30 deg]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 239 (60-fd301.xml) -->
-    <ScalarVariable name="fd301.limit.pitch" valueReference="225" description="Symmetric pitch limit of the Force Dynamics 301 [source: [P] Table 1: +-30 deg]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 267 (60-fd301.xml) -->
+    <ScalarVariable name="fd301.limit.pitch" valueReference="245" description="Symmetric pitch limit of the Force Dynamics 301 [source: [P] Table 1: +-30 deg]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 240 (60-fd301.xml) -->
-    <ScalarVariable name="fd301.limit.velocity.heave" valueReference="226" description="Symmetric heave velocity limit of the Force Dynamics 301 [source: docs/algorithms.md 7: our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 268 (60-fd301.xml) -->
+    <ScalarVariable name="fd301.limit.velocity.heave" valueReference="246" description="Symmetric heave velocity limit of the Force Dynamics 301 [source: docs/algorithms.md 7: our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0.5" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 241 (60-fd301.xml) -->
-    <ScalarVariable name="fd301.limit.velocity.roll" valueReference="227" description="Symmetric roll rate limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 60 deg/s, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 269 (60-fd301.xml) -->
+    <ScalarVariable name="fd301.limit.velocity.roll" valueReference="247" description="Symmetric roll rate limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 60 deg/s, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="1.0471975511965976" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 242 (60-fd301.xml) -->
-    <ScalarVariable name="fd301.limit.velocity.pitch" valueReference="228" description="Symmetric pitch rate limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 60 deg/s, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 270 (60-fd301.xml) -->
+    <ScalarVariable name="fd301.limit.velocity.pitch" valueReference="248" description="Symmetric pitch rate limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 60 deg/s, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="1.0471975511965976" min="0" max="1000"/>
     </ScalarVariable>
-    <!-- 243 (60-fd301.xml) -->
-    <ScalarVariable name="fd301.limit.acceleration.heave" valueReference="229" description="Symmetric heave acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 271 (60-fd301.xml) -->
+    <ScalarVariable name="fd301.limit.acceleration.heave" valueReference="249" description="Symmetric heave acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="5" min="0" max="10000"/>
     </ScalarVariable>
-    <!-- 244 (60-fd301.xml) -->
-    <ScalarVariable name="fd301.limit.acceleration.roll" valueReference="230" description="Symmetric roll angular acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 272 (60-fd301.xml) -->
+    <ScalarVariable name="fd301.limit.acceleration.roll" valueReference="250" description="Symmetric roll angular acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
     </ScalarVariable>
-    <!-- 245 (60-fd301.xml) -->
-    <ScalarVariable name="fd301.limit.acceleration.pitch" valueReference="231" description="Symmetric pitch angular acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
+    <!-- 273 (60-fd301.xml) -->
+    <ScalarVariable name="fd301.limit.acceleration.pitch" valueReference="251" description="Symmetric pitch angular acceleration limit of the Force Dynamics 301 [source: docs/algorithms.md 7: 300 deg/s2, our proposal (inference), no published figure]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="5.235987755982989" min="0" max="10000"/>
     </ScalarVariable>
   </ModelVariables>
