@@ -41,13 +41,23 @@ def pytest_configure(config):
     )
 
 
+#: Test modules whose tools speak FMI 2.0 only: the C runner of tools/assess (fmi2 calls on
+#: binaries/linux64), the assessment, tuning, OMCT and preset checks built on it, which read
+#: FMI 2.0 type names (Real, Integer).
+FMI2_ONLY_MODULES = {"test_assess", "test_omct", "test_presets", "test_scenarios"}
+
+
 def pytest_generate_tests(metafunc):
     """Every test of the packed FMU runs against both FMUs (parameter `fmi`), except the
-    FMI-2.0-specific ones: marked `fmi2_only`, or loading the binary with fmi2 calls (the
-    `unzipdir` fixture, FMU2Slave and ctypes fmi2* calls)."""
+    FMI-2.0-specific ones: marked `fmi2_only`, in FMI2_ONLY_MODULES, or loading the binary
+    with fmi2 calls (the `unzipdir` fixture, FMU2Slave and ctypes fmi2* calls)."""
     if "fmi" not in metafunc.fixturenames:
         return
-    fmi2_only = metafunc.definition.get_closest_marker("fmi2_only") is not None or "unzipdir" in metafunc.fixturenames
+    fmi2_only = (
+        metafunc.definition.get_closest_marker("fmi2_only") is not None
+        or "unzipdir" in metafunc.fixturenames
+        or metafunc.module.__name__.rsplit(".", 1)[-1] in FMI2_ONLY_MODULES
+    )
     metafunc.parametrize("fmi", ["fmi2"] if fmi2_only else ["fmi2", "fmi3"], scope="session")
 
 

@@ -43,7 +43,10 @@ def test_exports_exactly_the_34_functions(unzipdir):
     so = pathlib.Path(unzipdir, "binaries", "linux64", "MotionCueing.so")
     out = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
     names = sorted(line.split()[2] for line in out.splitlines() if len(line.split()) == 3)
-    assert len(names) == FMI2_CS_FUNCTIONS and all(n.startswith("fmi2") for n in names), names
+    # The one library serves both FMUs: 34 FMI 2.0 functions and the 75 of FMI 3.0 (test_fmi3.py).
+    fmi2 = [n for n in names if n.startswith("fmi2")]
+    assert len(fmi2) == FMI2_CS_FUNCTIONS, fmi2
+    assert all(n.startswith(("fmi2", "fmi3")) for n in names), names
 
 
 @pytest.mark.fmi2_only  # FMI 2.0 attributes; the FMI 3.0 description: tests/python/test_fmi3.py

@@ -902,7 +902,9 @@ def test_a6_exports_exactly_the_34_names(unzipdir):
     out = subprocess.run(["nm", "-D", "--defined-only", so_path(unzipdir)], capture_output=True, text=True,
                          check=True).stdout
     names = sorted(line.split()[2] for line in out.splitlines() if len(line.split()) == 3)
-    assert names == sorted(SIGNATURES), set(names) ^ set(SIGNATURES)
+    # The one library serves both FMUs: the FMI 2.0 functions, and the FMI 3.0 ones (test_fmi3.py).
+    fmi2 = [n for n in names if not n.startswith("fmi3")]
+    assert fmi2 == sorted(SIGNATURES), set(fmi2) ^ set(SIGNATURES)
 
 
 if __name__ == "__main__":
