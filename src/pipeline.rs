@@ -30,6 +30,8 @@ use crate::motion::{PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, positive};
 use crate::perception::observer::{Observer, Perception};
 use crate::perception::simulator::{head_motion, head_offset};
+use crate::variables::enums::{acceleration_kind, algorithm};
+use crate::variables::names;
 use crate::washout::adaptive::Adaptive;
 use crate::washout::classical::Classical;
 use crate::washout::mpc::Mpc;
@@ -82,7 +84,8 @@ fn envelope(src: &dyn ParamSource, fd301: bool) -> Result<Envelope, ParamError> 
     }
 }
 
-/// Everything the FMU reports after a step, in the internal frame.
+/// Everything the FMU reports after a step: in the internal frame inside the pipeline, in
+/// the user's frame ([`Outputs::in_frame`]) where the pipeline hands it out.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
     pub platform: PlatformMotion,
@@ -97,6 +100,40 @@ pub struct Outputs {
     pub error_specific_force: f64,
     pub error_angular_velocity: f64,
     pub error_vor: f64,
+}
+
+impl Outputs {
+    /// These outputs, computed in the internal (aerospace) axes, in the axes of `frame`
+    /// (docs/interface.md, conventions): every vector converts; the FD301 heave converts
+    /// like z, its roll and pitch like the first two Euler angles, and so do the perceived
+    /// tilts; the error norms and the flags stay. The conversion flips signs only, exactly.
+    pub fn in_frame(&self, frame: Frame) -> Outputs {
+        let c = |v: Vector3<f64>| frame.from_aerospace(v);
+        let mut o = *self;
+        let (p, q) = (&mut o.platform, &self.platform);
+        p.position = c(q.position);
+        p.velocity = c(q.velocity);
+        p.acceleration = c(q.acceleration);
+        p.attitude = c(q.attitude);
+        p.attitude_rate = c(q.attitude_rate);
+        p.attitude_acceleration = c(q.attitude_acceleration);
+        o.fd301.heave = c(Vector3::new(0.0, 0.0, self.fd301.heave)).z;
+        let a = c(Vector3::new(self.fd301.roll, self.fd301.pitch, 0.0));
+        (o.fd301.roll, o.fd301.pitch) = (a.x, a.y);
+        for (p, q) in [
+            (&mut o.vehicle, &self.vehicle),
+            (&mut o.simulator, &self.simulator),
+        ] {
+            p.angular_velocity = c(q.angular_velocity);
+            p.specific_force = c(q.specific_force);
+            p.vor = c(q.vor);
+            p.acceleration = c(q.acceleration);
+            p.gravity = c(q.gravity);
+            let t = c(Vector3::new(q.tilt_roll, q.tilt_pitch, 0.0));
+            (p.tilt_roll, p.tilt_pitch) = (t.x, t.y);
+        }
+        o
+    }
 }
 
 /// The configured pipeline and its state.
@@ -132,33 +169,41 @@ impl Pipeline {
     /// Reads every parameter, checks it, and designs the selected algorithm (for `optimal`,
     /// this solves its Riccati equations).
     pub fn new(src: &dyn ParamSource) -> Result<Self, ParamError> {
-        let frame = Frame::from_fmi(src.integer("frame")).ok_or_else(|| {
-            ParamError::new("frame", format!("unknown value {}", src.integer("frame")))
+        let frame = Frame::from_fmi(src.integer(names::FRAME)).ok_or_else(|| {
+            ParamError::new(
+                names::FRAME,
+                format!("unknown value {}", src.integer(names::FRAME)),
+            )
         })?;
-        let kind = match src.integer("vehicle.accelerationKind") {
-            1 => AccelerationKind::Kinematic,
-            2 => AccelerationKind::SpecificForce,
+        let kind = match src.integer(names::VEHICLE_ACCELERATION_KIND) {
+            acceleration_kind::KINEMATIC => AccelerationKind::Kinematic,
+            acceleration_kind::SPECIFIC_FORCE => AccelerationKind::SpecificForce,
             v => {
                 return Err(ParamError::new(
-                    "vehicle.accelerationKind",
+                    names::VEHICLE_ACCELERATION_KIND,
                     format!("unknown value {v}"),
                 ));
             }
         };
-        let algorithm = match src.integer("algorithm") {
-            1 => Algorithm::Classical(Box::new(Classical::new(src)?)),
-            2 => Algorithm::Adaptive(Box::new(Adaptive::new(src)?)),
-            3 => Algorithm::Optimal(Box::new(Optimal::new(src)?)),
-            4 => Algorithm::CnsBased(Box::new(Adaptive::new(src)?)),
-            5 => Algorithm::Mpc(Box::new(Mpc::new(src)?)),
-            v => return Err(ParamError::new("algorithm", format!("unknown value {v}"))),
+        let algorithm = match src.integer(names::ALGORITHM) {
+            algorithm::CLASSICAL => Algorithm::Classical(Box::new(Classical::new(src)?)),
+            algorithm::ADAPTIVE => Algorithm::Adaptive(Box::new(Adaptive::new(src)?)),
+            algorithm::OPTIMAL => Algorithm::Optimal(Box::new(Optimal::new(src)?)),
+            algorithm::CNS_BASED => Algorithm::CnsBased(Box::new(Adaptive::new(src)?)),
+            algorithm::MPC => Algorithm::Mpc(Box::new(Mpc::new(src)?)),
+            v => {
+                return Err(ParamError::new(
+                    names::ALGORITHM,
+                    format!("unknown value {v}"),
+                ));
+            }
         };
         let observer = Observer::new(src)?;
-        let fd301 = src.boolean("fd301.enabled");
+        let fd301 = src.boolean(names::FD301_ENABLED);
         let mut p = Pipeline {
             frame,
             kind,
-            max_step: positive(src, "solver.maxStep")?,
+            max_step: positive(src, names::SOLVER_MAX_STEP)?,
             vehicle: crate::vehicle::Converter::new(src)?,
             head_offset: head_offset(src)?,
             algorithm,
@@ -208,18 +253,18 @@ impl Pipeline {
         self.frame
     }
 
-    /// The outputs of the last step (neutral before the first), the perception computed
-    /// now if [`Pipeline::advance`] left it.
-    pub fn outputs(&mut self) -> &Outputs {
+    /// The outputs of the last step (neutral before the first) in the user's frame, the
+    /// perception computed now if [`Pipeline::advance`] left it.
+    pub fn outputs(&mut self) -> Outputs {
         self.refresh_perception();
-        &self.outputs
+        self.outputs.in_frame(self.frame)
     }
 
-    /// The outputs of the last step whose perception fields (`vehicle`, `simulator`,
-    /// `error_*`) may be out of date (see [`Pipeline::perception_stale`]); `platform`,
-    /// `limited` and `fd301` always hold.
-    pub fn motion_outputs(&self) -> &Outputs {
-        &self.outputs
+    /// The outputs of the last step in the user's frame, whose perception fields
+    /// (`vehicle`, `simulator`, `error_*`) may be out of date (see
+    /// [`Pipeline::perception_stale`]); `platform`, `limited` and `fd301` always hold.
+    pub fn motion_outputs(&self) -> Outputs {
+        self.outputs.in_frame(self.frame)
     }
 
     /// Whether the perception fields of [`Pipeline::motion_outputs`] are out of date.
@@ -260,7 +305,7 @@ impl Pipeline {
     }
 
     /// Advances one communication step of `h` seconds (h > 0, finite) with the inputs held.
-    pub fn step(&mut self, u: &Inputs, h: f64) -> &Outputs {
+    pub fn step(&mut self, u: &Inputs, h: f64) -> Outputs {
         self.advance(u, h);
         self.outputs()
     }
@@ -342,8 +387,31 @@ fn perceive(o: &mut Outputs, vehicle: &Observer, simulator: &Observer) {
 
 /// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
 mod state_visit {
-    use super::{Algorithm, Pipeline, perceive};
+    use super::{Algorithm, Outputs, Pipeline, perceive};
     use crate::snapshot::{StateVisitor, VisitState};
+
+    impl VisitState for Outputs {
+        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+            let Outputs {
+                platform,
+                limited,
+                fd301,
+                vehicle,
+                simulator,
+                error_specific_force,
+                error_angular_velocity,
+                error_vor,
+            } = self;
+            platform.visit_state(v);
+            v.bool(limited);
+            fd301.visit_state(v);
+            vehicle.visit_state(v);
+            simulator.visit_state(v);
+            v.f64(error_specific_force);
+            v.f64(error_angular_velocity);
+            v.f64(error_vor);
+        }
+    }
 
     /// The dynamic state of every block, in data-flow order, and the last outputs. The
     /// configuration (frame, acceleration kind, step limit, head offset, the FD301 switch,
@@ -391,6 +459,26 @@ mod state_visit {
                 *perception_stale = false;
             }
             outputs.visit_state(v);
+        }
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+        use crate::snapshot::test_support::*;
+        use nalgebra::Vector3;
+
+        #[test]
+        fn outputs_visit_all_their_fields() {
+            let mut o = Outputs::default();
+            o.visit_state(&mut Fill(0.0));
+            // 18 platform, 1 flag, FD301 3 + 1 flag, 2 × 17 perception, 3 errors.
+            assert_eq!(bits(&mut o).len(), 18 + 1 + 4 + 2 * 17 + 3);
+            assert!(o.limited && o.fd301.saturated);
+            let last = Vector3::new(16.0, 17.0, 18.0);
+            assert_eq!(o.platform.attitude_acceleration, last);
+            assert_eq!(o.fd301.pitch, 21.0);
+            assert_eq!(o.error_vor, 18.0 + 3.0 + 2.0 * 17.0 + 3.0);
         }
     }
 }

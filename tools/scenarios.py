@@ -9,13 +9,15 @@ import pathlib
 import sys
 
 import numpy as np
+from motion_cueing_interface import ENUMERATIONS
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
 AXES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
-ALGORITHMS = {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4, "mpc": 5}
-FRAMES = {"iso8855": 1, "aerospace": 2}
+# The enumeration values, from the interface module generated from modelDescription/.
+ALGORITHMS = ENUMERATIONS["Algorithm"]
+FRAMES = ENUMERATIONS["Frame"]
 
 #: name -> (breakpoints of vehicle.acceleration.x as (time s, value m/s2), stop time s).
 #: A repeated time is a step (fmpy applies the later value from that time on).

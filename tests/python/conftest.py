@@ -24,16 +24,49 @@ from fmpy.fmi2 import (  # noqa: E402
 )
 from fmpy.logging import addLoggerProxy  # noqa: E402
 
-FMU = pathlib.Path(os.environ.get("MOTION_CUEING_FMU", ROOT / "target" / "fmu" / "MotionCueing.fmu"))
+#: The two FMUs `cargo xtask fmu` packs from one build: FMI 2.0 and FMI 3.0 co-simulation.
+FMUS = {
+    "fmi2": pathlib.Path(os.environ.get("MOTION_CUEING_FMU", ROOT / "target" / "fmu" / "MotionCueing.fmu")),
+    "fmi3": pathlib.Path(os.environ.get("MOTION_CUEING_FMU3", ROOT / "target" / "fmu" / "fmi3" / "MotionCueing.fmu")),
+}
+FMU = FMUS["fmi2"]
 
 PLATFORM = [f"platform.{a}" for a in scenarios.AXES]
 
 
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers",
+        "fmi2_only: the test is specific to FMI 2.0 (its calls, its description syntax) and runs on the FMI 2.0 FMU only",
+    )
+
+
+#: Test modules whose tools speak FMI 2.0 only: the C runner of tools/assess (fmi2 calls on
+#: binaries/linux64), the assessment, tuning, OMCT and preset checks built on it, which read
+#: FMI 2.0 type names (Real, Integer).
+FMI2_ONLY_MODULES = {"test_assess", "test_omct", "test_presets", "test_scenarios"}
+
+
+def pytest_generate_tests(metafunc):
+    """Every test of the packed FMU runs against both FMUs (parameter `fmi`), except the
+    FMI-2.0-specific ones: marked `fmi2_only`, in FMI2_ONLY_MODULES, or loading the binary
+    with fmi2 calls (the `unzipdir` fixture, FMU2Slave and ctypes fmi2* calls)."""
+    if "fmi" not in metafunc.fixturenames:
+        return
+    fmi2_only = (
+        metafunc.definition.get_closest_marker("fmi2_only") is not None
+        or "unzipdir" in metafunc.fixturenames
+        or metafunc.module.__name__.rsplit(".", 1)[-1] in FMI2_ONLY_MODULES
+    )
+    metafunc.parametrize("fmi", ["fmi2"] if fmi2_only else ["fmi2", "fmi3"], scope="session")
+
+
 @pytest.fixture(scope="session")
-def fmu_path():
-    if not FMU.exists():
-        pytest.fail(f"{FMU} does not exist: run `cargo xtask fmu` (cargo xtask test does)")
-    return str(FMU)
+def fmu_path(fmi):
+    path = FMUS[fmi]
+    if not path.exists():
+        pytest.fail(f"{path} does not exist: run `cargo xtask fmu` (cargo xtask test does)")
+    return str(path)
 
 
 @pytest.fixture(scope="session")

@@ -18,6 +18,7 @@ def test_fmpy_validate_finds_no_problem(fmu_path):
     assert validate_fmu(fmu_path) == []
 
 
+@pytest.mark.fmi2_only  # the FMI 3.0 layout: tests/python/test_fmi3.py
 def test_archive_layout_and_zip_rules(fmu_path):
     with zipfile.ZipFile(fmu_path) as z:
         names = z.namelist()
@@ -42,9 +43,13 @@ def test_exports_exactly_the_34_functions(unzipdir):
     so = pathlib.Path(unzipdir, "binaries", "linux64", "MotionCueing.so")
     out = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
     names = sorted(line.split()[2] for line in out.splitlines() if len(line.split()) == 3)
-    assert len(names) == FMI2_CS_FUNCTIONS and all(n.startswith("fmi2") for n in names), names
+    # The one library serves both FMUs: 34 FMI 2.0 functions and the 75 of FMI 3.0 (test_fmi3.py).
+    fmi2 = [n for n in names if n.startswith("fmi2")]
+    assert len(fmi2) == FMI2_CS_FUNCTIONS, fmi2
+    assert all(n.startswith(("fmi2", "fmi3")) for n in names), names
 
 
+@pytest.mark.fmi2_only  # FMI 2.0 attributes; the FMI 3.0 description: tests/python/test_fmi3.py
 def test_description_declares_the_interface(model_description):
     md = model_description
     assert md.fmiVersion == "2.0" and md.variableNamingConvention == "structured"
@@ -75,6 +80,7 @@ def test_description_declares_the_interface(model_description):
     assert names["fd301.enabled"].start in ("false", False)
 
 
+@pytest.mark.fmi2_only  # reads ScalarVariable elements (FMI 2.0 syntax)
 def test_checks_fmpy_misses(fmu_path, model_description):
     """docs/fmi-conformance.md §6b A4: no initial on inputs, unique VRs per type, start in range."""
     import xml.etree.ElementTree as ET

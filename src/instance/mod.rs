@@ -1,20 +1,25 @@
-//! One FMU instance, in safe Rust: the FMI 2.0 semantics without a single pointer.
+//! The instance core shared by the FMI 2.0 and FMI 3.0 skins (`src/fmi2/`, `src/fmi3/`):
+//! one FMU instance in safe Rust, without a single pointer — the value store
+//! ([`values`]), the parameter checks, the state machine ([`state`]), step splitting and FMU
+//! state capture and serialisation ([`snapshot`]). Its messages name the FMI 2.0 functions;
+//! the FMI 3.0 skin renames them (`fmi3::names`), as it maps value references and types.
 //!
-//! `ffi.rs` turns each C call into one call of a method here. Every method begins with
+//! Each skin turns each C call into one call of a method here. Every method begins with
 //! [`Instance::begin`], which checks the state machine, and ends in [`Instance::finish`],
 //! which applies the one escalation rule: a call that returns `Error` puts the instance in
 //! the error state, `Fatal` in the fatal state.
 
-use super::snapshot::{self, SavedState};
-use super::state::{Call, ModelState, allowed};
-use crate::frames::Frame;
-use crate::params::ParamSource;
+pub mod snapshot;
+pub mod state;
+pub mod values;
+
 use crate::pipeline::{Inputs, Outputs, Pipeline};
-use crate::variables::{
-    self as vars, Causality, Kind, LOG_CATEGORIES, N_BOOLEAN, N_INTEGER, N_REAL, Slot, Variability,
-};
+use crate::variables::{self as vars, Causality, Kind, LOG_CATEGORIES, Slot, Variability};
 use nalgebra::Vector3;
+use snapshot::SavedState;
+use state::{Call, ModelState, allowed};
 use std::collections::BTreeMap;
+pub use values::Values;
 
 /// `fmi2Status`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -52,54 +57,6 @@ impl StatusKind {
 /// The logger: status, category, message. The FFI layer forwards it to the importer's
 /// callback (with the format `"%s"`); tests capture it.
 pub type LogFn = Box<dyn FnMut(Status, &str, &str)>;
-
-/// The values of every variable, one array per base type, indexed by value reference.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Values {
-    pub real: [f64; N_REAL],
-    pub integer: [i32; N_INTEGER],
-    pub boolean: [bool; N_BOOLEAN],
-}
-
-impl Values {
-    /// The start values of modelDescription.xml ("burned in"); outputs start at 0.
-    pub fn defaults() -> Self {
-        let mut v = Values {
-            real: [0.0; N_REAL],
-            integer: [0; N_INTEGER],
-            boolean: [false; N_BOOLEAN],
-        };
-        for var in vars::VARIABLES.iter() {
-            let start = if var.start.is_nan() { 0.0 } else { var.start };
-            match var.slot() {
-                Slot::Real => v.real[var.vr as usize] = start,
-                Slot::Integer => v.integer[var.vr as usize] = start as i32,
-                Slot::Boolean => v.boolean[var.vr as usize] = start != 0.0,
-            }
-        }
-        v
-    }
-}
-
-impl ParamSource for Values {
-    fn real(&self, name: &str) -> f64 {
-        self.real[declared(name, Slot::Real).vr as usize]
-    }
-    /// An Enumeration reads through its Integer alias when that is set (not 0).
-    fn integer(&self, name: &str) -> i32 {
-        vars::effective_integer(declared(name, Slot::Integer), &self.integer)
-    }
-    fn boolean(&self, name: &str) -> bool {
-        self.boolean[declared(name, Slot::Boolean).vr as usize]
-    }
-}
-
-fn declared(name: &str, slot: Slot) -> &'static vars::Variable {
-    match vars::lookup(name) {
-        Some(v) if v.slot() == slot => v,
-        _ => panic!("parameter {name} ({slot:?}) is not declared in modelDescription/"),
-    }
-}
 
 /// One instance of the FMU.
 pub struct Instance {
@@ -740,32 +697,28 @@ impl Instance {
     }
 
     /// Writes the platform outputs, `status.limited` and the FD301 commands of the last
-    /// step, converted to the user's frame, into the values; the `perception.*` ones are
-    /// left to [`Instance::publish_perception`].
+    /// step (in the user's frame, as the pipeline gives them) into the values; the
+    /// `perception.*` ones are left to [`Instance::publish_perception`].
     fn publish_motion(&mut self) {
         self.perception_pending = true;
         let Some(p) = self.pipeline.as_ref() else {
             return;
         };
-        let f = p.frame();
-        let o: &Outputs = p.motion_outputs();
+        let o: Outputs = p.motion_outputs();
         let r = &mut self.values.real;
         use vars::real as R;
         put3(
             r,
-            f,
             [R::PLATFORM_SURGE, R::PLATFORM_SWAY, R::PLATFORM_HEAVE],
             o.platform.position,
         );
         put3(
             r,
-            f,
             [R::PLATFORM_ROLL, R::PLATFORM_PITCH, R::PLATFORM_YAW],
             o.platform.attitude,
         );
         put3(
             r,
-            f,
             [
                 R::PLATFORM_VELOCITY_SURGE,
                 R::PLATFORM_VELOCITY_SWAY,
@@ -775,7 +728,6 @@ impl Instance {
         );
         put3(
             r,
-            f,
             [
                 R::PLATFORM_VELOCITY_ROLL,
                 R::PLATFORM_VELOCITY_PITCH,
@@ -785,7 +737,6 @@ impl Instance {
         );
         put3(
             r,
-            f,
             [
                 R::PLATFORM_ACCELERATION_SURGE,
                 R::PLATFORM_ACCELERATION_SWAY,
@@ -795,7 +746,6 @@ impl Instance {
         );
         put3(
             r,
-            f,
             [
                 R::PLATFORM_ACCELERATION_ROLL,
                 R::PLATFORM_ACCELERATION_PITCH,
@@ -804,12 +754,9 @@ impl Instance {
             o.platform.attitude_acceleration,
         );
         self.values.boolean[vars::boolean::STATUS_LIMITED as usize] = o.limited;
-        // The FD301 commands: heave converts like z, roll and pitch like the Euler angles.
-        let heave = f.from_aerospace(Vector3::new(0.0, 0.0, o.fd301.heave));
-        let att = f.from_aerospace(Vector3::new(o.fd301.roll, o.fd301.pitch, 0.0));
-        r[R::FD301_HEAVE as usize] = heave.z;
-        r[R::FD301_ROLL as usize] = att.x;
-        r[R::FD301_PITCH as usize] = att.y;
+        r[R::FD301_HEAVE as usize] = o.fd301.heave;
+        r[R::FD301_ROLL as usize] = o.fd301.roll;
+        r[R::FD301_PITCH as usize] = o.fd301.pitch;
         self.values.boolean[vars::boolean::FD301_SATURATED as usize] = o.fd301.saturated;
     }
 
@@ -823,8 +770,7 @@ impl Instance {
         let Some(p) = self.pipeline.as_mut() else {
             return;
         };
-        let f = p.frame();
-        let o: &Outputs = p.outputs();
+        let o: Outputs = p.outputs();
         let r = &mut self.values.real;
         use vars::real as R;
         let streams = [
@@ -874,13 +820,11 @@ impl Instance {
             ),
         ];
         for (p, w, sf, vor, tilt) in streams {
-            put3(r, f, w, p.angular_velocity);
-            put3(r, f, sf, p.specific_force);
-            put3(r, f, vor, p.vor);
-            // Roll and pitch convert like the first two Euler angles.
-            let t = f.from_aerospace(Vector3::new(p.tilt_roll, p.tilt_pitch, 0.0));
-            r[tilt[0] as usize] = t.x;
-            r[tilt[1] as usize] = t.y;
+            put3(r, w, p.angular_velocity);
+            put3(r, sf, p.specific_force);
+            put3(r, vor, p.vor);
+            r[tilt[0] as usize] = p.tilt_roll;
+            r[tilt[1] as usize] = p.tilt_pitch;
         }
         r[R::PERCEPTION_ERROR_SPECIFIC_FORCE as usize] = o.error_specific_force;
         r[R::PERCEPTION_ERROR_ANGULAR_VELOCITY as usize] = o.error_angular_velocity;
@@ -1072,9 +1016,8 @@ impl Instance {
     }
 }
 
-/// Writes an internal (aerospace) vector to three Real values in the user's frame.
-fn put3(r: &mut [f64], frame: Frame, vrs: [u32; 3], v: Vector3<f64>) {
-    let v = frame.from_aerospace(v);
+/// Writes a vector to three Real values.
+fn put3(r: &mut [f64], vrs: [u32; 3], v: Vector3<f64>) {
     for (vr, x) in vrs.iter().zip(v.iter()) {
         r[*vr as usize] = *x;
     }
