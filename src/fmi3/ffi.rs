@@ -1228,7 +1228,7 @@ pub(crate) mod tests {
             let mut alg = 0i64;
             let a = vr3(vars::names::ALGORITHM);
             assert_eq!(fmi3_get_int64(c, &a, 1, &mut alg, 1), 0);
-            assert_eq!(alg, i64::from(vars::enums::algorithm::CNS_BASED));
+            assert_eq!(alg, i64::from(vars::enums::algorithm::CLASSICAL)); // the declared default
             // An Enumeration through Int32 is refused, naming the variable and the type.
             let mut wrong = 0i32;
             assert_eq!(fmi3_get_int32(c, &a, 1, &mut wrong, 1), 3);

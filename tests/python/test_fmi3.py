@@ -115,7 +115,7 @@ def test_enumerations_are_int64_their_aliases_int32_and_mismatches_are_errors(fm
 
     s = slave3(fmi3)
     s.enterInitializationMode(startTime=0.0)
-    assert s.getInt64([vr3("algorithm")]) == [interface.ALGORITHM["cnsBased"]]
+    assert s.getInt64([vr3("algorithm")]) == [int(interface.VARIABLES["algorithm"][3])]  # the declared default
     s.setInt64([vr3("algorithm")], [interface.ALGORITHM["optimal"]])
     assert s.getInt64([vr3("algorithm")]) == [3]
     s.setInt32([vr3("frameCode")], [interface.FRAME["aerospace"]])
