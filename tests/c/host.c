@@ -1,10 +1,12 @@
 /*
  * A small FMI 2.0 co-simulation master in plain C, for the robustness tests
- * (tests/python/test_robustness.py builds it with the system cc and runs it).
+ * (tests/python/test_robustness.py builds it with the system cc and runs it) and for the
+ * platform tests (tests/python/test_platforms.py builds it with each cross gcc and runs it
+ * natively, under qemu-aarch64 and under wine).
  *
  *   host LIB GUID INPUTS OUTPUTS ALGORITHM_VR COMMAND [ARGS]
  *
- * LIB is binaries/linux64/MotionCueing.so of the unpacked FMU, GUID its GUID, INPUTS and
+ * LIB is the library of the unpacked FMU (binaries/<platform>/MotionCueing.*), GUID its GUID, INPUTS and
  * OUTPUTS comma-separated Real value references, ALGORITHM_VR the Integer value reference
  * of `algorithm`. Commands (each prints `key value` lines on stdout, exits 0 on success):
  *
@@ -16,20 +18,35 @@
  *                 (bit for bit), and one instance instantiated, stepped and freed on three
  *                 different threads.
  *   tour          every function once or more, states and errors included (for valgrind).
+ *   hash N ALG    one instance of algorithm ALG, N steps of 1 ms with inputs made of + - * /
+ *                 only (the same bits on every platform): `hash` of every output after every
+ *                 step (FNV-1a 64 of the IEEE bytes) and the `last` outputs.
+ *   save N ALG F  N such steps, the FMU state serialised into file F, then N more steps:
+ *                 `hash` of those N.
+ *   resume N ALG F  a new instance, the state of file F deserialised and set, then steps
+ *                 N .. 2N-1: `hash` of those N (equal to save's when F restores exactly).
+ *
+ * steps, cycles and threads read /proc and use pthreads: Linux only. tour, hash, save and
+ * resume are portable C (LoadLibrary on Windows). Build with -ffp-contract=off, so that no
+ * compiler fuses the input arithmetic into FMAs on one platform and not on another.
  */
 #define _GNU_SOURCE
-#include <dirent.h>
-#include <dlfcn.h>
-#include <malloc.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef _WIN32
+#include <windows.h>
+#else
+#include <dirent.h>
+#include <dlfcn.h>
+#include <malloc.h>
+#include <pthread.h>
 #include <sys/syscall.h>
 #include <unistd.h>
+#endif
 
 /* fmi2TypesPlatform.h / fmi2FunctionTypes.h, the parts used here. */
 typedef void *fmi2Component;
@@ -95,8 +112,8 @@ typedef struct {
     fmi2Status (*GetStringStatus)(fmi2Component, int, fmi2String *);
 } Api;
 
-static const char *GUID;
-static fmi2ValueReference IN[16], OUT[256], ALG_VR;
+static const char *FMU_GUID;
+static fmi2ValueReference IN_VR[16], OUT_VR[256], ALG_VR;
 static size_t N_IN, N_OUT;
 
 static void die(const char *what) {
@@ -114,8 +131,27 @@ static void die(const char *what) {
         }                                                                                    \
     } while (0)
 
+#ifdef _WIN32
+static void *dlopen_(const char *path) { return (void *)LoadLibraryA(path); }
+static void *dlsym_(void *lib, const char *name) {
+    FARPROC f = GetProcAddress((HMODULE)lib, name);
+    void *p; /* a function pointer as the object pointer dlsym returns, without a cast ISO C forbids */
+    memcpy(&p, &f, sizeof p);
+    return p;
+}
+static const char *dlerror_(void) {
+    static char buf[64];
+    snprintf(buf, sizeof buf, "LoadLibrary failed (error %lu)", (unsigned long)GetLastError());
+    return buf;
+}
+#else
+static void *dlopen_(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
+static void *dlsym_(void *lib, const char *name) { return dlsym(lib, name); }
+static const char *dlerror_(void) { return dlerror(); }
+#endif
+
 static void *sym(void *lib, const char *name) {
-    void *p = dlsym(lib, name);
+    void *p = dlsym_(lib, name);
     if (!p) {
         fprintf(stderr, "host: %s is not exported\n", name);
         exit(1);
@@ -125,8 +161,8 @@ static void *sym(void *lib, const char *name) {
 
 static Api load(const char *path) {
     Api a;
-    a.lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!a.lib) die(dlerror());
+    a.lib = dlopen_(path);
+    if (!a.lib) die(dlerror_());
 #define S(f) *(void **)(&a.f) = sym(a.lib, "fmi2" #f)
     S(GetTypesPlatform); S(GetVersion); S(SetDebugLogging); S(Instantiate); S(FreeInstance);
     S(SetupExperiment); S(EnterInitializationMode); S(ExitInitializationMode); S(Terminate);
@@ -169,7 +205,7 @@ static fmi2CallbackFunctions callbacks(Log *l) {
 
 static fmi2Component ready(const Api *a, const char *name, Log *log, int algorithm) {
     fmi2CallbackFunctions cb = callbacks(log);
-    fmi2Component c = a->Instantiate(name, 1, GUID, "file:///nonexistent/resources", &cb, 0, 0);
+    fmi2Component c = a->Instantiate(name, 1, FMU_GUID, "file:///nonexistent/resources", &cb, 0, 0);
     if (!c) die("fmi2Instantiate returned NULL");
     CHECK(a->SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
     CHECK(a->EnterInitializationMode(c), fmi2OK);
@@ -202,15 +238,105 @@ static uint64_t run(const Api *a, fmi2Component c, size_t k0, size_t n, int seed
     fmi2Real u[16], y[256], t;
     for (size_t k = k0; k < k0 + n; k++) {
         inputs(k, seed, u);
-        CHECK(a->SetReal(c, IN, N_IN, u), fmi2OK);
+        CHECK(a->SetReal(c, IN_VR, N_IN, u), fmi2OK);
         CHECK(a->GetRealStatus(c, 2 /* fmi2LastSuccessfulTime */, &t), fmi2OK);
         CHECK(a->DoStep(c, t, 1e-3, 1), fmi2OK);
-        CHECK(a->GetReal(c, OUT, N_OUT, y), fmi2OK);
+        CHECK(a->GetReal(c, OUT_VR, N_OUT, y), fmi2OK);
         h = fnv(h, y, N_OUT * sizeof y[0]);
     }
     return h;
 }
 
+/* Inputs of step k from + - * / only, so every platform computes the same bits: each input a
+ * smooth periodic bump (a cubic of the phase), with its own period and amplitude. */
+static void exact_inputs(size_t k, fmi2Real *u) {
+    for (size_t i = 0; i < N_IN; i++) {
+        size_t period = 700 + 130 * i;                   /* steps */
+        double x = (double)((k + 97 * i) % period) / (double)period; /* phase in [0, 1) */
+        double bump = 16.0 * x * x * (1.0 - x) * (1.0 - x) - 0.5;   /* in [-0.5, 0.5] */
+        double amp = i < 3 ? 6.0 : (i < 6 ? 0.6 : 0.1);
+        u[i] = amp * bump;
+    }
+}
+
+/* Steps k0 .. k0+n of `c` with the exact inputs; the hash of every output after every step. */
+static uint64_t run_exact(const Api *a, fmi2Component c, size_t k0, size_t n, fmi2Real *y) {
+    fmi2Real u[16];
+    uint64_t h = 0xcbf29ce484222325ULL;
+    for (size_t k = k0; k < k0 + n; k++) {
+        exact_inputs(k, u);
+        CHECK(a->SetReal(c, IN_VR, N_IN, u), fmi2OK);
+        CHECK(a->DoStep(c, 1e-3 * (double)k, 1e-3, 1), fmi2OK);
+        CHECK(a->GetReal(c, OUT_VR, N_OUT, y), fmi2OK);
+        h = fnv(h, y, N_OUT * sizeof y[0]);
+    }
+    return h;
+}
+
+static void print_outputs(uint64_t h, const fmi2Real *y) {
+    printf("hash %016llx\nlast", (unsigned long long)h);
+    for (size_t i = 0; i < N_OUT; i++) printf(" %.17g", y[i]);
+    printf("\n");
+}
+
+static int cmd_hash(const Api *a, long n, int alg) {
+    Log log;
+    fmi2Real y[256];
+    fmi2Component c = ready(a, "hash", &log, alg);
+    print_outputs(run_exact(a, c, 0, (size_t)n, y), y);
+    CHECK(a->Terminate(c), fmi2OK);
+    a->FreeInstance(c);
+    return 0;
+}
+
+static int cmd_save(const Api *a, long n, int alg, const char *file) {
+    Log log;
+    fmi2Real y[256];
+    fmi2Component c = ready(a, "save", &log, alg);
+    run_exact(a, c, 0, (size_t)n, y);
+    fmi2FMUstate s = NULL;
+    CHECK(a->GetFMUstate(c, &s), fmi2OK);
+    size_t size = 0;
+    CHECK(a->SerializedFMUstateSize(c, s, &size), fmi2OK);
+    fmi2Byte *buf = malloc(size);
+    if (!buf) die("malloc");
+    CHECK(a->SerializeFMUstate(c, s, buf, size), fmi2OK);
+    FILE *f = fopen(file, "wb");
+    if (!f || fwrite(buf, 1, size, f) != size || fclose(f) != 0) die("cannot write the state file");
+    free(buf);
+    CHECK(a->FreeFMUstate(c, &s), fmi2OK);
+    printf("state_bytes %zu\n", size);
+    print_outputs(run_exact(a, c, (size_t)n, (size_t)n, y), y);
+    CHECK(a->Terminate(c), fmi2OK);
+    a->FreeInstance(c);
+    return 0;
+}
+
+static int cmd_resume(const Api *a, long n, int alg, const char *file) {
+    Log log;
+    fmi2Real y[256];
+    FILE *f = fopen(file, "rb");
+    if (!f) die("cannot open the state file");
+    fseek(f, 0, SEEK_END);
+    long size = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    if (size <= 0) die("empty state file");
+    fmi2Byte *buf = malloc((size_t)size);
+    if (!buf || fread(buf, 1, (size_t)size, f) != (size_t)size) die("cannot read the state file");
+    fclose(f);
+    fmi2Component c = ready(a, "resume", &log, alg);
+    fmi2FMUstate s = NULL;
+    CHECK(a->DeSerializeFMUstate(c, buf, (size_t)size, &s), fmi2OK);
+    free(buf);
+    CHECK(a->SetFMUstate(c, s), fmi2OK);
+    CHECK(a->FreeFMUstate(c, &s), fmi2OK);
+    print_outputs(run_exact(a, c, (size_t)n, (size_t)n, y), y);
+    CHECK(a->Terminate(c), fmi2OK);
+    a->FreeInstance(c);
+    return 0;
+}
+
+#ifndef _WIN32
 /* Resident memory (kB), open file descriptors, memory mappings of this process. */
 static void usage(long *rss_kb, long *fds, long *maps) {
     long pages = 0, resident = 0;
@@ -245,7 +371,7 @@ static int cmd_steps(const Api *a, long n, double h) {
     fmi2Real u[16], t_fmu, t = 0.0, worst = 0.0;
     for (long k = 0; k < n; k++) {
         inputs((size_t)k, 0, u);
-        CHECK(a->SetReal(c, IN, N_IN, u), fmi2OK);
+        CHECK(a->SetReal(c, IN_VR, N_IN, u), fmi2OK);
         CHECK(a->DoStep(c, t, h, 1), fmi2OK);
         t += h; /* the master's own clock, with its rounding */
         CHECK(a->GetRealStatus(c, 2, &t_fmu), fmi2OK);
@@ -382,17 +508,19 @@ static int cmd_threads(const Api *a) {
     return 0;
 }
 
+#endif /* !_WIN32 */
+
 /* Every function, states and errors included; meant for valgrind memcheck. */
 static int cmd_tour(const Api *a) {
     Log log;
     fmi2CallbackFunctions cb = callbacks(&log);
     if (strcmp(a->GetTypesPlatform(), "default") || strcmp(a->GetVersion(), "2.0")) die("inquiry");
     /* refused instantiations */
-    if (a->Instantiate(NULL, 1, GUID, NULL, &cb, 0, 0)) die("NULL name accepted");
-    if (a->Instantiate("x", 1, "{wrong}", NULL, &cb, 0, 0)) die("wrong GUID accepted");
-    if (a->Instantiate("x", 0, GUID, NULL, &cb, 0, 0)) die("ModelExchange accepted");
-    if (a->Instantiate("x", 1, GUID, NULL, NULL, 0, 0)) die("NULL callbacks accepted");
-    fmi2Component c = a->Instantiate("tour", 1, GUID, "file:///tmp/a%20b/resources", &cb, 1, 1);
+    if (a->Instantiate(NULL, 1, FMU_GUID, NULL, &cb, 0, 0)) die("NULL name accepted");
+    if (a->Instantiate("x", 1, "{wrong}", NULL, &cb, 0, 0)) die("wrong FMU_GUID accepted");
+    if (a->Instantiate("x", 0, FMU_GUID, NULL, &cb, 0, 0)) die("ModelExchange accepted");
+    if (a->Instantiate("x", 1, FMU_GUID, NULL, NULL, 0, 0)) die("NULL callbacks accepted");
+    fmi2Component c = a->Instantiate("tour", 1, FMU_GUID, "file:///tmp/a%20b/resources", &cb, 1, 1);
     if (!c) die("fmi2Instantiate");
     CHECK(a->SetDebugLogging(c, 1, 0, NULL), fmi2OK);
     const fmi2String cats[] = {"logEvents", "logFmiCalls"};
@@ -429,10 +557,10 @@ static int cmd_tour(const Api *a) {
     /* unsupported and wrong calls */
     fmi2Real r = 0;
     fmi2Integer order = 1;
-    fmi2ValueReference vr = OUT[0];
-    CHECK(a->GetDirectionalDerivative(c, &vr, 1, IN, 1, &r, &r), fmi2Error);
+    fmi2ValueReference vr = OUT_VR[0];
+    CHECK(a->GetDirectionalDerivative(c, &vr, 1, IN_VR, 1, &r, &r), fmi2Error);
     CHECK(a->Reset(c), fmi2OK);
-    CHECK(a->SetRealInputDerivatives(c, IN, 1, &order, &r), fmi2Error);
+    CHECK(a->SetRealInputDerivatives(c, IN_VR, 1, &order, &r), fmi2Error);
     CHECK(a->Reset(c), fmi2OK);
     CHECK(a->GetRealOutputDerivatives(c, &vr, 1, &order, &r), fmi2Error);
     CHECK(a->CancelStep(c), fmi2Error);
@@ -456,7 +584,7 @@ static int cmd_tour(const Api *a) {
     CHECK(a->GetRealStatus(c, 2, &r), fmi2OK);
     CHECK(a->Terminate(c), fmi2OK);
     fmi2Real y[256];
-    CHECK(a->GetReal(c, OUT, N_OUT, y), fmi2OK);
+    CHECK(a->GetReal(c, OUT_VR, N_OUT, y), fmi2OK);
     fmi2Boolean b;
     fmi2ValueReference b0 = 0;
     CHECK(a->GetBoolean(c, &b0, 1, &b), fmi2OK);
@@ -476,22 +604,31 @@ int main(int argc, char **argv) {
     /* Allocate stdout's buffer now, so that it does not show as growth between measurements. */
     printf("host 1\n");
     if (argc < 7) {
-        fprintf(stderr, "usage: host LIB GUID INPUTS OUTPUTS ALGORITHM_VR steps N H | cycles N | threads | tour\n");
+        fprintf(stderr, "usage: host LIB GUID INPUTS OUTPUTS ALGORITHM_VR steps N H | cycles N | threads | tour"
+                        " | hash N ALG | save N ALG FILE | resume N ALG FILE\n");
         return 2;
     }
-    GUID = argv[2];
-    N_IN = parse_vrs(argv[3], IN, 16);
-    N_OUT = parse_vrs(argv[4], OUT, 256);
+    FMU_GUID = argv[2];
+    N_IN = parse_vrs(argv[3], IN_VR, 16);
+    N_OUT = parse_vrs(argv[4], OUT_VR, 256);
     ALG_VR = (fmi2ValueReference)strtoul(argv[5], NULL, 10);
     Api a = load(argv[1]);
     const char *cmd = argv[6];
     int rc;
-    if (!strcmp(cmd, "steps") && argc == 9)
+    if (!strcmp(cmd, "hash") && argc == 9)
+        rc = cmd_hash(&a, atol(argv[7]), atoi(argv[8]));
+    else if (!strcmp(cmd, "save") && argc == 10)
+        rc = cmd_save(&a, atol(argv[7]), atoi(argv[8]), argv[9]);
+    else if (!strcmp(cmd, "resume") && argc == 10)
+        rc = cmd_resume(&a, atol(argv[7]), atoi(argv[8]), argv[9]);
+#ifndef _WIN32
+    else if (!strcmp(cmd, "steps") && argc == 9)
         rc = cmd_steps(&a, atol(argv[7]), atof(argv[8]));
     else if (!strcmp(cmd, "cycles") && argc == 8)
         rc = cmd_cycles(&a, atol(argv[7]));
     else if (!strcmp(cmd, "threads"))
         rc = cmd_threads(&a);
+#endif
     else if (!strcmp(cmd, "tour"))
         rc = cmd_tour(&a);
     else

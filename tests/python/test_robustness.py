@@ -888,9 +888,15 @@ def glibc_versions(path):
 
 
 def test_a7_glibc_symbol_versions_stay_within_the_readme_baseline(unzipdir):
+    """The every-platform FMU (`cargo xtask fmu --all-platforms`, linked against glibc 2.17 by
+    zig) promises the README's baseline; a native `cargo xtask fmu` links against this
+    machine's glibc and promises the README's native line."""
     readme = (ROOT / "README.md").read_text()
-    m = re.search(r"glibc baseline:\s+`GLIBC_(\d+)\.(\d+)`", readme)
-    assert m, "README.md states the glibc baseline as: glibc baseline: `GLIBC_x.y`"
+    release = re.search(r"glibc baseline:\s+`GLIBC_(\d+)\.(\d+)`", readme)
+    native = re.search(r"native build:\s+`GLIBC_(\d+)\.(\d+)`", readme)
+    assert release and native, "README.md states: glibc baseline: `GLIBC_x.y` ... native build: `GLIBC_x.y`"
+    every_platform = pathlib.Path(unzipdir, "binaries", "win64").exists()
+    m = release if every_platform else native
     baseline = (int(m[1]), int(m[2]))
     versions = glibc_versions(so_path(unzipdir))
     assert versions and versions[-1] <= baseline, f"needs GLIBC_{versions[-1]}, the README promises {baseline}"

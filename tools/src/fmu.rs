@@ -47,7 +47,7 @@ pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
 ];
 
 /// The commit time of HEAD (for reproducible dates), or None outside git.
-fn source_date_epoch() -> Option<String> {
+pub(crate) fn source_date_epoch() -> Option<String> {
     if let Ok(s) = std::env::var("SOURCE_DATE_EPOCH") {
         return Some(s);
     }
@@ -99,22 +99,12 @@ fn release_build() -> Result<(PathBuf, PathBuf), String> {
     Ok((lib, PathBuf::from(out_dir)))
 }
 
-/// The dynamic symbols a shared library defines (`nm -D --defined-only`).
+/// The symbols a library exports, read in its own format with the `object` crate.
 pub fn exported_symbols(lib: &Path) -> Result<Vec<String>, String> {
-    let out = Command::new("nm")
-        .args(["-D", "--defined-only"])
-        .arg(lib)
-        .output()
-        .map_err(|e| format!("nm: {e}"))?;
-    if !out.status.success() {
-        return Err(format!("nm failed on {}", lib.display()));
-    }
-    let mut syms: Vec<String> = String::from_utf8_lossy(&out.stdout)
-        .lines()
-        .filter_map(|l| l.split_whitespace().nth(2).map(String::from))
-        .collect();
-    syms.sort();
-    Ok(syms)
+    let data = std::fs::read(lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    crate::cross::inspect(&data)
+        .map(|i| i.exports)
+        .map_err(|e| format!("{}: {e}", lib.display()))
 }
 
 pub fn build() -> Result<PathBuf, String> {
@@ -155,6 +145,87 @@ pub fn build() -> Result<PathBuf, String> {
             vars::GUID
         ));
     }
+    pack(
+        &xml,
+        &[(
+            format!("binaries/linux64/{}.so", vars::MODEL_IDENTIFIER),
+            binary,
+        )],
+        &crate::cross::toolchain_licenses(false)?,
+    )
+}
+
+/// `cargo xtask fmu --all-platforms`: the library of every platform of [`crate::cross`],
+/// each checked in its own format, packed into the one FMI 2.0 FMU (linux64, win64, and
+/// darwin64 as the universal dylib of the two macOS slices).
+pub fn build_all_platforms() -> Result<PathBuf, String> {
+    use crate::cross;
+    // The native build gives the modelDescription.xml of this source (and checks it).
+    let (_, out_dir) = release_build()?;
+    let xml =
+        std::fs::read_to_string(out_dir.join("modelDescription.xml")).map_err(|e| e.to_string())?;
+    let guid = xml
+        .split("guid=\"")
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .ok_or("no guid in modelDescription.xml")?
+        .to_string();
+    let built = cross::build_all()?;
+    cross::keep_binaries(&built)?;
+    let mut binaries = Vec::new();
+    for (p, data) in &built {
+        eprintln!(
+            "xtask: {} (FMI 3.0 folder {})",
+            cross::check_binary(p.triple, data, &FMI2_CS_FUNCTIONS, &guid, p.macos_min)?,
+            p.fmi3
+        );
+        if let Some(folder) = p.fmi2 {
+            binaries.push((
+                format!("binaries/{folder}/{}", p.fmu_file_name()),
+                data.clone(),
+            ));
+        }
+    }
+    let slices: Vec<PathBuf> = built
+        .iter()
+        .filter(|(p, _)| p.is_macos())
+        .map(|(p, _)| p.cargo_output())
+        .collect();
+    let slice_refs: Vec<&Path> = slices.iter().map(|p| p.as_path()).collect();
+    let fat = cross::universal_dylib(&slice_refs)?;
+    let thin = cross::fat_slices(&fat).ok_or("llvm-lipo did not write a universal Mach-O")?;
+    if thin.len() != slices.len() {
+        return Err(format!(
+            "the universal dylib has {} slices, expected {}",
+            thin.len(),
+            slices.len()
+        ));
+    }
+    for (i, t) in thin.iter().enumerate() {
+        cross::check_binary(
+            &format!("darwin64 slice {i}"),
+            t,
+            &FMI2_CS_FUNCTIONS,
+            &guid,
+            None,
+        )?;
+    }
+    binaries.push((
+        format!("binaries/darwin64/{}.dylib", vars::MODEL_IDENTIFIER),
+        fat,
+    ));
+    let extra = cross::toolchain_licenses(true)?;
+    pack(&xml, &binaries, &extra)
+}
+
+/// Writes `target/fmu/MotionCueing.fmu`: the description, icon, `binaries` (path in the
+/// archive, bytes), documentation and licenses (ours, the crates', then `extra_licenses`),
+/// with fixed dates so the same inputs give the same archive.
+fn pack(
+    xml: &str,
+    binaries: &[(String, Vec<u8>)],
+    extra_licenses: &[(String, String)],
+) -> Result<PathBuf, String> {
     let dir = root().join("target/fmu");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let path = dir.join(format!("{}.fmu", vars::MODEL_IDENTIFIER));
@@ -171,17 +242,15 @@ pub fn build() -> Result<PathBuf, String> {
     };
     add("modelDescription.xml", xml.as_bytes(), 0o644)?;
     add("model.png", &crate::png::icon(), 0o644)?;
-    add(
-        &format!("binaries/linux64/{}.so", vars::MODEL_IDENTIFIER),
-        &binary,
-        0o755,
-    )?;
+    for (name, data) in binaries {
+        add(name, data, 0o755)?;
+    }
     add(
         "documentation/index.html",
-        documentation(&xml).as_bytes(),
+        documentation(xml).as_bytes(),
         0o644,
     )?;
-    for (name, text) in licenses()? {
+    for (name, text) in licenses()?.iter().chain(extra_licenses) {
         add(
             &format!("documentation/licenses/{name}"),
             text.as_bytes(),
@@ -285,7 +354,7 @@ fn licenses() -> Result<Vec<(String, String)>, String> {
     let registry = dirs_registry();
     let mut seen = std::collections::BTreeSet::new();
     let mut summary = String::from(
-        "Rust crates compiled into binaries/linux64/MotionCueing.so, with their licenses:\n\n",
+        "Rust crates compiled into the binaries (binaries/*/MotionCueing.*), with their licenses (the Rust standard library: rust-std/):\n\n",
     );
     for line in text.lines() {
         let (pkg, license) = line.split_once('|').unwrap_or((line, ""));

@@ -11,6 +11,7 @@
 //!   the Riccati design time and the allocation count, into `target/bench/report.md`.
 
 mod bench;
+mod cross;
 mod fmu;
 mod png;
 
@@ -43,9 +44,34 @@ pub const TASKS: &[Task] = &[
     Task {
         name: "fmu",
         about: "release build, exported-symbol and GUID checks, target/fmu/MotionCueing.fmu",
+        opts: &[Opt {
+            name: "--all-platforms",
+            metavar: None,
+            help: "binaries for linux64 (glibc 2.17), win64 and darwin64 (universal) instead of the native one (needs `cargo xtask setup-cross`)",
+        }],
+        passthrough: None,
+        run: |a| {
+            if a.flag("--all-platforms") {
+                fmu::build_all_platforms()
+            } else {
+                fmu::build()
+            }
+            .map(|p| println!("wrote {}", p.display()))
+        },
+    },
+    Task {
+        name: "setup-cross",
+        about: "installs what --all-platforms needs: Debian cross gcc, qemu-user, wine64, llvm (apt-get), the Rust targets (rustup), zig (pip)",
         opts: &[],
         passthrough: None,
-        run: |_| fmu::build().map(|p| println!("wrote {}", p.display())),
+        run: |_| cross::setup(),
+    },
+    Task {
+        name: "test-platforms",
+        about: "the every-platform FMU, the panic boundary in the glibc-2.17 build, then tests/python/test_platforms.py (wine, qemu)",
+        opts: &[],
+        passthrough: Some("pytest"),
+        run: test_platforms,
     },
     Task {
         name: "test",
@@ -249,7 +275,7 @@ fn cargo() -> Command {
 }
 
 /// Creates (once) `target/venv` with the pinned requirements and returns its python.
-fn venv() -> Result<PathBuf, String> {
+pub(crate) fn venv() -> Result<PathBuf, String> {
     let dir = root().join("target/venv");
     let python = dir.join("bin/python");
     let stamp = dir.join("requirements.stamp");
@@ -300,6 +326,41 @@ fn test(args: &Args) -> Result<(), String> {
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("MOTION_CUEING_FMU", &fmu)
         .args(pytest_args))
+}
+
+/// `cargo xtask test-platforms` (after `cargo xtask setup-cross`): the FMU with every
+/// platform's binary, the FFI unit tests (the panic boundary among them) linked like the
+/// glibc-2.17 linux64 binary, then the cross-platform suite against the FMU.
+fn test_platforms(args: &Args) -> Result<(), String> {
+    let fmu = fmu::build_all_platforms()?;
+    let linux = &cross::PLATFORMS[0];
+    let mut unit = cargo();
+    unit.args([
+        "test",
+        "--package",
+        "motion_cueing",
+        "--lib",
+        "--target",
+        linux.triple,
+        "--",
+        "fmi2::",
+    ]);
+    cross::configure(&mut unit, linux)?;
+    run(&mut unit)?;
+    let python = venv()?;
+    run(Command::new(python)
+        .args([
+            "-m",
+            "pytest",
+            "-q",
+            "tests/python/test_platforms.py",
+            // the binary hygiene of test_robustness.py, on the glibc-2.17 linux64 binary
+            "tests/python/test_robustness.py::test_a7_links_only_the_c_runtime",
+            "tests/python/test_robustness.py::test_a7_glibc_symbol_versions_stay_within_the_readme_baseline",
+            "tests/python/test_robustness.py::test_a6_exports_exactly_the_34_names",
+        ])
+        .env("MOTION_CUEING_FMU", &fmu)
+        .args(&args.rest))
 }
 
 fn demo() -> Result<(), String> {
