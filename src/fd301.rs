@@ -116,6 +116,7 @@ impl Command {
 mod tests {
     use super::*;
     use crate::limits::OutputStage;
+    use crate::math;
     use crate::params::test_support::Defaults;
 
     #[test]
@@ -176,10 +177,10 @@ mod tests {
         let mut saturated = false;
         for k in 0..20_000 {
             let t = k as f64 * dt;
-            let s = if (t * 0.7).sin() > 0.0 { 1.0 } else { -1.0 };
+            let s = if math::sin(t * 0.7) > 0.0 { 1.0 } else { -1.0 };
             let d = PlatformDemand {
                 position: Vector3::new(5.0 * s, -3.0, 2.0 * s),
-                velocity: Vector3::new(0.0, 1.0, 40.0 * (t * 9.0).cos()),
+                velocity: Vector3::new(0.0, 1.0, 40.0 * math::cos(t * 9.0)),
                 attitude: Vector3::new(2.0 * s, -1.5 * s, 1.0),
                 attitude_rate: Vector3::new(10.0, -10.0, 3.0),
             };

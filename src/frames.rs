@@ -11,6 +11,7 @@
 //! angular velocities and the 3-2-1 Euler angles (roll is unchanged, pitch and yaw change
 //! sign), so the conversion is its own inverse and happens exactly once, at the FMI boundary.
 
+use crate::math;
 use nalgebra::{Matrix3, Vector3};
 
 /// Standard gravity, m/s². The one value of g used everywhere in the crate.
@@ -70,9 +71,9 @@ pub struct EulerTrig {
 impl EulerTrig {
     /// For Euler angles β = (φ, θ, ψ), rad.
     pub fn new(euler: Vector3<f64>) -> Self {
-        let (sin_roll, cos_roll) = euler.x.sin_cos();
-        let (sin_pitch, cos_pitch) = euler.y.sin_cos();
-        let (sin_yaw, cos_yaw) = euler.z.sin_cos();
+        let (sin_roll, cos_roll) = math::sin_cos(euler.x);
+        let (sin_pitch, cos_pitch) = math::sin_cos(euler.y);
+        let (sin_yaw, cos_yaw) = math::sin_cos(euler.z);
         EulerTrig {
             sin_roll,
             cos_roll,
@@ -122,9 +123,9 @@ pub fn body_to_inertial(euler: Vector3<f64>) -> Matrix3<f64> {
 /// Body rates → Euler rates, T_S(β): `β̇ = T_S · [p, q, r]` (docs/algorithms.md §2.2).
 /// Singular at θ = ±90°; callers keep |θ| well below that (platform tilt limits).
 pub fn body_rates_to_euler_rates(euler: Vector3<f64>) -> Matrix3<f64> {
-    let (sf, cf) = euler.x.sin_cos();
-    let ct = euler.y.cos();
-    let tt = euler.y.tan();
+    let (sf, cf) = math::sin_cos(euler.x);
+    let ct = math::cos(euler.y);
+    let tt = math::tan(euler.y);
     Matrix3::new(1.0, sf * tt, cf * tt, 0.0, cf, -sf, 0.0, sf / ct, cf / ct)
 }
 
@@ -137,8 +138,8 @@ pub fn euler_rates_to_body_rates(euler: Vector3<f64>) -> Matrix3<f64> {
 /// rest with roll φ and pitch θ, in body aerospace axes, m/s²:
 /// `f = −L_ISᵀ g_I = [g sinθ, −g sinφ cosθ, −g cosφ cosθ]` (docs/algorithms.md §1).
 pub fn specific_force_at_rest(roll: f64, pitch: f64) -> Vector3<f64> {
-    let (sf, cf) = roll.sin_cos();
-    let (st, ct) = pitch.sin_cos();
+    let (sf, cf) = math::sin_cos(roll);
+    let (st, ct) = math::sin_cos(pitch);
     Vector3::new(GRAVITY * st, -GRAVITY * sf * ct, -GRAVITY * cf * ct)
 }
 
@@ -190,7 +191,7 @@ mod tests {
         let m = body_to_inertial(Vector3::new(0.0, 0.3, 0.0));
         let x_inertial = m * Vector3::x();
         assert!(x_inertial.z < 0.0);
-        assert!((x_inertial.z + 0.3f64.sin()).abs() < EPS);
+        assert!((x_inertial.z + math::sin(0.3f64)).abs() < EPS);
     }
 
     #[test]

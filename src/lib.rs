@@ -7,6 +7,7 @@ pub mod filters;
 pub mod fmi2;
 pub mod frames;
 pub mod limits;
+pub mod math;
 pub mod motion;
 pub mod params;
 pub mod perception;

@@ -45,6 +45,7 @@
 //! without a reduction. An axis with all three limits 0 is **locked** at neutral (the FD301's
 //! surge, sway and yaw, [`crate::fd301`]); `platform.limit.*` themselves must be positive.
 
+use crate::math;
 use crate::motion::{PlatformDemand, PlatformMotion};
 use crate::params::{ParamError, ParamSource, positive};
 use nalgebra::Vector3;
@@ -106,7 +107,7 @@ pub fn soft_clip(x: f64, l: f64, z: f64) -> (f64, f64) {
     if m <= a {
         (x, 1.0)
     } else {
-        let t = ((m - a) / w).tanh();
+        let t = math::tanh((m - a) / w);
         // (1 − z)L + zL can round to one ulp above L: never beyond the limit.
         ((a + w * t).min(l).copysign(x), 1.0 - t * t)
     }
@@ -366,7 +367,7 @@ mod tests {
         for k in 1..=5000 {
             let t = k as f64 * dt;
             let w = 2.0;
-            let (p, v) = (0.3 * (1.0 - (w * t).cos()), 0.3 * w * (w * t).sin());
+            let (p, v) = (0.3 * (1.0 - math::cos(w * t)), 0.3 * w * math::sin(w * t));
             let (m, limited) = st.step(&demand_x(p, v), dt);
             assert!(!limited);
             worst = worst.max((m.position.x - p).abs());

@@ -193,6 +193,7 @@ pub fn low_pass_1(omega: f64) -> StateSpace<1, 1, 1> {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+    use crate::math;
     use nalgebra::{SVector, Vector1};
 
     /// `C (jωI − A)⁻¹ B + D` of a SISO block, for frequency-response checks.
@@ -232,7 +233,7 @@ pub(crate) mod tests {
         for &h in &[1e-3, 0.01, 0.37] {
             let (y, _) = run(&low_pass_1(2.0), h, 1.11 * h * (1.0 / h).round(), 1.0);
             let t = (1.11 * h * (1.0 / h).round() / h).round() * h;
-            assert!((y - (1.0 - (-2.0 * t).exp())).abs() < 1e-12, "h={h}");
+            assert!((y - (1.0 - math::exp(-2.0 * t))).abs() < 1e-12, "h={h}");
         }
     }
 
@@ -243,8 +244,8 @@ pub(crate) mod tests {
         // q₁ = 1 − e^{−ζt}(cos(ωd t) + ζ/ωd sin(ωd t)) with ω = 1.
         let (zeta, t) = (0.75f64, 3.0);
         let wd = (1.0 - zeta * zeta).sqrt();
-        let q1 = 1.0 - (-zeta * t).exp() * ((wd * t).cos() + zeta / wd * (wd * t).sin());
-        let y = (-zeta * t).exp() * ((wd * t).cos() - zeta / wd * (wd * t).sin());
+        let q1 = 1.0 - math::exp(-zeta * t) * (math::cos(wd * t) + zeta / wd * math::sin(wd * t));
+        let y = math::exp(-zeta * t) * (math::cos(wd * t) - zeta / wd * math::sin(wd * t));
         for &h in &[1e-3, 1e-2] {
             let (yy, x) = run(&high_pass_2(zeta, 1.0), h, t, 1.0);
             assert!((x[0] - q1).abs() < 1e-11, "h={h} q1 {} vs {}", x[0], q1);
@@ -298,6 +299,6 @@ pub(crate) mod tests {
     #[test]
     fn large_steps_use_doubling_and_stay_accurate() {
         let (y, _) = run(&low_pass_1(50.0), 1.0, 1.0, 1.0);
-        assert!((y - (1.0 - (-50.0f64).exp())).abs() < 1e-12);
+        assert!((y - (1.0 - math::exp(-50.0f64))).abs() < 1e-12);
     }
 }

@@ -1093,6 +1093,7 @@ pub fn resource_path(uri: &str) -> Option<std::path::PathBuf> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math;
     use std::path::PathBuf;
 
     #[test]
@@ -1222,10 +1223,10 @@ mod tests {
         for k in 0..500 {
             let t = k as f64 * 1e-3;
             let u = [
-                2.0 * (3.0 * t).sin(),
-                -1.5 * (2.0 * t).cos(),
-                0.3 * t.sin(),
-                0.2 * (5.0 * t).sin(),
+                2.0 * math::sin(3.0 * t),
+                -1.5 * math::cos(2.0 * t),
+                0.3 * math::sin(t),
+                0.2 * math::sin(5.0 * t),
             ];
             let vrs = [
                 vars::real::VEHICLE_ACCELERATION_X,
@@ -1387,10 +1388,10 @@ mod tests {
         for k in 0..2000 {
             let t = k as f64 * h;
             let u = [
-                2.0 * (3.0 * t).sin(),
+                2.0 * math::sin(3.0 * t),
                 -1.0,
-                0.3 * t.sin(),
-                0.2 * (5.0 * t).sin(),
+                0.3 * math::sin(t),
+                0.2 * math::sin(5.0 * t),
             ];
             let vrs = [
                 R::VEHICLE_ACCELERATION_X,

@@ -453,6 +453,7 @@ fn payload(r: &mut Reader) -> Option<SavedState> {
 mod tests {
     use super::*;
     use crate::fmi2::instance::{Instance, Status};
+    use crate::math;
     use crate::variables::{boolean, integer, real};
 
     /// An initialised instance; a negative `algorithm` is its absolute value with the FD301
@@ -481,14 +482,14 @@ mod tests {
         for k in k0..k0 + n {
             let t = k as f64 * 0.01;
             let u = [
-                3.0 * (0.7 * t).sin(),
-                -2.0 * (1.3 * t).cos(),
-                1.5 * (0.4 * t).sin(),
-                0.3 * (2.1 * t).sin(),
-                -0.2 * (0.9 * t).cos(),
-                0.4 * (0.5 * t).sin(),
-                0.05 * (0.3 * t).sin(),
-                -0.04 * (0.2 * t).cos(),
+                3.0 * math::sin(0.7 * t),
+                -2.0 * math::cos(1.3 * t),
+                1.5 * math::sin(0.4 * t),
+                0.3 * math::sin(2.1 * t),
+                -0.2 * math::cos(0.9 * t),
+                0.4 * math::sin(0.5 * t),
+                0.05 * math::sin(0.3 * t),
+                -0.04 * math::cos(0.2 * t),
             ];
             let vrs = [
                 real::VEHICLE_ACCELERATION_X,

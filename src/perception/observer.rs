@@ -114,6 +114,7 @@
 //! to its angular velocity — so that a vehicle starting on a slope does not feel a transient
 //! tilt.
 
+use crate::math;
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use crate::filters::{Discrete, StateSpace, low_pass_1};
@@ -321,7 +322,7 @@ fn rotation_vector(a: &V3, b: &V3) -> V3 {
     let s = s2.sqrt();
     // s > 1e-290 keeps atan2(s, d)/s ≤ π·1e290 finite; |c|/s = 1.
     if s > 1e-290 {
-        return c * (s.atan2(d) / s);
+        return c * (math::atan2(s, d) / s);
     }
     if d < 0.0 {
         // Antiparallel: rotate by π about the axis a × e_i, e_i the axis a is least along.
@@ -355,7 +356,7 @@ fn rotate(v: &V3, r: &V3) -> V3 {
         )
     } else {
         let t = t2.sqrt();
-        let (sn, cs) = t.sin_cos();
+        let (sn, cs) = math::sin_cos(t);
         (sn / t, (1.0 - cs) / t2)
     };
     let rv = r.cross(v);
@@ -610,8 +611,8 @@ impl Observer {
         Perception {
             angular_velocity: aerospace_to_head(r.omega_hat),
             specific_force: aerospace_to_head(r.a_hat - s.g_hat),
-            tilt_roll: g.y.atan2(g.z) + 0.0,
-            tilt_pitch: (-g.x).atan2((g.y * g.y + g.z * g.z).sqrt()) + 0.0,
+            tilt_roll: math::atan2(g.y, g.z) + 0.0,
+            tilt_pitch: math::atan2(-g.x, (g.y * g.y + g.z * g.z).sqrt()) + 0.0,
             vor: aerospace_to_head(vor),
             acceleration: aerospace_to_head(r.a_hat),
             gravity: g,
@@ -788,7 +789,7 @@ mod tests {
         );
         let f = Vector3::new(-4.0, 0.0, -GRAVITY); // head-axis GIF
         let f_hat = (Vector3::new(0.0, 0.0, -GRAVITY) + f * 2.0) / 3.0;
-        let angle = (f.dot(&f_hat) / (f.norm() * f_hat.norm())).acos();
+        let angle = math::acos(f.dot(&f_hat) / (f.norm() * f_hat.norm()));
         let q = 2.0 / 4.0 * angle;
         assert!(
             (p.angular_velocity.y - q).abs() < 0.01 * q,
@@ -827,7 +828,7 @@ mod tests {
             |t, p| {
                 let g = p.angular_velocity.z / w;
                 gain0.get_or_insert(g);
-                if t_e.is_none() && g < (-1.0f64).exp() {
+                if t_e.is_none() && g < math::exp(-1.0f64) {
                     t_e = Some(t);
                 }
                 vor_ok &= p.vor.z == -p.angular_velocity.z && (g <= 0.0 || p.vor.z > 0.0);
@@ -885,7 +886,7 @@ mod tests {
             |_| motion([0.0, 3.0, -GRAVITY], [0.0; 3]),
             |_, p| last = *p,
         );
-        let gif = (3.0f64).atan2(GRAVITY);
+        let gif = math::atan2(3.0f64, GRAVITY);
         assert!(
             last.tilt_roll < 0.0 && (last.tilt_roll + gif).abs() < 1.0 * DEG,
             "{last:?}"
@@ -948,7 +949,7 @@ mod tests {
         assert!((anti.norm() - std::f64::consts::PI).abs() < 1e-15 && anti.dot(&a).abs() < 1e-12);
         // Small and large angles against the textbook acos form.
         for &ang in &[1e-9f64, 1e-3, 0.5, 3.0] {
-            let b = Vector3::new(ang.sin(), 0.0, -ang.cos()) * 3.0;
+            let b = Vector3::new(math::sin(ang), 0.0, -math::cos(ang)) * 3.0;
             let e = rotation_vector(&a, &b);
             assert!((e.norm() - ang).abs() < 1e-12 * ang.max(1.0), "{ang}");
             assert!(
@@ -989,7 +990,7 @@ mod tests {
             .with("cns.vor.translationalGain", gain);
         let mut obs = observer(&src);
         let (dt, tau) = (1e-3f64, 0.1f64);
-        let (phi, gam) = ((-dt / tau).exp(), tau * (1.0 - (-dt / tau).exp()));
+        let (phi, gam) = (math::exp(-dt / tau), tau * (1.0 - math::exp(-dt / tau)));
         let mut v = V3::zeros();
         // â jumps with the input at t = 0 and is smooth afterwards: start the trapezoid
         // from the value just after the jump (the first step's end value, to O(h)).
@@ -1216,7 +1217,7 @@ mod tests {
         let mut obs = observer(&Defaults::new());
         let input = |k: usize| step4((k % 40_000) as f64 * 1e-3);
         let atan2 = time_ns(|k| {
-            black_box(black_box(k as f64 * 1e-7).atan2(black_box(0.9)));
+            black_box(math::atan2(black_box(k as f64 * 1e-7), black_box(0.9)));
         });
         let step = time_ns(|k| {
             black_box(obs.step(black_box(&input(k)), 1e-3));

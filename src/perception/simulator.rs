@@ -82,6 +82,7 @@ mod tests {
     use crate::frames::{
         GRAVITY, body_to_inertial, euler_rates_to_body_rates, specific_force_at_rest,
     };
+    use crate::math;
     use crate::params::test_support::Defaults;
 
     fn at_rest(attitude: Vector3<f64>) -> PlatformMotion {
@@ -103,7 +104,7 @@ mod tests {
         }
         // Nose up: the accelerometer reads +g sinθ forward, as a forward acceleration would.
         let m = head_motion(&at_rest(Vector3::new(0.0, 0.2, 0.0)), Vector3::zeros());
-        assert!((m.specific_force.x - GRAVITY * 0.2f64.sin()).abs() < 1e-12);
+        assert!((m.specific_force.x - GRAVITY * math::sin(0.2f64)).abs() < 1e-12);
     }
 
     #[test]
@@ -146,9 +147,9 @@ mod tests {
     fn trajectory(t: f64) -> PlatformMotion {
         let s = |a: f64, w: f64, p: f64| {
             (
-                a * (w * t + p).sin(),
-                a * w * (w * t + p).cos(),
-                -a * w * w * (w * t + p).sin(),
+                a * math::sin(w * t + p),
+                a * w * math::cos(w * t + p),
+                -a * w * w * math::sin(w * t + p),
             )
         };
         let (x, y, z) = (s(0.4, 1.1, 0.2), s(-0.3, 0.7, 1.0), s(0.2, 1.9, -0.4));

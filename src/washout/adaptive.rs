@@ -71,6 +71,7 @@
 //! the [`VehicleMotion`]; they have the same form and magnitude as the vehicle signals.
 
 use crate::frames::{EulerTrig, GRAVITY_INERTIAL};
+use crate::math;
 use crate::motion::{PlatformDemand, VehicleMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
 use nalgebra::Vector3;
@@ -291,7 +292,7 @@ fn read_params(src: &dyn ParamSource) -> Result<Params, ParamError> {
     let kappa_linear = (x.d + x.e.sqrt())
         .max(y.d + y.e.sqrt())
         .max(yaw.k2 + yaw.k1.sqrt())
-        .max(heave.k3 + heave.k2.sqrt() + heave.k1.cbrt());
+        .max(heave.k3 + heave.k2.sqrt() + math::cbrt(heave.k1));
     Ok(Params {
         x,
         y,
@@ -808,7 +809,7 @@ mod tests {
         );
         // §9.0: the pitch settles at atan(4/9.81) ± 0.5° while the input is held.
         assert!(
-            (pitch_20 - (4.0 / GRAVITY).atan()).abs() <= 0.5 * DEG,
+            (pitch_20 - math::atan(4.0 / GRAVITY)).abs() <= 0.5 * DEG,
             "pitch(20 s) {}",
             pitch_20 / DEG
         );
@@ -866,7 +867,7 @@ mod tests {
             rate / DEG
         );
         // Still captured by tilt before the release (22.2° needs 7.4 s at 3°/s).
-        assert!((r.demand[19_999].attitude.y - (4.0 / GRAVITY).atan()).abs() <= 0.5 * DEG);
+        assert!((r.demand[19_999].attitude.y - math::atan(4.0 / GRAVITY)).abs() <= 0.5 * DEG);
     }
 
     #[test]
@@ -1191,7 +1192,7 @@ mod tests {
             let w_hat = Vector3::new(
                 0.0,
                 if t >= 1.0 {
-                    0.05 * (-(t - 1.0)).exp()
+                    0.05 * math::exp(-(t - 1.0))
                 } else {
                     0.0
                 },
@@ -1218,7 +1219,7 @@ mod tests {
         );
         assert!(surge <= 0.2 * 1.2, "surge {surge}");
         assert!(
-            (pitch_20 - (4.0 / GRAVITY).atan()).abs() <= 0.5 * DEG,
+            (pitch_20 - math::atan(4.0 / GRAVITY)).abs() <= 0.5 * DEG,
             "pitch {}",
             pitch_20 / DEG
         );

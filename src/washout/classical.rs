@@ -32,6 +32,7 @@
 //! HP_TR and LP, ω = 1 rad/s for HP_RO, K = 1, limits wide open, small-angle tilt, no
 //! third-order term. With `tilt.rateLimit` opened up these reproduce [P] Table 5.
 
+use crate::math;
 use nalgebra::{Matrix3, SMatrix, Vector2, Vector3};
 
 use crate::filters::{Discrete, StateSpace, high_pass_1, high_pass_2, low_pass_2};
@@ -186,12 +187,12 @@ impl TiltLaw {
                 (fx / GRAVITY).clamp(-FRAC_PI_2, FRAC_PI_2),
             ),
             TiltLaw::Asin => {
-                let theta = (fx / GRAVITY).clamp(-1.0, 1.0).asin();
+                let theta = math::asin((fx / GRAVITY).clamp(-1.0, 1.0));
                 // cosθ ≥ 0 on the asin range; keep the division finite at θ = ±90°.
-                let den = (GRAVITY * theta.cos()).max(1e-12);
-                (-(fy / den).clamp(-1.0, 1.0).asin(), theta)
+                let den = (GRAVITY * math::cos(theta)).max(1e-12);
+                (-math::asin((fy / den).clamp(-1.0, 1.0)), theta)
             }
-            TiltLaw::Atan => (-fy.atan2(GRAVITY), fx.atan2(GRAVITY)),
+            TiltLaw::Atan => (-math::atan2(fy, GRAVITY), math::atan2(fx, GRAVITY)),
         }
     }
 }
@@ -572,9 +573,9 @@ mod tests {
     /// Unit-step response of ω²/(s² + 2ζωs + ω²), ζ < 1, and its derivative.
     fn second_order_step(zeta: f64, omega: f64, t: f64) -> (f64, f64) {
         let wd = omega * (1.0 - zeta * zeta).sqrt();
-        let e = (-zeta * omega * t).exp();
-        let y = 1.0 - e * ((wd * t).cos() + zeta * omega / wd * (wd * t).sin());
-        let dy = e * omega * omega / wd * (wd * t).sin();
+        let e = math::exp(-zeta * omega * t);
+        let y = 1.0 - e * (math::cos(wd * t) + zeta * omega / wd * math::sin(wd * t));
+        let dy = e * omega * omega / wd * math::sin(wd * t);
         (y, dy)
     }
 
@@ -650,10 +651,10 @@ mod tests {
         let wd = omega * (1.0 - zeta * zeta).sqrt();
         for k in (49..10000).step_by(900) {
             let t = (k + 1) as f64 * dt;
-            let e = (-zeta * omega * t).exp();
-            let p = a * (-wb * t).exp()
-                + b * e * (wd * t).cos()
-                + (c - b * zeta * omega) / wd * e * (wd * t).sin();
+            let e = math::exp(-zeta * omega * t);
+            let p = a * math::exp(-wb * t)
+                + b * e * math::cos(wd * t)
+                + (c - b * zeta * omega) / wd * e * math::sin(wd * t);
             assert!(
                 (run[k].position.z - delta * p).abs() < 1e-10,
                 "t={t}: {} vs {}",
@@ -671,8 +672,8 @@ mod tests {
         type Law = fn(f64) -> f64;
         let laws: [(f64, Law); 3] = [
             (1.0, |f| f / GRAVITY),
-            (2.0, |f| (f / GRAVITY).asin()),
-            (3.0, |f| (f / GRAVITY).atan()),
+            (2.0, |f| math::asin(f / GRAVITY)),
+            (3.0, |f| math::atan(f / GRAVITY)),
         ];
         for (law, theta_of) in laws {
             let src = open()
@@ -710,10 +711,10 @@ mod tests {
                 let run = run_held(&mut alg, &input([0.0, 0.0, -GRAVITY], w), dt, 5000);
                 for k in (0..5000).step_by(450) {
                     let t = (k + 1) as f64 * dt;
-                    let want = 0.2 * (1.0 - (-omega * t).exp()) / omega;
+                    let want = 0.2 * (1.0 - math::exp(-omega * t)) / omega;
                     let d = &run[k];
                     assert!((d.attitude[axis] - want).abs() < 1e-12, "axis {axis} t={t}");
-                    assert!((d.attitude_rate[axis] - 0.2 * (-omega * t).exp()).abs() < 1e-12);
+                    assert!((d.attitude_rate[axis] - 0.2 * math::exp(-omega * t)).abs() < 1e-12);
                     for j in (0..3).filter(|&j| j != axis) {
                         assert!(d.attitude[j].abs() < 1e-15, "axis {axis} leaks into {j}");
                     }
@@ -996,7 +997,7 @@ mod tests {
             1e-3,
             1000,
         );
-        assert!((run[999].attitude.z - 0.1 * (1.0 - (-1.0f64).exp())).abs() < 1e-12);
+        assert!((run[999].attitude.z - 0.1 * (1.0 - math::exp(-1.0f64))).abs() < 1e-12);
         let mut alg = Classical::new(&src).unwrap();
         let run = run_held(
             &mut alg,
@@ -1004,7 +1005,7 @@ mod tests {
             1e-3,
             1000,
         );
-        assert!((run[999].attitude.x - 0.05 * (1.0 - (-1.0f64).exp())).abs() < 1e-12);
+        assert!((run[999].attitude.x - 0.05 * (1.0 - math::exp(-1.0f64))).abs() < 1e-12);
     }
 
     #[test]

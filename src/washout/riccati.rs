@@ -30,6 +30,7 @@
 //! real part). Uncontrollable but stable modes (the input-noise states of the washout
 //! problem) are allowed: they are the stabilisable case.
 
+use crate::math;
 use nalgebra::{DMatrix, Schur};
 
 /// Why a CARE could not be solved, or its solution was refused.
@@ -166,10 +167,10 @@ pub fn lyapunov(f: &DMatrix<f64>, m: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let mut scaling = true;
     for _ in 0..SIGN_MAX_ITERATIONS {
         let lu = e.clone().lu();
-        let log_det: f64 = lu.u().diagonal().iter().map(|d| d.abs().ln()).sum();
+        let log_det: f64 = lu.u().diagonal().iter().map(|d| math::ln(d.abs())).sum();
         let inv = lu.try_inverse()?;
         let c = if scaling {
-            (log_det / n as f64).exp()
+            math::exp(log_det / n as f64)
         } else {
             1.0
         };
@@ -224,13 +225,13 @@ fn sign_function(h: &DMatrix<f64>) -> Result<(DMatrix<f64>, usize), CareError> {
                     "the sign iteration met a singular matrix: Hamiltonian eigenvalue at 0".into(),
                 ));
             }
-            log_det += d.ln();
+            log_det += math::ln(d);
         }
         let inv = lu.try_inverse().ok_or_else(|| {
             CareError::NoStabilisingSolution("singular matrix in the sign iteration".into())
         })?;
         let c = if scaling {
-            (log_det / dim as f64).exp()
+            math::exp(log_det / dim as f64)
         } else {
             1.0
         };
