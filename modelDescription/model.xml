@@ -35,6 +35,14 @@
     <Unit name="1/s3"><BaseUnit s="-3"/></Unit>
     <Unit name="s2/m"><BaseUnit m="-1" s="2"/></Unit>
     <Unit name="1/m"><BaseUnit m="-1"/></Unit>
+    <Unit name="1/m2"><BaseUnit m="-2"/></Unit>
+    <Unit name="s2/m2"><BaseUnit m="-2" s="2"/></Unit>
+    <Unit name="s4/m2"><BaseUnit m="-2" s="4"/></Unit>
+    <Unit name="s6/m2"><BaseUnit m="-2" s="6"/></Unit>
+    <Unit name="1/rad2"><BaseUnit rad="-2"/></Unit>
+    <Unit name="s2/rad2"><BaseUnit rad="-2" s="2"/></Unit>
+    <Unit name="s4/rad2"><BaseUnit rad="-2" s="4"/></Unit>
+    <Unit name="s6/rad2"><BaseUnit rad="-2" s="6"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.2957795130823"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.2957795130823"/></Unit>
@@ -62,6 +70,7 @@
         <Item name="adaptive" value="2" description="Coordinated adaptive washout (Parrish)"/>
         <Item name="optimal" value="3" description="Optimal LQ washout (Sivan, Telban and Cardullo)"/>
         <Item name="cnsBased" value="4" description="CNS-based motion control: the adaptive washout driven by the CNS estimates"/>
+        <Item name="mpc" value="5" description="Model-predictive motion cueing: the platform motion planned over a horizon with the limits as hard constraints and the vestibular organs in the cost"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="Frame" description="Axes of every vector input and output">
@@ -74,6 +83,31 @@
       <Enumeration>
         <Item name="kinematic" value="1" description="Kinematic acceleration, gravity excluded; gravity is added from the vehicle attitude"/>
         <Item name="specificForce" value="2" description="Specific force, what an accelerometer reads (gravity included)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="VehicleMotionKind" description="Which input carries the vehicle's linear motion (docs/vehicle.md)">
+      <Enumeration>
+        <Item name="acceleration" value="1" description="vehicle.acceleration.*, body axes"/>
+        <Item name="bodyVelocity" value="2" description="vehicle.velocity.* in body axes; acceleration = derivative + angular velocity x velocity"/>
+        <Item name="inertialVelocity" value="3" description="vehicle.velocity.* in inertial axes; acceleration = derivative rotated to body axes"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AngularRateKind" description="Which input carries the vehicle's angular rate">
+      <Enumeration>
+        <Item name="bodyRates" value="1" description="vehicle.angularVelocity.*, body axes"/>
+        <Item name="eulerRates" value="2" description="vehicle.eulerRate.*, 3-2-1 Euler-angle rates"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AttitudeKind" description="Which input carries the vehicle's attitude">
+      <Enumeration>
+        <Item name="eulerAngles" value="1" description="vehicle.attitude.roll, pitch (and yaw), 3-2-1"/>
+        <Item name="quaternion" value="2" description="vehicle.attitude.quaternion.*, body to inertial"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AngularAccelerationKind" description="Where the angular acceleration of the head-offset term comes from">
+      <Enumeration>
+        <Item name="derived" value="1" description="Derived from the body rates by the derivative filter"/>
+        <Item name="input" value="2" description="vehicle.angularAcceleration.*, body axes"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>

@@ -9,6 +9,16 @@
 //!   ──► motion at the driver's head ──► CNS observer (simulator stream) ──► perception.simulator.*
 //! ```
 //!
+//! **Anti-windup.** Wherever the output stage commanded another motion than the algorithm
+//! demanded (a limit, the soft zone, the planned stop, a rejoin), the algorithm's own state
+//! is re-based on the commanded motion (`rebase` of each washout), so it never runs away
+//! from what the platform does: when the input allows, the platform returns to the vehicle's
+//! steady state as quickly as the algorithm's own dynamics would from there. Locked axes
+//! (a limit of 0, the FD301's surge, sway and yaw) are not re-based: their demand is
+//! discarded by the user's choice of platform, not shaped. `platform.antiWindup = false` turns
+//! this off ([P]'s filters run open loop; the reproduction settings do, so that the stage's
+//! acceleration limit on a filter's rate step does not change Table 5).
+//!
 //! A communication step of h seconds is split into n = ⌈h / solver.maxStep⌉ equal internal
 //! steps with the inputs held (the FMI co-simulation convention), so results do not depend
 //! on the communication step beyond that split.
@@ -22,6 +32,7 @@ use crate::perception::observer::{Observer, Perception};
 use crate::perception::simulator::{head_motion, head_offset};
 use crate::washout::adaptive::Adaptive;
 use crate::washout::classical::Classical;
+use crate::washout::mpc::Mpc;
 use crate::washout::optimal::Optimal;
 use nalgebra::Vector3;
 
@@ -36,6 +47,8 @@ pub struct Inputs {
     pub roll: f64,
     /// `vehicle.attitude.pitch`, rad.
     pub pitch: f64,
+    /// What a vehicle model may give instead, converted by [`crate::vehicle::Converter`].
+    pub vehicle: crate::vehicle::OtherInputs,
 }
 
 /// What `vehicle.acceleration` contains (enumeration `AccelerationKind`).
@@ -55,6 +68,8 @@ enum Algorithm {
     Optimal(Box<Optimal>),
     /// [P] §4: the adaptive washout fed with the CNS estimate of the vehicle motion.
     CnsBased(Box<Adaptive>),
+    /// Model-predictive motion cueing (crate::washout::mpc).
+    Mpc(Box<Mpc>),
 }
 
 /// The envelope of the output stage: the 6-DOF `platform.limit.*`, or with the FD301 port
@@ -90,6 +105,8 @@ pub struct Pipeline {
     frame: Frame,
     kind: AccelerationKind,
     max_step: f64,
+    /// The vehicle's inputs → the motion at the head (crate::vehicle), run first.
+    vehicle: crate::vehicle::Converter,
     /// Offset of the driver's head from the platform's motion reference point, body
     /// aerospace axes, m (`cns.headOffset.*`).
     head_offset: Vector3<f64>,
@@ -101,6 +118,9 @@ pub struct Pipeline {
     /// `fd301.enabled`: the demand is projected on heave, roll and pitch and `stage` runs
     /// with the FD301 envelope (crate::fd301).
     fd301: bool,
+    /// `platform.antiWindup`: the algorithm re-bases on the commanded motion (module
+    /// documentation).
+    anti_windup: bool,
     /// Derived, not state: the perception fields of `outputs` (vehicle, simulator, the
     /// errors) are not yet computed for the current observer states. [`Pipeline::advance`]
     /// leaves them to [`Pipeline::outputs`] (a platform loop reads only the platform
@@ -130,6 +150,7 @@ impl Pipeline {
             2 => Algorithm::Adaptive(Box::new(Adaptive::new(src)?)),
             3 => Algorithm::Optimal(Box::new(Optimal::new(src)?)),
             4 => Algorithm::CnsBased(Box::new(Adaptive::new(src)?)),
+            5 => Algorithm::Mpc(Box::new(Mpc::new(src)?)),
             v => return Err(ParamError::new("algorithm", format!("unknown value {v}"))),
         };
         let observer = Observer::new(src)?;
@@ -138,6 +159,7 @@ impl Pipeline {
             frame,
             kind,
             max_step: positive(src, "solver.maxStep")?,
+            vehicle: crate::vehicle::Converter::new(src)?,
             head_offset: head_offset(src)?,
             algorithm,
             vehicle_observer: observer.clone(),
@@ -145,6 +167,7 @@ impl Pipeline {
             stage: OutputStage::new(envelope(src, fd301)?),
             outputs: Outputs::default(),
             fd301,
+            anti_windup: src.boolean("platform.antiWindup"),
             perception_stale: false,
         };
         p.publish(false);
@@ -155,6 +178,7 @@ impl Pipeline {
     /// inputs at initialisation and the platform at neutral — so that a vehicle that starts
     /// on a slope does not feel a transient (Observer::reset_to).
     pub fn initialise(&mut self, u: &Inputs) {
+        let u = &self.vehicle.initialise(u);
         let vehicle = self.vehicle_motion(u);
         self.vehicle_observer.reset_to(&vehicle);
         let neutral = head_motion(&self.stage.motion(), self.head_offset);
@@ -170,6 +194,7 @@ impl Pipeline {
             Algorithm::Classical(a) => a.retune(src)?,
             Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.retune(src)?,
             Algorithm::Optimal(a) => a.retune(src)?,
+            Algorithm::Mpc(a) => a.retune(src)?,
         }
         self.vehicle_observer.retune(src)?;
         self.simulator_observer.retune(src)?;
@@ -244,6 +269,7 @@ impl Pipeline {
     /// [`Pipeline::outputs`] computes when they are asked for (the same values: they depend
     /// only on the state the step ends in).
     pub fn advance(&mut self, u: &Inputs, h: f64) {
+        let u = &self.vehicle.convert(u, h);
         let vehicle = self.vehicle_motion(u);
         let n = (h / self.max_step - 1e-9).ceil().max(1.0);
         let dt = h / n;
@@ -257,6 +283,7 @@ impl Pipeline {
                 // [P] §4, docs/algorithms.md §5.4: the CNS estimates (f̂ = â − ĝ, ω̂, already in
                 // body aerospace axes) replace the vehicle inputs of the adaptive washout.
                 Algorithm::CnsBased(a) => a.step(&self.vehicle_observer.estimate(), dt),
+                Algorithm::Mpc(a) => a.step(&vehicle, dt),
             };
             let demand = if self.fd301 {
                 fd301::project(&demand)
@@ -265,6 +292,16 @@ impl Pipeline {
             };
             let (motion, lim) = self.stage.step(&demand, dt);
             limited |= lim;
+            let axes = self.stage.shaped_axes(&demand);
+            if self.anti_windup && axes.iter().any(|&a| a) {
+                match &mut self.algorithm {
+                    Algorithm::Classical(a) => a.rebase(&motion, axes, dt),
+                    Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.rebase(&motion, axes, dt),
+                    Algorithm::Optimal(a) => a.rebase(&motion, axes, dt),
+                    Algorithm::Mpc(a) => a.rebase(&motion, axes, dt),
+                }
+                self.stage.follow_rebased(axes);
+            }
             self.simulator_observer
                 .advance(&head_motion(&motion, self.head_offset), dt);
         }
@@ -318,6 +355,7 @@ mod state_visit {
                 frame: _,
                 kind: _,
                 max_step: _,
+                vehicle,
                 head_offset: _,
                 algorithm,
                 vehicle_observer,
@@ -325,6 +363,7 @@ mod state_visit {
                 stage,
                 outputs,
                 fd301: _,
+                anti_windup: _,
                 perception_stale,
             } = self;
             let tag = match algorithm {
@@ -332,12 +371,15 @@ mod state_visit {
                 Algorithm::Adaptive(_) => 2,
                 Algorithm::Optimal(_) => 3,
                 Algorithm::CnsBased(_) => 4,
+                Algorithm::Mpc(_) => 5,
             };
+            vehicle.visit_state(v);
             v.tag("algorithm", tag);
             match algorithm {
                 Algorithm::Classical(a) => a.visit_state(v),
                 Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.visit_state(v),
                 Algorithm::Optimal(a) => a.visit_state(v),
+                Algorithm::Mpc(a) => a.visit_state(v),
             }
             vehicle_observer.visit_state(v);
             simulator_observer.visit_state(v);

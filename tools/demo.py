@@ -94,27 +94,24 @@ PAPER_TABLE6 = {
 PAPER_VOR_ERROR = {"classical": 46.57, "adaptive": 9.54, "optimal": 23.71, "cnsBased": 8.03}
 
 # --------------------------------------------------------------------------------------------
-# Why our numbers differ, from docs/algorithms.md §9 (the reference simulations of the spec).
+# Why our numbers differ, from docs/algorithms.md §9.
 
 REASONS = {
     "classical": (
         "docs/algorithms.md §9.1: with [P] Table 3 (ζ = 0.75, ω_n = 1 rad/s), unity scale, the "
-        "Reid–Nahon attitude feedback and the small-angle tilt, the spec's reference simulation "
-        "gives +2.06/−2.11 m surge, +0.18/−0.80 m heave and +24.0/−0.66° pitch. "
-        "[P]'s +24.4/−1.00° and +0.20/−0.81 m are matched by ζ = 0.7 instead (+24.4/−1.08°, "
-        "+0.21/−0.81 m), so [P] probably ran with a damping other than its Table 3 prints; "
-        "we keep Table 3."
+        "Reid–Nahon attitude feedback and the small-angle tilt give the numbers above. "
+        "[P]'s +24.4/−1.00° and +0.20/−0.81 m are matched better by ζ = 0.7 (+24.4/−1.1°, "
+        "+0.21/−0.81 m on this FMU, the variants of docs/algorithms.md §9.0), so [P] probably "
+        "ran with a damping other than its Table 3 prints; we keep Table 3."
     ),
     "adaptive": (
         "docs/algorithms.md §9.2: [P] gives no adaptive weights or initial values; our calibration "
         "(d = 1.5, e = 1, P_λ = 1, P_γ = 2, every W, G, ρ = 1, heave k = (0, 1, 1.5) with λ_z "
-        "frozen) gives +0.184/−0.192 m surge and +0.022/−0.806 m heave in the spec's reference "
-        "simulation."
+        "frozen) gives the numbers above."
     ),
     ("optimal", "pitch"): (
-        "Pitch: the same weights reproduce the surge but give +14.1/−2.3° in the spec's "
-        "reference simulation; the tilt is held long (12° at 20 s), set by the 80 s "
-        "canal-adaptation pole (§9.3)."
+        "Pitch: the same weights reproduce the surge but give about 1° more pitch; the tilt is "
+        "held long, set by the 80 s canal-adaptation pole (§9.3)."
     ),
     ("optimal", "heave"): (
         "Heave: the linear pitch/surge LQ produces none (§9.3). [P]'s +0.35/−0.39 m "
@@ -125,15 +122,15 @@ REASONS = {
     ),
     "optimal": (
         "docs/algorithms.md §9.3: [P] gives no LQ weights; ours are the calibration of §4.3 "
-        "(Q = diag(5, 1), R = diag(1, 3), R_d = diag(0.1, 3, 1), γ = 0.3, K'_OTO = 1), which "
-        "gives +1.21/−1.20 m surge in the spec's reference simulation."
+        "(Q = diag(5, 1), R = diag(1, 3), R_d = diag(0.1, 3, 1), γ = 0.3, K'_OTO = 1), chosen "
+        "to reproduce [P]'s surge."
     ),
     "cnsBased": (
         "docs/algorithms.md §9.4 and §5.2: [P]'s Table 2 (its CNS parameters) is missing, so the "
         "observer gains it used are unknown. With the Merfeld-lab gains (Rader, Oman and "
-        "Merfeld 2009; our default) and the §5.4 wiring, the spec's reference simulation gives "
-        "±0.10 m surge, +0.02/−0.54 m heave and +22.3/−0.11° pitch; the Observer set gives "
-        "±0.12 m and −0.64 m. Neither set reaches [P]'s ±0.07 m and −0.39 m."
+        "Merfeld 2009; our default) and the §5.4 wiring give the numbers above; the MIT Observer "
+        "gains give ±0.11 m surge and −0.64 m heave on this FMU (the variants of "
+        "docs/algorithms.md §9.0). Neither set reaches [P]'s ±0.07 m and −0.39 m."
     ),
 }
 
@@ -176,8 +173,12 @@ ERRATA = [
 
 # --------------------------------------------------------------------------------------------
 
-ALGS = list(ALGORITHMS)
-COLOURS = {"classical": "#1f77b4", "adaptive": "#ff7f0e", "optimal": "#2ca02c", "cnsBased": "#d62728"}
+#: The algorithms of [P] (compared with its tables) and ours beyond it (mpc, issue 13: rows of
+#: our own, no paper numbers).
+ALGS = [a for a in ALGORITHMS if a != "mpc"]
+ALL = list(ALGORITHMS)
+COLOURS = {"classical": "#1f77b4", "adaptive": "#ff7f0e", "optimal": "#2ca02c", "cnsBased": "#d62728",
+           "mpc": "#9467bd"}
 UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "°", "pitch": "°", "yaw": "°"}
 ANGLES = ("roll", "pitch", "yaw")
 ERRORS = ("specificForce", "angularVelocity", "vor")
@@ -228,7 +229,7 @@ def run_all(fmu, md, log, simulate=simulate):
     """step4 with the reproduction settings; rampStepRamp2 with the experiment settings, on the
     FD301 when `fd301.enabled` takes effect, else on the 6-DOF platform. Every simulation is
     announced before it starts, numbered out of the total, with the time it took after it."""
-    total = 2 * len(ALGS) + 1
+    total = 2 * len(ALL) + 1
     done = [0]
 
     def run(what, algorithm, scenario, settings):
@@ -240,7 +241,7 @@ def run_all(fmu, md, log, simulate=simulate):
         return r
 
     step4 = {}
-    for a in ALGS:
+    for a in ALL:
         step4[a] = run(f"step4 {a}", a, "step4", scenarios.reproduction_settings())
     try:
         probe = run("rampStepRamp2 cnsBased with fd301.enabled = true (does the FMU drive the FD301?)",
@@ -254,7 +255,7 @@ def run_all(fmu, md, log, simulate=simulate):
     if on_fd301:
         total -= 1
         log(f"  the probe is the rampStepRamp2 cnsBased run: {total} simulations in all")
-    for a in ALGS:
+    for a in ALL:
         if on_fd301 and a == "cnsBased":
             ramp[a] = probe
             continue
@@ -549,10 +550,10 @@ class Report:
 TABLE5_HEAD = ["Algorithm", "", "Surge (m)", "Sway (m)", "Heave (m)", "Roll (°)", "Pitch (°)", "Yaw (°)"]
 
 
-def table5_rows(cells):
+def table5_rows(cells, algs=None):
     """cells(algorithm, axis, i) -> text, i = 0 (max) or 1 (min); the paper's layout."""
     rows = []
-    for a in ALGS:
+    for a in algs or ALGS:
         for i, bound in enumerate(("max", "min")):
             rows.append([a if i == 0 else "", bound] + [cells(a, ax, i) for ax in AXES])
     return rows
@@ -645,8 +646,8 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
     r.p("[P] is the paper *Central Nervous System (CNS) Based Motion Control*; its numbers below "
         "are quoted from its text. Every other number is measured by that command on that FMU; "
         "`tests/python/test_report.py` reruns step4 and checks the committed Table 5 against the "
-        "FMU. The reasons given for differences are those of the project's specification "
-        "(docs/algorithms.md §9, the reproduction notes).")
+        "FMU. The reasons given for differences are those of [algorithms.md](algorithms.md) §9 "
+        "(the reproduction notes); the bibliography is [references.md](references.md).")
 
     # ---- runs
     r.h(2, "Runs")
@@ -656,11 +657,13 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
         "Fig. 13 with the release of §9.5 item 8). Reproduction settings of docs/interface.md: "
         f"`frame` = aerospace, every `platform.limit.*` (positions, velocities, accelerations) = "
         f"{rep['platform.limit.surge']:g}, `tilt.rateLimit` = {rep['tilt.rateLimit']:g} rad/s: the "
-        "runs measure the workspace each algorithm needs. All other parameters at their defaults.",
+        "runs measure the workspace each algorithm needs. Every other algorithm parameter is the "
+        "paper's, from the preset `presets/paper.ssv` (an SSP parameter-value file, also in the "
+        "FMU's `resources/`).",
         "**rampStepRamp2**: `vehicle.acceleration.x` 0 until 1 s, linear to 2 m/s² at 2 s, held to "
         "6 s, linear to 0 at 7 s, 20 s (the paper's Fig. 15, the VOR experiment). Settings: "
         "`frame` = aerospace, `tilt.rateLimit` = 100 rad/s (the paper's filters have no rate "
-        "limit), and the platform's own envelope: "
+        "limit), the algorithm parameters of `presets/paper.ssv`, and the platform's own envelope: "
         + ("**on the FD301** (`fd301.enabled` = true, `fd301.limit.*` defaults), as in the paper."
            if on_fd301 else
            "**on the 6-DOF platform** with the default `platform.limit.*`. The paper ran this "
@@ -676,7 +679,7 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
     r.p("Largest (max) and smallest (min) platform excursion over the whole run, step4, "
         "aerospace axes (a forward acceleration tilts the driver back: positive pitch).")
     r.h(3, "Ours")
-    r.table(TABLE5_HEAD, table5_rows(lambda a, ax, i: fmt(ours[a][ax][i])), marker="table5:ours")
+    r.table(TABLE5_HEAD, table5_rows(lambda a, ax, i: fmt(ours[a][ax][i]), ALL), marker="table5:ours")
     r.h(3, "[P] Table 5, as printed")
     def paper_cell(a, ax, i):
         b = PAPER_TABLE5_PRINTED[a].get(ax)
@@ -727,8 +730,8 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
 
     # ---- Fig 14
     r.h(2, "Figure 14: platform motion on step4")
-    r.img("figures/fig14_translations.png", "Platform translations of the four algorithms, step4")
-    r.img("figures/fig14_rotations.png", "Platform rotations of the four algorithms, step4")
+    r.img("figures/fig14_translations.png", "Platform translations of the algorithms, step4")
+    r.img("figures/fig14_rotations.png", "Platform rotations of the algorithms, step4")
 
     # ---- perception error
     r.h(2, "Perception error")
@@ -740,7 +743,7 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
                              ("rampStepRamp2", ramp, "FD301" if on_fd301 else "6-DOF platform")):
         r.h(3, f"{name} ({what})")
         rows = []
-        for a in ALGS:
+        for a in ALL:
             row = [a]
             for e in ERRORS:
                 x = np.asarray(runs[a][f"perception.error.{e}"], dtype=float)
@@ -750,14 +753,14 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
         r.table(["algorithm", "specific force RMS (m/s²)", "peak (m/s²)", "angular velocity RMS (°/s)",
                  "peak (°/s)", "VOR RMS (°/s)", "peak (°/s)"], rows, marker=f"perception:{name}")
     r.img("figures/perception_error_step4.png", "Perception errors against time, step4")
-    best = {e: min(ALGS, key=lambda a: rms(step4[a][f"perception.error.{e}"])) for e in ERRORS}
-    omega_peak = {a: math.degrees(float(np.max(step4[a]["perception.error.angularVelocity"]))) for a in ALGS}
+    best = {e: min(ALL, key=lambda a: rms(step4[a][f"perception.error.{e}"])) for e in ERRORS}
+    omega_peak = {a: math.degrees(float(np.max(step4[a]["perception.error.angularVelocity"]))) for a in ALL}
     tilt_rate = {a: math.degrees(float(np.max(np.abs(np.diff(step4[a]["platform.pitch"]))))) / scenarios.STEP
-                 for a in ALGS}
+                 for a in ALL}
     r.p("Lowest RMS error on step4: specific force " + f"`{best['specificForce']}`, angular velocity "
         f"`{best['angularVelocity']}`, VOR `{best['vor']}`. Peak platform pitch rate on step4: "
-        + ", ".join(f"{a} {tilt_rate[a]:.0f} °/s" for a in ALGS) + "; the largest angular-velocity "
-        f"error is {max(omega_peak.values()):.0f} °/s ({max(ALGS, key=omega_peak.get)}). A tilt "
+        + ", ".join(f"{a} {tilt_rate[a]:.0f} °/s" for a in ALL) + "; the largest angular-velocity "
+        f"error is {max(omega_peak.values()):.0f} °/s ({max(ALL, key=omega_peak.get)}). A tilt "
         "faster than the canals' threshold is felt as rotation: the \"too hard\" motion [P] §6 "
         "reports for the adaptive filter.")
 
@@ -772,11 +775,13 @@ def build_report(md, fmu, argv, step4, ramp, on_fd301, figures):
     veh = vor_deg(ramp["cnsBased"], "vehicle")
     rows = [["estimated (vehicle side)", fmt(PAPER_TABLE6["estimated"][0]), fmt(PAPER_TABLE6["estimated"][1]),
              fmt(float(veh.max())), fmt(float(veh.min())), "", ""]]
-    for a in ALGS:
+    for a in ALL:
         sim = vor_deg(ramp[a], "simulator")
         err = 100.0 * abs(float(sim.max()) - float(veh.max())) / float(veh.max()) if veh.max() > 0 else None
-        rows.append([f"{a} (simulator side)", fmt(PAPER_TABLE6[a][0]), fmt(PAPER_TABLE6[a][1]),
-                     fmt(float(sim.max())), fmt(float(sim.min())), pct(PAPER_VOR_ERROR[a]), pct(err)])
+        paper = PAPER_TABLE6.get(a)
+        rows.append([f"{a} (simulator side)", fmt(paper[0]) if paper else "–", fmt(paper[1]) if paper else "–",
+                     fmt(float(sim.max())), fmt(float(sim.min())),
+                     pct(PAPER_VOR_ERROR[a]) if a in PAPER_VOR_ERROR else "–", pct(err)])
     r.table(["VOR", "[P] max (°/s)", "[P] min (°/s)", "ours max (°/s)", "ours min (°/s)",
              "[P] §7 error", "ours, same measure"], rows, marker="table6")
     p_opt = 100.0 * abs(PAPER_TABLE6["optimal"][0] - PAPER_TABLE6["estimated"][0]) / PAPER_TABLE6["estimated"][0]

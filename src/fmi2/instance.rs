@@ -706,6 +706,30 @@ impl Instance {
             ),
             roll: g(R::VEHICLE_ATTITUDE_ROLL),
             pitch: g(R::VEHICLE_ATTITUDE_PITCH),
+            vehicle: crate::vehicle::OtherInputs {
+                velocity: Vector3::new(
+                    g(R::VEHICLE_VELOCITY_X),
+                    g(R::VEHICLE_VELOCITY_Y),
+                    g(R::VEHICLE_VELOCITY_Z),
+                ),
+                yaw: g(R::VEHICLE_ATTITUDE_YAW),
+                quaternion: [
+                    g(R::VEHICLE_ATTITUDE_QUATERNION_W),
+                    g(R::VEHICLE_ATTITUDE_QUATERNION_X),
+                    g(R::VEHICLE_ATTITUDE_QUATERNION_Y),
+                    g(R::VEHICLE_ATTITUDE_QUATERNION_Z),
+                ],
+                euler_rates: Vector3::new(
+                    g(R::VEHICLE_EULER_RATE_ROLL),
+                    g(R::VEHICLE_EULER_RATE_PITCH),
+                    g(R::VEHICLE_EULER_RATE_YAW),
+                ),
+                angular_acceleration: Vector3::new(
+                    g(R::VEHICLE_ANGULAR_ACCELERATION_X),
+                    g(R::VEHICLE_ANGULAR_ACCELERATION_Y),
+                    g(R::VEHICLE_ANGULAR_ACCELERATION_Z),
+                ),
+            },
         }
     }
 
@@ -1271,7 +1295,7 @@ mod tests {
     #[test]
     fn the_integer_alias_overrides_the_enumeration_unless_it_is_0() {
         for (alg, code, want) in [
-            (None, None, "algorithm = cnsBased (4)"),
+            (None, None, "algorithm = classical (1)"), // the declared default
             (Some(1), None, "algorithm = classical (1)"),
             (Some(1), Some(0), "algorithm = classical (1)"),
             (None, Some(3), "algorithm = optimal (3, from algorithmCode)"),
@@ -1287,7 +1311,7 @@ mod tests {
             let mut out = [0; 2];
             let vrs = [vars::integer::ALGORITHM, vars::integer::ALGORITHM_CODE];
             assert_eq!(i.get_integer(&vrs, &mut out), Status::Ok);
-            assert_eq!(out, [alg.unwrap_or(4), code.unwrap_or(0)]);
+            assert_eq!(out, [alg.unwrap_or(1), code.unwrap_or(0)]);
         }
     }
 
@@ -1390,12 +1414,15 @@ mod tests {
             let u = [
                 2.0 * math::sin(3.0 * t),
                 -1.0,
+                // heave has its own input: the classical washout's heave is not driven by tilt
+                1.5 * math::sin(4.0 * t),
                 0.3 * math::sin(t),
                 0.2 * math::sin(5.0 * t),
             ];
             let vrs = [
                 R::VEHICLE_ACCELERATION_X,
                 R::VEHICLE_ACCELERATION_Y,
+                R::VEHICLE_ACCELERATION_Z,
                 R::VEHICLE_ANGULAR_VELOCITY_X,
                 R::VEHICLE_ANGULAR_VELOCITY_Z,
             ];

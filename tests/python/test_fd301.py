@@ -70,8 +70,10 @@ def test_tilt_carries_the_sustained_cue(runs, algorithm):
     k = hold(r)
     # aerospace axes: a forward acceleration pitches the driver back, nose up, positive
     assert scenarios.deg(r["platform.pitch"][k]).mean() > 5.0
-    # the projection leaves the algorithm's tilt as it is (no FD301 limit acts on pitch here)
-    np.testing.assert_allclose(r["platform.pitch"], six["platform.pitch"], atol=1e-12)
+    # the projection leaves the algorithm's tilt as it is (no FD301 limit acts on pitch here);
+    # mpc plans for the platform in force, so on the FD301 (no surge) it plans another tilt
+    if algorithm != "mpc":
+        np.testing.assert_allclose(r["platform.pitch"], six["platform.pitch"], atol=1e-12)
     felt, vehicle = r["perception.simulator.specificForce.x"][k].mean(), r["perception.vehicle.specificForce.x"][k].mean()
     assert vehicle == pytest.approx(2.0, abs=0.1)
     assert felt > 0.5 * vehicle
@@ -109,8 +111,14 @@ def test_the_fd301_envelope_shapes_a_larger_cue(fmu_path):
 
 @pytest.mark.parametrize("algorithm", list(scenarios.ALGORITHMS))
 def test_disabled_port_stays_neutral(fmu_path, algorithm):
-    r = simulate(fmu_path, algorithm, "step4", reproduction=False, outputs=PLATFORM + FD301)
-    assert r["status.limited"].any(), "the 6-DOF limits act on step4 with the default envelope"
+    # the paper's parameters (the tuned defaults stay inside the default envelope on step4)
+    r = simulate(fmu_path, algorithm, "step4", reproduction=False, start_values=scenarios.PAPER,
+                 outputs=PLATFORM + FD301)
+    if algorithm == "mpc":
+        # mpc plans inside the envelope itself: the output stage never has to act on step4
+        assert not r["status.limited"].any()
+    else:
+        assert r["status.limited"].any(), "the 6-DOF limits act on step4 with the default envelope"
     for name in ("fd301.heave", "fd301.roll", "fd301.pitch"):
         assert np.all(r[name] == 0.0), name
     assert not r["fd301.saturated"].any()
