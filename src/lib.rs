@@ -9,6 +9,7 @@ pub mod fmi3;
 pub mod frames;
 pub mod instance;
 pub mod limits;
+pub mod math;
 pub mod motion;
 pub mod params;
 pub mod perception;

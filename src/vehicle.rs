@@ -42,6 +42,7 @@
 //! Everything is a fixed-size `Vector3`: no allocation, a few dozen flops per step.
 
 use crate::frames::{EulerTrig, euler_rates_to_body_rates};
+use crate::math;
 use crate::params::{ParamError, ParamSource, finite, positive};
 use crate::pipeline::Inputs;
 use crate::snapshot::{StateVisitor, VisitState};
@@ -183,7 +184,7 @@ impl Differentiator {
         let x = u - self.offset;
         if h != self.cached_step {
             self.cached_step = h;
-            self.decay = (-self.omega * h).exp();
+            self.decay = math::exp(-self.omega * h);
         }
         let (w, e) = (self.omega, self.decay);
         let d0 = self.value - x;
@@ -401,9 +402,9 @@ pub fn quaternion_to_euler(q: [f64; 4]) -> Option<Vector3<f64>> {
     }
     let [w, x, y, z] = q.map(|c| c / n);
     Some(Vector3::new(
-        (2.0 * (w * x + y * z)).atan2(1.0 - 2.0 * (x * x + y * y)),
-        (2.0 * (w * y - z * x)).clamp(-1.0, 1.0).asin(),
-        (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z)),
+        math::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y)),
+        math::asin((2.0 * (w * y - z * x)).clamp(-1.0, 1.0)),
+        math::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)),
     ))
 }
 
@@ -514,13 +515,13 @@ mod tests {
         let mut worst = 0.0f64;
         for k in 1..=4000 {
             let t = k as f64 * H;
-            let got = d.step(Vector3::new((w * t).sin(), 0.0, 0.0), H).x;
+            let got = d.step(Vector3::new(math::sin(w * t), 0.0, 0.0), H).x;
             if t > 1.0 {
                 let gain = w * omega * omega / (omega * omega + w * w);
-                let phase = std::f64::consts::FRAC_PI_2 - 2.0 * (w / omega).atan();
+                let phase = std::f64::consts::FRAC_PI_2 - 2.0 * math::atan(w / omega);
                 // The sample of t, held over [t, t + h], is read at t + h: the staircase is the
                 // sine delayed by h/2.
-                let want = gain * (w * (t + H / 2.0) + phase).sin();
+                let want = gain * math::sin(w * (t + H / 2.0) + phase);
                 worst = worst.max((got - want).abs());
             }
         }
@@ -595,7 +596,12 @@ mod tests {
         };
         u.vehicle.euler_rates = Vector3::new(0.1, 0.2, 0.5);
         let o = c.initialise(&u);
-        let (sf, cf, st, ct) = (0.3f64.sin(), 0.3f64.cos(), (-0.4f64).sin(), (-0.4f64).cos());
+        let (sf, cf, st, ct) = (
+            math::sin(0.3f64),
+            math::cos(0.3f64),
+            math::sin(-0.4f64),
+            math::cos(-0.4f64),
+        );
         let want = Vector3::new(
             0.1 - st * 0.5,
             cf * 0.2 + sf * ct * 0.5,
@@ -641,8 +647,8 @@ mod tests {
         let mut ua = Inputs::default();
         for k in 0..500 {
             let t = k as f64 * H;
-            let euler = Vector3::new(0.2 * t.sin(), 0.1 * t, 0.3 + t);
-            let rates = Vector3::new(0.2 * t.cos(), 0.1, 1.0);
+            let euler = Vector3::new(0.2 * math::sin(t), 0.1 * t, 0.3 + t);
+            let rates = Vector3::new(0.2 * math::cos(t), 0.1, 1.0);
             let vel = Vector3::new(3.0 * t, 1.0 + t * t, -0.5 * t);
             ua.roll = euler.x;
             ua.pitch = euler.y;

@@ -83,6 +83,7 @@ use super::qp::{Admm, LinearMap, Outcome, Settings};
 use crate::filters::{Discrete, StateSpace};
 use crate::frames::GRAVITY;
 use crate::limits::Envelope;
+use crate::math;
 use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
 use crate::perception::vestibular::{Canal, Otolith};
@@ -257,8 +258,8 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         for &t in tau {
             start.push(t0);
             let (a, b) = (
-                (-t0 / reference_tau).exp(),
-                (-(t0 + t) / reference_tau).exp(),
+                math::exp(-t0 / reference_tau),
+                math::exp(-(t0 + t) / reference_tau),
             );
             decay.push(reference_tau * (a - b) / t);
             t0 += t;
@@ -1395,7 +1396,7 @@ mod tests {
         let mut prev_tau = ts;
         for (k, &t) in g.map.tau.iter().enumerate() {
             let t0 = g.start[k];
-            let decay = tau_r * ((-t0 / tau_r).exp() - (-(t0 + t) / tau_r).exp()) / t;
+            let decay = tau_r * (math::exp(-t0 / tau_r) - math::exp(-(t0 + t) / tau_r)) / t;
             let mut wv = SVector::<f64, NW>::zeros();
             for d in 0..nd {
                 wv[d] = u[k * nd + d];
@@ -1726,8 +1727,8 @@ mod explore_speed {
             let ph = 2.0 * std::f64::consts::PI * (k % 8192) as f64 / 8192.0;
             let u: Vec<f64> = (0..6)
                 .map(|j| {
-                    amp[j][0] * (cyc[j][0] * ph + 0.3 * j as f64).sin()
-                        + amp[j][1] * (cyc[j][1] * ph + 0.7 * j as f64).sin()
+                    amp[j][0] * math::sin(cyc[j][0] * ph + 0.3 * j as f64)
+                        + amp[j][1] * math::sin(cyc[j][1] * ph + 0.7 * j as f64)
                 })
                 .collect();
             let g = if std::env::var("MPC_ADV").is_ok() {

@@ -68,7 +68,7 @@ pub const CHECK_EVERY: u32 = 5;
 pub const RHO_STEPS: usize = 5;
 
 fn rho_of(rho0: f64, j: usize) -> f64 {
-    rho0 * 10f64.powf((j as f64 - 2.0) / 2.0)
+    rho0 * crate::math::pow(10f64, (j as f64 - 2.0) / 2.0)
 }
 
 /// The solver's fixed settings.

@@ -48,7 +48,7 @@ pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
 ];
 
 /// The commit time of HEAD (for reproducible dates), or None outside git.
-fn source_date_epoch() -> Option<String> {
+pub(crate) fn source_date_epoch() -> Option<String> {
     if let Ok(s) = std::env::var("SOURCE_DATE_EPOCH") {
         return Some(s);
     }
@@ -100,22 +100,12 @@ fn release_build() -> Result<(PathBuf, PathBuf), String> {
     Ok((lib, PathBuf::from(out_dir)))
 }
 
-/// The dynamic symbols a shared library defines (`nm -D --defined-only`).
+/// The symbols a library exports, read in its own format with the `object` crate.
 pub fn exported_symbols(lib: &Path) -> Result<Vec<String>, String> {
-    let out = Command::new("nm")
-        .args(["-D", "--defined-only"])
-        .arg(lib)
-        .output()
-        .map_err(|e| format!("nm: {e}"))?;
-    if !out.status.success() {
-        return Err(format!("nm failed on {}", lib.display()));
-    }
-    let mut syms: Vec<String> = String::from_utf8_lossy(&out.stdout)
-        .lines()
-        .filter_map(|l| l.split_whitespace().nth(2).map(String::from))
-        .collect();
-    syms.sort();
-    Ok(syms)
+    let data = std::fs::read(lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    crate::cross::inspect(&data)
+        .map(|i| i.exports)
+        .map_err(|e| format!("{}: {e}", lib.display()))
 }
 
 /// Everything the library must export: the FMI 2.0 and the FMI 3.0 functions (one binary
@@ -183,39 +173,117 @@ pub fn build() -> Result<PathBuf, String> {
         ));
     }
     let binary = std::fs::read(&lib).map_err(|e| e.to_string())?;
+    let licenses = crate::cross::toolchain_licenses(false)?;
     let mut paths = Vec::new();
     for std_ in &STANDARDS {
-        let xml = std::fs::read_to_string(out_dir.join(std_.description))
-            .map_err(|e| format!("{}: {e}", std_.description))?;
-        let key = format!("{}=\"", std_.token_attribute);
-        let token = xml
-            .split(key.as_str())
-            .nth(1)
-            .and_then(|s| s.split('"').next())
-            .ok_or_else(|| {
-                format!(
-                    "no {} in the {} description",
-                    std_.token_attribute, std_.name
-                )
-            })?;
+        let (xml, token) = description(std_, &out_dir)?;
         if !binary.windows(token.len()).any(|w| w == token.as_bytes()) {
             return Err(format!(
                 "the library does not contain the {} {token} of its {} description",
                 std_.token_attribute, std_.name
             ));
         }
-        if token != vars::GUID {
-            return Err(format!(
-                "xtask was built from another interface ({}) than the library ({token}); rebuild",
-                vars::GUID
-            ));
-        }
-        paths.push(pack(std_, &xml, &binary)?);
+        let name = format!("{}/{}.so", std_.binaries, vars::MODEL_IDENTIFIER);
+        paths.push(pack(std_, &xml, &[(name, binary.clone())], &licenses)?);
     }
     Ok(paths.swap_remove(0))
 }
 
-fn pack(std_: &Standard, xml: &str, binary: &[u8]) -> Result<PathBuf, String> {
+/// The description of `std_` from the build script's output, checked: its GUID (FMI 3.0: its
+/// instantiation token, the same value) is the one the xtask was built with.
+fn description(std_: &Standard, out_dir: &Path) -> Result<(String, String), String> {
+    let xml = std::fs::read_to_string(out_dir.join(std_.description))
+        .map_err(|e| format!("{}: {e}", std_.description))?;
+    let key = format!("{}=\"", std_.token_attribute);
+    let token = xml
+        .split(key.as_str())
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .ok_or_else(|| {
+            format!(
+                "no {} in the {} description",
+                std_.token_attribute, std_.name
+            )
+        })?
+        .to_string();
+    if token != vars::GUID {
+        return Err(format!(
+            "xtask was built from another interface ({}) than the library ({token}); rebuild",
+            vars::GUID
+        ));
+    }
+    Ok((xml, token))
+}
+
+/// `cargo xtask fmu --all-platforms`: the library of every platform of [`crate::cross`],
+/// each checked in its own format (both standards' functions exported, the GUID inside,
+/// system libraries only), packed into the FMI 2.0 FMU (linux64, win64, and darwin64 as the
+/// universal dylib of the two macOS slices) and the FMI 3.0 FMU (x86_64-linux,
+/// aarch64-linux, x86_64-windows, x86_64-darwin, aarch64-darwin); returns the FMI 2.0 path.
+pub fn build_all_platforms() -> Result<PathBuf, String> {
+    use crate::cross;
+    // The native build gives the descriptions of this source (and checks them).
+    let (_, out_dir) = release_build()?;
+    let (xml2, guid) = description(&STANDARDS[0], &out_dir)?;
+    let (xml3, _) = description(&STANDARDS[1], &out_dir)?;
+    let exports = exported_functions();
+    let built = cross::build_all()?;
+    cross::keep_binaries(&built)?;
+    let (mut fmi2, mut fmi3) = (Vec::new(), Vec::new());
+    for (p, data) in &built {
+        eprintln!(
+            "xtask: {} (FMI 3.0 folder {})",
+            cross::check_binary(p.triple, data, &exports, &guid, p.macos_min)?,
+            p.fmi3
+        );
+        if let Some(folder) = p.fmi2 {
+            fmi2.push((
+                format!("binaries/{folder}/{}", p.fmu_file_name()),
+                data.clone(),
+            ));
+        }
+        fmi3.push((
+            format!("binaries/{}/{}", p.fmi3, p.fmu_file_name()),
+            data.clone(),
+        ));
+    }
+    let slices: Vec<PathBuf> = built
+        .iter()
+        .filter(|(p, _)| p.is_macos())
+        .map(|(p, _)| p.cargo_output())
+        .collect();
+    let slice_refs: Vec<&Path> = slices.iter().map(|p| p.as_path()).collect();
+    let fat = cross::universal_dylib(&slice_refs)?;
+    let thin = cross::fat_slices(&fat).ok_or("llvm-lipo did not write a universal Mach-O")?;
+    if thin.len() != slices.len() {
+        return Err(format!(
+            "the universal dylib has {} slices, expected {}",
+            thin.len(),
+            slices.len()
+        ));
+    }
+    for (i, t) in thin.iter().enumerate() {
+        cross::check_binary(&format!("darwin64 slice {i}"), t, &exports, &guid, None)?;
+    }
+    fmi2.push((
+        format!("binaries/darwin64/{}.dylib", vars::MODEL_IDENTIFIER),
+        fat,
+    ));
+    let extra = cross::toolchain_licenses(true)?;
+    let path = pack(&STANDARDS[0], &xml2, &fmi2, &extra)?;
+    pack(&STANDARDS[1], &xml3, &fmi3, &extra)?;
+    Ok(path)
+}
+
+/// Writes the FMU of `std_`: the description, icon, `binaries` (path in the archive, bytes),
+/// documentation, presets and licenses (ours, the crates', then `extra_licenses`), with
+/// fixed dates so the same inputs give the same archive.
+fn pack(
+    std_: &Standard,
+    xml: &str,
+    binaries: &[(String, Vec<u8>)],
+    extra_licenses: &[(String, String)],
+) -> Result<PathBuf, String> {
     let dir = root().join(std_.fmu_dir);
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let path = dir.join(format!("{}.fmu", vars::MODEL_IDENTIFIER));
@@ -232,11 +300,9 @@ fn pack(std_: &Standard, xml: &str, binary: &[u8]) -> Result<PathBuf, String> {
     };
     add("modelDescription.xml", xml.as_bytes(), 0o644)?;
     add(std_.icon, &crate::png::icon(), 0o644)?;
-    add(
-        &format!("{}/{}.so", std_.binaries, vars::MODEL_IDENTIFIER),
-        binary,
-        0o755,
-    )?;
+    for (name, data) in binaries {
+        add(name, data, 0o755)?;
+    }
     add(
         "documentation/index.html",
         documentation(xml)?.as_bytes(),
@@ -245,7 +311,7 @@ fn pack(std_: &Standard, xml: &str, binary: &[u8]) -> Result<PathBuf, String> {
     for (name, data) in presets()? {
         add(&format!("resources/{name}"), &data, 0o644)?;
     }
-    for (name, text) in licenses()? {
+    for (name, text) in licenses()?.iter().chain(extra_licenses) {
         add(
             &format!("documentation/licenses/{name}"),
             text.as_bytes(),
@@ -437,7 +503,7 @@ fn licenses() -> Result<Vec<(String, String)>, String> {
     let registry = dirs_registry();
     let mut seen = std::collections::BTreeSet::new();
     let mut summary = String::from(
-        "Rust crates compiled into binaries/linux64/MotionCueing.so, with their licenses:\n\n",
+        "Rust crates compiled into the binaries (binaries/*/MotionCueing.*), with their licenses (the Rust standard library: rust-std/):\n\n",
     );
     for line in text.lines() {
         let (pkg, license) = line.split_once('|').unwrap_or((line, ""));
