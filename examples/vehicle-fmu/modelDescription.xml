@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{6b1f0c52-3e7a-4d0b-9a51-2f8d5e4c7a10}" description="Single-track vehicle with saturating tyres, load transfer, body roll and pitch, and a scripted driver (MotionCueing examples)" generationTool="MotionCueing examples/vehicle-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{6b1f0c52-3e7a-4d0b-9a51-2f8d5e4c7a11}" description="Single-track vehicle with saturating tyres, load transfer, body roll and pitch, and a scripted driver (MotionCueing examples)" generationTool="MotionCueing examples/vehicle-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -12,11 +12,11 @@
   </UnitDefinitions>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="speed0" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="Initial and held speed (the launch starts from rest)"><Real unit="m/s" start="25"/></ScalarVariable>
+    <ScalarVariable name="speed0" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="Initial and held speed (the launch and the composite drive start from rest)"><Real unit="m/s" start="25"/></ScalarVariable>
     <ScalarVariable name="mu" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Tyre-road friction coefficient"><Real unit="1" start="1"/></ScalarVariable>
     <ScalarVariable name="acceleration.x" valueReference="2" causality="output" variability="continuous" description="Kinematic acceleration of the CG along body x (gravity excluded)"><Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="acceleration.y" valueReference="3" causality="output" variability="continuous" description="Kinematic acceleration of the CG along body y"><Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="acceleration.z" valueReference="4" causality="output" variability="continuous" description="Kinematic acceleration of the CG along body z"><Real unit="m/s2"/></ScalarVariable>
+    <ScalarVariable name="acceleration.z" valueReference="4" causality="output" variability="continuous" description="Kinematic acceleration of the CG along body z (the body heave on a rough road)"><Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="angularVelocity.x" valueReference="5" causality="output" variability="continuous" description="Body angular velocity about x"><Real unit="rad/s"/></ScalarVariable>
     <ScalarVariable name="angularVelocity.y" valueReference="6" causality="output" variability="continuous" description="Body angular velocity about y"><Real unit="rad/s"/></ScalarVariable>
     <ScalarVariable name="angularVelocity.z" valueReference="7" causality="output" variability="continuous" description="Body angular velocity about z"><Real unit="rad/s"/></ScalarVariable>
@@ -44,7 +44,7 @@
     <ScalarVariable name="speed" valueReference="29" causality="output" variability="continuous" description="Forward speed u"><Real unit="m/s"/></ScalarVariable>
     <ScalarVariable name="steer" valueReference="30" causality="output" variability="continuous" description="Road-wheel steering angle of the driver (left > 0)"><Real unit="rad"/></ScalarVariable>
     <ScalarVariable name="driver.acceleration" valueReference="31" causality="output" variability="continuous" description="Longitudinal acceleration the driver demands"><Real unit="m/s2"/></ScalarVariable>
-    <ScalarVariable name="manoeuvre" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="1 hard brake, 2 launch, 3 double lane change (ISO 3888-1), 4 slalom (sine steer), 5 step steer"><Integer start="1" min="1" max="5"/></ScalarVariable>
+    <ScalarVariable name="manoeuvre" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="1 hard brake, 2 launch, 3 double lane change (ISO 3888-1 style), 4 slalom, 5 step steer (ISO 7401 style), 6 city stop, 7 steady-state corner, 8 rough road (ISO 8608 B/C), 9 composite drive (examples/README.md)"><Integer start="1" min="1" max="9"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -6,8 +6,10 @@ motion computed here, in Python, from the inputs MotionCueing received in the co
 a_head = a + alpha x r + w x (w x r), with alpha from an independent implementation of the
 derivative filter of docs/vehicle.md."""
 
+import functools
 import math
 import os
+import sys
 import pathlib
 
 import numpy as np
@@ -24,7 +26,42 @@ SSP = EXAMPLES / "vehicle-cosim" / "VehicleCueing.ssp"
 OSP = EXAMPLES / "vehicle-cosim" / "osp"
 H = 0.01  # the communication step of both system descriptions
 HEAD = np.array([-0.2, 0.37, 0.65])  # cueing.vehicle.headPosition.* of both descriptions
-MANOEUVRE = {"hardBrake": 1, "launch": 2, "doubleLaneChange": 3, "slalom": 4, "stepSteer": 5}
+#: The vehicle FMU's `manoeuvre` codes (examples/README.md), named as the scenario library's
+#: scenarios, with the scenario's initial speed (`car.speed0`, m/s; the launch and the
+#: composite drive start from rest) and its duration (s).
+MANOEUVRE = {
+    "hardBrake": 1,
+    "launch": 2,
+    "doubleLaneChange": 3,
+    "slalom": 4,
+    "stepSteer": 5,
+    "cityStop": 6,
+    "corner": 7,
+    "roughRoad": 8,
+    "composite": 9,
+}
+SPEED0 = {
+    "hardBrake": 30.0,
+    "launch": 0.0,
+    "doubleLaneChange": 80 / 3.6,
+    "slalom": 60 / 3.6,
+    "stepSteer": 80 / 3.6,
+    "cityStop": 13.9,
+    "corner": 20.0,
+    "roughRoad": 20.0,
+    "composite": 0.0,
+}
+DURATION = {
+    "hardBrake": 15.0,
+    "launch": 15.0,
+    "doubleLaneChange": 14.0,
+    "slalom": 20.0,
+    "stepSteer": 12.0,
+    "cityStop": 28.0,
+    "corner": 20.0,
+    "roughRoad": 24.0,
+    "composite": 150.0,
+}
 AXES = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
 PLATFORM = [f"platform.{a}" for a in AXES]
 CG_INPUTS = [f"vehicle.acceleration.{a}" for a in "xyz"] + [f"vehicle.angularVelocity.{a}" for a in "xyz"] + [
@@ -72,12 +109,16 @@ def head_motion(cg, start):
     return head
 
 
-def alone(inputs, initial):
+def alone(inputs, initial, outputs=()):
     """MotionCueing.fmu alone (default parameters: inputs at the head), `initial` set before
-    initialisation, inputs[k] held over step k; the platform after each step."""
+    initialisation, inputs[k] held over step k; the platform after each step, and with
+    `outputs` also a dict of those Real and Boolean outputs after each step."""
     fmu = str(EXAMPLES / "vehicle-cosim" / "osp" / "MotionCueing.fmu")
     md = read_model_description(fmu)
-    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    var = {v.name: v for v in md.modelVariables}
+    vrs = {n: v.valueReference for n, v in var.items()}
+    reals = [n for n in outputs if var[n].type == "Real"]
+    bools = [n for n in outputs if var[n].type == "Boolean"]
     s = FMU2Slave(
         guid=md.guid,
         unzipDirectory=extract(fmu),
@@ -89,15 +130,22 @@ def alone(inputs, initial):
     s.setReal([vrs[n] for n in CG_INPUTS], list(initial))
     s.enterInitializationMode()
     s.exitInitializationMode()
-    out, t = [], 0.0
+    out, rec, t = [], [], 0.0
+    inputs_vr, platform_vr = [vrs[n] for n in CG_INPUTS], [vrs[n] for n in PLATFORM]
+    real_vr, bool_vr = [vrs[n] for n in reals], [vrs[n] for n in bools]
     for u in inputs:
-        s.setReal([vrs[n] for n in CG_INPUTS], list(u))
+        s.setReal(inputs_vr, list(u))
         s.doStep(currentCommunicationPoint=t, communicationStepSize=H)
         t += H
-        out.append(s.getReal([vrs[n] for n in PLATFORM]))
+        out.append(s.getReal(platform_vr))
+        if outputs:
+            rec.append(list(s.getReal(real_vr)) + [float(b) for b in s.getBoolean(bool_vr)])
     s.terminate()
     s.freeInstance()
-    return np.array(out)
+    if not outputs:
+        return np.array(out)
+    rec = np.array(rec)
+    return np.array(out), {n: rec[:, i] for i, n in enumerate(reals + bools)}, md
 
 
 def run_ssp(manoeuvre, stop_time):
@@ -106,9 +154,12 @@ def run_ssp(manoeuvre, stop_time):
     for p in params.parameters:
         if p.name == "car.manoeuvre":
             p.value = str(MANOEUVRE[manoeuvre])
+        if p.name == "car.speed0":
+            p.value = repr(SPEED0[manoeuvre])
     return simulate_ssp(ssp, stop_time=stop_time, step_size=H, parameter_set=params)
 
 
+@functools.lru_cache(maxsize=None)
 def ssp_case(manoeuvre, stop_time):
     """fmpy's runner: the connectors start at 0 and every component steps with the values of
     the last communication point, so MotionCueing's inputs over step k are the row k-1 values
@@ -123,22 +174,117 @@ def ssp_case(manoeuvre, stop_time):
     return r, used, np.zeros(len(CG_INPUTS)), platform
 
 
-@pytest.mark.parametrize("manoeuvre", ["hardBrake", "doubleLaneChange"])
-def test_the_ssp_cosimulation_equals_motion_cueing_fed_with_the_head_motion(manoeuvre):
-    _, used, initial, platform = ssp_case(manoeuvre, 8.0)
-    want = alone(head_motion(used, initial), initial)
+#: MotionCueing's outputs the false-cue metrics need (tools/assess/metrics.py).
+METRIC_OUTPUTS = (
+    PLATFORM
+    + [f"platform.velocity.{a}" for a in AXES]
+    + [f"perception.{w}.{q}.{c}" for w in ("simulator", "vehicle") for q in ("specificForce", "angularVelocity") for c in "xyz"]
+    + ["perception.error.specificForce", "perception.error.angularVelocity", "status.limited"]
+)
+
+#: What a vehicle manoeuvre must share with the library scenario of its name: the largest and
+#: the smallest value of each channel at the head within 25 % of the scenario's, plus a floor
+#: (m/s², rad/s) for channels the scenario leaves at about zero.
+RESEMBLANCE = {
+    "vehicle.acceleration.x": 0.3,
+    "vehicle.acceleration.y": 0.3,
+    "vehicle.angularVelocity.z": math.radians(1.0),
+}
+TOLERANCE = 0.25
+#: The false-cue metrics of the co-simulated manoeuvres, written by the test below.
+METRICS_TABLE = EXAMPLES / "vehicle-cosim" / "metrics.md"
+METRIC_KEYS = ("wrongWay", "spurious", "angularFalse", "limitedShare", "perceivedForceRms", "perceivedRateRms")
+_metrics = {}
+
+
+def library_scenario(name):
+    sys.path.insert(0, str(ROOT / "scenarios"))
+    try:
+        from generate import read_csv
+    finally:
+        sys.path.pop(0)
+    return read_csv(ROOT / "scenarios" / f"{name}.csv")
+
+
+def resemblance(head, scenario):
+    """(channel, statistic, vehicle, scenario, allowed difference) of every compared value."""
+    rows = []
+    for i, name in enumerate(CG_INPUTS):
+        if name in RESEMBLANCE:
+            v, lib = head[:, i], scenario[name]
+            for stat, f in (("max", np.max), ("min", np.min)):
+                rows.append((name, stat, float(f(v)), float(f(lib)), TOLERANCE * abs(float(f(lib))) + RESEMBLANCE[name]))
+    # The road: the RMS of the vertical acceleration (the profiles are random realisations of
+    # the same ISO 8608 classes, so their peaks are not comparable, their RMS is).
+    i = CG_INPUTS.index("vehicle.acceleration.z")
+    rms_v, rms_l = float(np.sqrt(np.mean(head[:, i] ** 2))), float(np.sqrt(np.mean(scenario["vehicle.acceleration.z"] ** 2)))
+    rows.append(("vehicle.acceleration.z", "rms", rms_v, rms_l, TOLERANCE * rms_l + 0.05))
+    return rows
+
+
+@pytest.mark.parametrize("manoeuvre", list(MANOEUVRE))
+def test_every_manoeuvre_cosimulates_as_motion_cueing_fed_with_the_head_motion(manoeuvre):
+    """fmpy's SSP runner on each manoeuvre of the vehicle FMU for the duration of the library
+    scenario of its name: (1) the platform equals MotionCueing alone fed with the head motion
+    computed here; (2) that head motion resembles the library scenario (RESEMBLANCE); (3) the
+    false-cue metrics of the default algorithm on it, reported in examples/README.md."""
+    stop = DURATION[manoeuvre]
+    r, used, initial, platform = ssp_case(manoeuvre, stop)
+    head = head_motion(used, initial)
+    want, out, md = alone(head, initial, METRIC_OUTPUTS)
     err = np.max(np.abs(platform - want), axis=0)
     assert np.all(err < 1e-9), dict(zip(AXES, err))
-    # The head offset matters: fed with the CG motion itself the platform differs.
-    cg_only = alone(used, initial)
-    assert np.max(np.abs(platform - cg_only)) > 1e-3
+    if manoeuvre in ("hardBrake", "doubleLaneChange"):
+        # The head offset matters: fed with the CG motion itself the platform differs.
+        assert np.max(np.abs(platform - alone(used, initial))) > 1e-3
+
+    scenario = library_scenario(manoeuvre)
+    assert abs(scenario["time"][-1] - stop) < 1e-6
+    bad = [row for row in resemblance(head, scenario) if abs(row[2] - row[3]) > row[4]]
+    assert not bad, f"{manoeuvre}: the vehicle's head motion differs from scenarios/{manoeuvre}.csv: {bad}"
+
+    sys.path.insert(0, str(ROOT / "tools" / "assess"))
+    try:
+        import metrics
+    finally:
+        sys.path.pop(0)
+    var = {v.name: v for v in md.modelVariables}
+
+    def default(name):
+        v = var[name]
+        return v.start in (True, "true", "1", 1) if v.type == "Boolean" else float(v.start)
+
+    inputs = {n: head[:, i] for i, n in enumerate(CG_INPUTS)}
+    m = metrics.assess_run(
+        inputs, out, H, metrics.envelope({}, default), head_offset=[default(f"cns.headOffset.{c}") for c in "xyz"]
+    )
+    # The platform stays inside its envelope on every manoeuvre.
+    assert all(m[f"envelope.{a}"] <= 1.0 + 1e-9 for a in AXES), {a: m[f"envelope.{a}"] for a in AXES}
+    assert all(math.isfinite(m[k]) for k in METRIC_KEYS)
+    _metrics[manoeuvre] = m
+    write_metrics_table()
+
+
+def write_metrics_table():
+    """target/examples/vehicle-cosim/metrics.md: the metrics of the manoeuvres run so far."""
+    lines = [
+        "| manoeuvre | " + " | ".join(METRIC_KEYS) + " | pass |",
+        "|---|" + "---|" * (len(METRIC_KEYS) + 1),
+    ]
+    for name in MANOEUVRE:
+        if name in _metrics:
+            m = _metrics[name]
+            cells = [f"{math.degrees(m[k]):.2f} °/s" if k in ("angularFalse", "perceivedRateRms") else f"{m[k]:.2f}" for k in METRIC_KEYS]
+            lines.append(f"| `{name}` ({MANOEUVRE[name]}) | " + " | ".join(cells) + f" | {'yes' if m['pass'] else 'no'} |")
+    METRICS_TABLE.parent.mkdir(parents=True, exist_ok=True)
+    METRICS_TABLE.write_text("\n".join(lines) + "\n")
 
 
 def test_braking_tilts_the_platform_forward_and_moves_it_back():
-    """Hard brake from 25 m/s at t = 1 s (-8 m/s2, ISO 8855 axes, the default frame): the platform
+    """Hard brake from 30 m/s at t = 1 s (-8 m/s2, ISO 8855 axes, the default frame): the platform
     surges backwards at the onset and pitches nose down (pitch > 0 in ISO 8855) to sustain the
     deceleration cue, as the driver is thrown forward."""
-    r, _, _, platform = ssp_case("hardBrake", 8.0)
+    r, _, _, platform = ssp_case("hardBrake", DURATION["hardBrake"])
     t = r["time"]
     braking = (t > 1.3) & (t < 3.5)
     assert np.all(r["car.acceleration.x"][braking] < -7.0)
@@ -150,7 +296,7 @@ def test_braking_tilts_the_platform_forward_and_moves_it_back():
 def test_a_left_lane_change_cues_left_then_right():
     """The double lane change starts to the left (ISO 8855 y > 0): the first lateral
     acceleration is positive and the platform sways left (sway > 0) with it."""
-    r, _, _, platform = ssp_case("doubleLaneChange", 8.0)
+    r, _, _, platform = ssp_case("doubleLaneChange", DURATION["doubleLaneChange"])
     ay = r["car.acceleration.y"]
     first = np.argmax(np.abs(ay) > 2.0)
     assert ay[first] > 0  # first to the left
@@ -174,6 +320,7 @@ def osp_case(manoeuvre, steps):
     cv = {v.name.decode(): v.reference for v in ex.slave_variables(car)}
     qv = {v.name.decode(): v.reference for v in ex.slave_variables(cue)}
     assert ex.integer_initial_value(car, cv["manoeuvre"], MANOEUVRE[manoeuvre])
+    assert ex.real_initial_value(car, cv["speed0"], SPEED0[manoeuvre])
     car_out, used, platform = [], [], []
     for _ in range(steps):
         assert ex.step(1)

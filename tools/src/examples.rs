@@ -7,7 +7,9 @@
 //! - `target/examples/vehicle-cosim/osp/`: `OspSystemStructure.xml` beside both FMUs, the
 //!   same system for OSP libcosim.
 //!
-//! The FMUs are build products; only the system descriptions are committed.
+//! The FMUs are build products; only the system descriptions are committed. The `.ssp` file
+//! is a zip of the committed `SystemStructure.ssd` and the two built FMUs, so it is a build
+//! product too: this command writes it and prints where.
 
 use crate::fmu::{FMI2_CS_FUNCTIONS, exported_symbols};
 use crate::{cargo, root, run};
@@ -101,5 +103,14 @@ pub fn build() -> Result<PathBuf, String> {
     .map_err(|e| e.to_string())?;
     std::fs::write(osp.join("Vehicle.fmu"), &vehicle_bytes).map_err(|e| e.to_string())?;
     std::fs::write(osp.join("MotionCueing.fmu"), &cueing_bytes).map_err(|e| e.to_string())?;
+    println!("wrote {}", vehicle.display());
+    println!(
+        "wrote {} (SSP: SystemStructure.ssd with both FMUs)",
+        out.join("VehicleCueing.ssp").display()
+    );
+    println!(
+        "wrote {} (OspSystemStructure.xml beside both FMUs, for libcosim)",
+        osp.display()
+    );
     Ok(root().join("target/examples"))
 }

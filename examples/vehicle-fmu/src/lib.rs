@@ -9,7 +9,7 @@ pub mod model;
 use model::{CAR, Command, Manoeuvre, Outputs, Rates, State};
 
 /// The GUID of [`model_description`]; changed by hand whenever a variable changes.
-pub const GUID: &str = "{6b1f0c52-3e7a-4d0b-9a51-2f8d5e4c7a10}";
+pub const GUID: &str = "{6b1f0c52-3e7a-4d0b-9a51-2f8d5e4c7a11}";
 /// The modelIdentifier (and the shared library's name).
 pub const MODEL_IDENTIFIER: &str = "Vehicle";
 /// The internal integration step, s: a communication step is split into steps no longer.
@@ -49,7 +49,7 @@ pub const REALS: [Real; 32] = [
         causality: Causality::Parameter,
         unit: "m/s",
         start: 25.0,
-        description: "Initial and held speed (the launch starts from rest)",
+        description: "Initial and held speed (the launch and the composite drive start from rest)",
     },
     Real {
         name: "mu",
@@ -71,7 +71,7 @@ pub const REALS: [Real; 32] = [
     out(
         "acceleration.z",
         "m/s2",
-        "Kinematic acceleration of the CG along body z",
+        "Kinematic acceleration of the CG along body z (the body heave on a rough road)",
     ),
     out(
         "angularVelocity.x",
@@ -205,7 +205,7 @@ pub fn model_description() -> String {
         ));
     }
     x.push_str(&format!(
-        "    <ScalarVariable name=\"{MANOEUVRE}\" valueReference=\"0\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\" description=\"1 hard brake, 2 launch, 3 double lane change (ISO 3888-1), 4 slalom (sine steer), 5 step steer\"><Integer start=\"1\" min=\"1\" max=\"5\"/></ScalarVariable>\n"
+        "    <ScalarVariable name=\"{MANOEUVRE}\" valueReference=\"0\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\" description=\"1 hard brake, 2 launch, 3 double lane change (ISO 3888-1 style), 4 slalom, 5 step steer (ISO 7401 style), 6 city stop, 7 steady-state corner, 8 rough road (ISO 8608 B/C), 9 composite drive (examples/README.md)\"><Integer start=\"1\" min=\"1\" max=\"9\"/></ScalarVariable>\n"
     ));
     x.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
     for i in &outputs {
@@ -252,7 +252,7 @@ impl Vehicle {
 
     fn manoeuvre(&self) -> Result<Manoeuvre, String> {
         Manoeuvre::from_int(self.manoeuvre)
-            .ok_or_else(|| format!("manoeuvre = {} is not one of 1..=5", self.manoeuvre))
+            .ok_or_else(|| format!("manoeuvre = {} is not one of 1..=9", self.manoeuvre))
     }
 
     /// `fmi2ExitInitializationMode`: checks the parameters, starts at speed0 (rest for the
@@ -267,7 +267,11 @@ impl Vehicle {
             return Err(format!("mu = {mu} must be within (0.05, 2]"));
         }
         self.state = State {
-            u: if m == Manoeuvre::Launch { 0.0 } else { u0 },
+            u: if matches!(m, Manoeuvre::Launch | Manoeuvre::Composite) {
+                0.0
+            } else {
+                u0
+            },
             ..Default::default()
         };
         self.ax = 0.0;
@@ -371,7 +375,7 @@ mod tests {
         let ax = v.reals[2];
         assert!((ax + 8.0).abs() < 0.3, "{ax}");
         assert!(v.reals[21] > 0.0); // braking dives the nose: pitch > 0 in ISO 8855
-        v.manoeuvre = 9;
+        v.manoeuvre = 10;
         assert!(v.initialise().is_err());
     }
 }

@@ -33,6 +33,13 @@ pub struct Car {
     /// Aerodynamic drag ½ ρ c_d A, kg/m, and rolling-resistance coefficient.
     pub drag: f64,
     pub rolling: f64,
+    /// Quarter car for the heave on a rough road: a quarter of the sprung mass and one wheel
+    /// (kg), suspension stiffness (N/m) and damping (N s/m), tyre stiffness (N/m).
+    pub qc_sprung: f64,
+    pub qc_wheel: f64,
+    pub qc_k: f64,
+    pub qc_c: f64,
+    pub qc_tyre: f64,
 }
 
 pub const CAR: Car = Car {
@@ -52,6 +59,11 @@ pub const CAR: Car = Car {
     d_pitch: 10_000.0,
     drag: 0.4,
     rolling: 0.012,
+    qc_sprung: 400.0,
+    qc_wheel: 40.0,
+    qc_k: 22_000.0,
+    qc_c: 1_800.0,
+    qc_tyre: 200_000.0,
 };
 
 /// The manoeuvres of the scripted driver (parameter `manoeuvre`).
@@ -62,6 +74,10 @@ pub enum Manoeuvre {
     DoubleLaneChange = 3,
     Slalom = 4,
     StepSteer = 5,
+    CityStop = 6,
+    Corner = 7,
+    RoughRoad = 8,
+    Composite = 9,
 }
 
 impl Manoeuvre {
@@ -72,13 +88,18 @@ impl Manoeuvre {
             3 => Manoeuvre::DoubleLaneChange,
             4 => Manoeuvre::Slalom,
             5 => Manoeuvre::StepSteer,
+            6 => Manoeuvre::CityStop,
+            7 => Manoeuvre::Corner,
+            8 => Manoeuvre::RoughRoad,
+            9 => Manoeuvre::Composite,
             _ => return None,
         })
     }
 }
 
 /// State: speeds u, v (m/s, yaw-plane axes), yaw rate r (rad/s), heading ψ, position X, Y,
-/// roll φ and its rate, pitch θ and its rate.
+/// roll φ and its rate, pitch θ and its rate, the distance travelled (m), and the quarter
+/// car's body and wheel heave z_s, z_u (m) with their rates.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct State {
     pub u: f64,
@@ -91,9 +112,14 @@ pub struct State {
     pub roll_rate: f64,
     pub pitch: f64,
     pub pitch_rate: f64,
+    pub distance: f64,
+    pub heave: f64,
+    pub heave_rate: f64,
+    pub wheel: f64,
+    pub wheel_rate: f64,
 }
 
-const N: usize = 10;
+const N: usize = 15;
 
 impl State {
     fn to_array(self) -> [f64; N] {
@@ -108,6 +134,11 @@ impl State {
             self.roll_rate,
             self.pitch,
             self.pitch_rate,
+            self.distance,
+            self.heave,
+            self.heave_rate,
+            self.wheel,
+            self.wheel_rate,
         ]
     }
     fn from_array(s: [f64; N]) -> Self {
@@ -122,16 +153,23 @@ impl State {
             roll_rate: s[7],
             pitch: s[8],
             pitch_rate: s[9],
+            distance: s[10],
+            heave: s[11],
+            heave_rate: s[12],
+            wheel: s[13],
+            wheel_rate: s[14],
         }
     }
 }
 
-/// The driver's commands: road-wheel steering angle δ (rad, > 0 left) and the demanded
-/// longitudinal acceleration (m/s², drive > 0, brake < 0).
+/// The driver's commands and the road: road-wheel steering angle δ (rad, > 0 left), the
+/// demanded longitudinal acceleration (m/s², drive > 0, brake < 0) and the road height under
+/// the wheel z_r (m, ISO 8608 profile; 0 on a smooth road). All held over an internal step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Command {
     pub steer: f64,
     pub accel: f64,
+    pub road: f64,
 }
 
 /// A smooth step 0 → 1 over [t0, t0 + d] (raised cosine).
@@ -145,19 +183,105 @@ fn ramp(t: f64, t0: f64, d: f64) -> f64 {
     }
 }
 
-/// Lateral offset of the ISO 3888-1 double-lane-change path at distance x, m: 15 m entry,
-/// 30 m transition, 25 m in the 3.5 m offset lane, 25 m transition back, then straight.
-pub fn lane_change_path(x: f64) -> f64 {
-    let up = |x: f64, x0: f64, len: f64| ramp(x, x0, len);
-    3.5 * (up(x, 15.0, 30.0) - up(x, 70.0, 25.0))
+/// A pulse of level 1 over [t0, t1], entered and left with raised-cosine ramps of `r` s
+/// inside the interval (the scenario library's `Drive.accel`).
+fn pulse(t: f64, t0: f64, t1: f64, r: f64) -> f64 {
+    ramp(t, t0, r) * (1.0 - ramp(t, t1 - r, r))
 }
 
-/// The driver's preview time in the double lane change, s.
-pub const PREVIEW: f64 = 0.5;
+/// Steady-state road-wheel steer for a lateral acceleration `ay` (m/s²) at speed `u` (m/s)
+/// of the linear single-track model of this car: δ = (L + K u²) a_y/u², with the
+/// understeer gradient K = m/L (b/C_f − a/C_r) (s²/m).
+pub fn steer_for(ay: f64, u: f64) -> f64 {
+    let l = CAR.a + CAR.b;
+    let k = CAR.m / l * (CAR.b / CAR.c_front - CAR.a / CAR.c_rear);
+    (l + k * u * u) * ay / (u * u)
+}
 
-/// The scripted driver: manoeuvre, initial speed u0, time t, state s.
+/// ISO 8608 displacement PSD at n₀ = 0.1 cycles/m, the geometric mean of classes B and C, m³.
+pub const ISO8608_B: f64 = 64e-6;
+pub const ISO8608_C: f64 = 256e-6;
+
+/// SplitMix64 (Steele, Lea and Flood, "Fast splittable pseudorandom number generators",
+/// OOPSLA 2014): the `i`-th number of the sequence of `seed`, as a fraction in [0, 1).
+fn uniform(seed: u64, i: u64) -> f64 {
+    let mut z = seed.wrapping_add((i + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// A road profile of unit ISO 8608 class (G_d(n₀) = 1 m³) at distance `x` (m): the sum of
+/// cosines √(2 G_d(n) Δn) cos(2π n x + φ_k), G_d(n) = (n/n₀)⁻², n₀ = 0.1 cycles/m, n from
+/// 0.011 to 2.83 cycles/m in steps Δn = 0.01 (the standard's range, as scenarios/generate.py),
+/// phases φ_k uniform in [0, 2π) from `seed`. Scale by √G_d(n₀) for a class.
+pub fn road_profile(seed: u64, x: f64) -> f64 {
+    let dn = 0.01;
+    let mut z = 0.0;
+    for k in 0..282 {
+        let n = 0.011 + dn * k as f64;
+        let amp = (2.0 * (0.1 / n) * (0.1 / n) * dn).sqrt();
+        let phase = 2.0 * PI * uniform(seed, k);
+        z += amp * (2.0 * PI * n * x + phase).cos();
+    }
+    z
+}
+
+/// The road of the rough-road stretch [t0, t1] (faded in and out over 1 s): class B, blended
+/// into class C over 1 s from `t_c` (class C from the start when `t_c` ≤ t0).
+fn rough(t: f64, x: f64, t0: f64, t1: f64, t_c: f64, seed: u64) -> f64 {
+    let envelope = pulse(t, t0, t1, 1.0);
+    if envelope == 0.0 {
+        return 0.0;
+    }
+    let (b, c) = (ISO8608_B.sqrt(), ISO8608_C.sqrt());
+    let scale = if t_c <= t0 {
+        c
+    } else {
+        b + (c - b) * ramp(t, t_c, 1.0)
+    };
+    envelope * scale * road_profile(seed, x)
+}
+
+/// The acceleration that cancels the driving resistances (drag and rolling) while the car
+/// moves, m/s², so that the speed follows the integral of the demanded profile.
+fn resistance(u: f64) -> f64 {
+    if u > 1e-3 {
+        (CAR.drag * u * u) / CAR.m + CAR.rolling * G
+    } else {
+        0.0
+    }
+}
+
+/// Braking to standstill: −d ramped in over 0.5 s from t0, scaled by √(u/1.5 m/s) below
+/// 1.5 m/s so that it fades out as the car stops (no stop jerk), active until t1.
+fn stop(t: f64, u: f64, t0: f64, t1: f64, d: f64) -> f64 {
+    if t < t0 || t >= t1 {
+        return 0.0;
+    }
+    -d * ramp(t, t0, 0.5) * (u.max(0.0) / 1.5).sqrt().min(1.0)
+}
+
+/// The scripted driver: manoeuvre, initial speed u0, time t, state s. The plan of each
+/// manoeuvre and its source: examples/README.md. Manoeuvres 3 to 9 are the steer, speed and
+/// road scripts of the scenario library (scenarios/generate.py) with the steer amplitudes of
+/// this car's own steady-state gain ([`steer_for`]).
 pub fn driver(m: Manoeuvre, u0: f64, t: f64, s: &State) -> Command {
     let hold_speed = 0.5 * (u0 - s.u);
+    // Speed held against the driving resistances (manoeuvres 3 to 8).
+    let hold = |steer: f64| Command {
+        steer,
+        accel: hold_speed + resistance(s.u),
+        road: 0.0,
+    };
+    let sine = |t: f64, t0: f64, period: f64, cycles: f64| {
+        if t < t0 || t > t0 + cycles * period {
+            0.0
+        } else {
+            (2.0 * PI * (t - t0) / period).sin()
+        }
+    };
     match m {
         // Speed held, then full braking from t = 1 s (−8 m/s² reached in 0.2 s) to standstill.
         Manoeuvre::HardBrake => {
@@ -165,34 +289,67 @@ pub fn driver(m: Manoeuvre, u0: f64, t: f64, s: &State) -> Command {
             Command {
                 steer: 0.0,
                 accel: (1.0 - brake) * hold_speed - 8.0 * brake,
+                road: 0.0,
             }
         }
         // Launch at t = 1 s: 4 m/s² for 5 s, released over 0.5 s.
         Manoeuvre::Launch => Command {
             steer: 0.0,
             accel: 4.0 * (ramp(t, 1.0, 0.3) - ramp(t, 6.0, 0.5)),
+            road: 0.0,
         },
-        // Path following (pure pursuit of the point PREVIEW seconds ahead), speed held.
+        // Two one-period steer sines of 2.6 s, 1.1 s apart, from t = 2 s, for a_y = 3.5 m/s²
+        // (first to the left); speed held.
         Manoeuvre::DoubleLaneChange => {
-            let preview = PREVIEW * s.u.max(1.0);
-            let ahead = s.x + preview * s.psi.cos();
-            let y_ahead = s.y + preview * s.psi.sin();
-            let err = lane_change_path(ahead) - y_ahead;
+            let amp = steer_for(3.5, u0.max(1.0));
+            hold(amp * (sine(t, 2.0, 2.6, 1.0) - sine(t, 5.7, 2.6, 1.0)))
+        }
+        // Cones 18 m apart: sine steer of period 36 m / u0, 5 periods from t = 2 s, for
+        // a_y = 3 m/s²; speed held.
+        Manoeuvre::Slalom => {
+            let u = u0.max(1.0);
+            hold(steer_for(3.0, u) * sine(t, 2.0, 36.0 / u, 5.0))
+        }
+        // Step steer (ISO 7401 style): to a_y = 4 m/s² in 0.2 s at t = 2 s, held, released in
+        // 0.2 s at t = 6.8 s; speed held.
+        Manoeuvre::StepSteer => hold(steer_for(4.0, u0.max(1.0)) * pulse(t, 2.0, 7.0, 0.2)),
+        // Brake at −2.5 m/s² from t = 2 s to standstill, stand, pull away at 2 m/s² from
+        // t = 13 s to 21 s.
+        Manoeuvre::CityStop => Command {
+            steer: 0.0,
+            accel: stop(t, s.u, 2.0, 13.0, 2.5) + 2.0 * pulse(t, 13.0, 21.0, 0.5) + resistance(s.u),
+            road: 0.0,
+        },
+        // Steady-state corner to the left: 2 s entry from t = 2 s to a_y = 4 m/s², held 8 s,
+        // 2 s exit; speed held.
+        Manoeuvre::Corner => hold(steer_for(4.0, u0.max(1.0)) * pulse(t, 2.0, 14.0, 2.0)),
+        // Rough road from t = 1 s to 23 s: ISO 8608 class B, class C from 12 s; speed held.
+        Manoeuvre::RoughRoad => Command {
+            road: rough(t, s.distance, 1.0, 23.0, 12.0, 8608),
+            ..hold(0.0)
+        },
+        // The composite drive of the scenario library, 150 s from rest.
+        Manoeuvre::Composite => {
+            let a1 = steer_for(3.5, 20.0);
+            let a2 = steer_for(3.0, 20.0);
+            let a3 = steer_for(2.5, 20.0);
+            let a4 = steer_for(3.0, 10.0);
+            let steer = a1 * pulse(t, 14.0, 22.0, 2.0) - a1 * pulse(t, 27.0, 33.5, 1.5)
+                + a2 * sine(t, 38.0, 2.8, 1.0)
+                + a3 * sine(t, 60.0, 2.0, 4.0)
+                - a4 * pulse(t, 78.0, 83.0, 1.0);
+            let accel = 2.5 * pulse(t, 2.0, 10.5, 0.5) - 5.0 * pulse(t, 72.0, 74.3, 0.3)
+                + 1.5 * pulse(t, 88.0, 90.9, 0.3)
+                + stop(t, s.u, 98.0, 115.0, 2.5)
+                + 2.0 * pulse(t, 115.0, 123.0, 0.5)
+                - 1.5 * pulse(t, 130.0, 134.0, 0.5)
+                + resistance(s.u);
             Command {
-                steer: (2.0 * (CAR.a + CAR.b) * err / (preview * preview)).clamp(-0.5, 0.5),
-                accel: hold_speed,
+                steer,
+                accel,
+                road: rough(t, s.distance, 45.0, 57.0, 45.0, 3888),
             }
         }
-        // Sinusoidal steering, 0.5 Hz, 2° at the road wheels, from t = 1 s.
-        Manoeuvre::Slalom => Command {
-            steer: 2.0_f64.to_radians() * ramp(t, 1.0, 1.0) * (2.0 * PI * 0.5 * (t - 1.0)).sin(),
-            accel: hold_speed,
-        },
-        // Step steer (ISO 7401 style): 2° at the road wheels in 0.15 s at t = 1 s.
-        Manoeuvre::StepSteer => Command {
-            steer: 2.0_f64.to_radians() * ramp(t, 1.0, 0.15),
-            accel: hold_speed,
-        },
     }
 }
 
@@ -207,6 +364,9 @@ pub struct Rates {
     pub pitch_acc: f64,
     pub ax: f64,
     pub ay: f64,
+    /// The quarter car's body and wheel heave accelerations z̈_s, z̈_u, m/s².
+    pub heave_acc: f64,
+    pub wheel_acc: f64,
 }
 
 /// Saturating tyre: F = μ F_z tanh(C α / (μ F_z)) (linear C α for small slip α).
@@ -247,6 +407,10 @@ pub fn rates(car: &Car, mu: f64, s: &State, cmd: &Command, ax_prev: f64) -> Rate
         / car.ix;
     let pitch_acc =
         (-car.m * car.h * ax - car.k_pitch * s.pitch - car.d_pitch * s.pitch_rate) / car.iy;
+    // Heave: the quarter car on the road height z_r under the wheel (static equilibrium = 0).
+    let spring = car.qc_k * (s.heave - s.wheel) + car.qc_c * (s.heave_rate - s.wheel_rate);
+    let heave_acc = -spring / car.qc_sprung;
+    let wheel_acc = (spring - car.qc_tyre * (s.wheel - cmd.road)) / car.qc_wheel;
     Rates {
         du,
         dv,
@@ -255,6 +419,8 @@ pub fn rates(car: &Car, mu: f64, s: &State, cmd: &Command, ax_prev: f64) -> Rate
         pitch_acc,
         ax,
         ay,
+        heave_acc,
+        wheel_acc,
     }
 }
 
@@ -273,6 +439,11 @@ fn derivative(car: &Car, mu: f64, s: [f64; N], cmd: &Command, ax_prev: f64) -> [
         k.roll_acc,
         st.pitch_rate,
         k.pitch_acc,
+        st.u,
+        st.heave_rate,
+        k.heave_acc,
+        st.wheel_rate,
+        k.wheel_acc,
     ]
 }
 
@@ -347,8 +518,9 @@ pub fn outputs(s: &State, k: &Rates) -> Outputs {
         cf * tdd + sf * ct * ydd - sf * pd * td + (cf * ct * pd - sf * st * td) * yd,
         -sf * tdd + cf * ct * ydd - cf * pd * td - (sf * ct * pd + cf * st * td) * yd,
     ];
-    // The CG's acceleration and velocity lie in the yaw plane; in body axes they are rotated
-    // by roll and pitch (the CG's motion relative to the roll axis is neglected).
+    // The CG's acceleration and velocity: the yaw-plane motion plus the quarter car's heave,
+    // rotated into body axes by roll and pitch (the CG's motion relative to the roll axis is
+    // neglected).
     let yaw_plane = [s.roll, s.pitch, 0.0];
     let (sp, cp) = s.psi.sin_cos();
     let (h_roll, h_pitch, h_yaw) = (s.roll / 2.0, s.pitch / 2.0, s.psi / 2.0);
@@ -356,12 +528,12 @@ pub fn outputs(s: &State, k: &Rates) -> Outputs {
     let (sq, cq) = h_pitch.sin_cos();
     let (sy, cy) = h_yaw.sin_cos();
     Outputs {
-        acceleration: to_body(yaw_plane, [k.ax, k.ay, 0.0]),
+        acceleration: to_body(yaw_plane, [k.ax, k.ay, k.heave_acc]),
         angular_velocity: omega,
         angular_acceleration: omega_dot,
         euler_rate: [pd, td, yd],
-        velocity_body: to_body(yaw_plane, [s.u, s.v, 0.0]),
-        velocity_inertial: [s.u * cp - s.v * sp, s.u * sp + s.v * cp, 0.0],
+        velocity_body: to_body(yaw_plane, [s.u, s.v, s.heave_rate]),
+        velocity_inertial: [s.u * cp - s.v * sp, s.u * sp + s.v * cp, s.heave_rate],
         attitude: e,
         quaternion: [
             cr * cq * cy + sr * sq * sy,
@@ -397,15 +569,16 @@ mod tests {
 
     #[test]
     fn steady_cornering_matches_the_linear_single_track_gain() {
-        // Small steer, steady state: r/δ = u / (L (1 + K u²)), K = m (b C_r − a C_f)/(L² C_f C_r).
+        // Steady state of the corner (steer held from 4 s to 12 s):
+        // r/δ = u / (L (1 + K u²)), K = m (b C_r − a C_f)/(L² C_f C_r).
         let u0 = 20.0;
-        let h = run(Manoeuvre::StepSteer, u0, 8.0);
+        let h = run(Manoeuvre::Corner, u0, 11.0);
         let (_, s, _) = h.last().unwrap();
         let (l, u0) = (CAR.a + CAR.b, s.u);
         let k =
             CAR.m * (CAR.b * CAR.c_rear - CAR.a * CAR.c_front) / (l * l * CAR.c_front * CAR.c_rear);
-        let want = u0 / (l * (1.0 + k * u0 * u0)) * 2.0_f64.to_radians();
-        assert!((s.r - want).abs() < 0.02 * want, "{} vs {want}", s.r);
+        let want = u0 / (l * (1.0 + k * u0 * u0)) * steer_for(4.0, 20.0);
+        assert!((s.r - want).abs() < 0.03 * want, "{} vs {want}", s.r);
         // Left steer: left yaw, the body rolls to the right (φ > 0).
         assert!(s.r > 0.0 && s.roll > 0.0);
     }
@@ -422,16 +595,77 @@ mod tests {
         assert!((s.x - (25.0 + 25.0 * 25.0 / 16.0)).abs() < 3.0, "{}", s.x);
     }
 
+    fn peak(h: &[(f64, State, Rates)], f: impl Fn(&State, &Rates) -> f64) -> f64 {
+        h.iter().map(|(_, s, r)| f(s, r).abs()).fold(0.0, f64::max)
+    }
+
     #[test]
-    fn the_double_lane_change_follows_the_path() {
-        let h = run(Manoeuvre::DoubleLaneChange, 20.0, 10.0);
+    fn the_steer_scripts_reach_their_lateral_acceleration() {
+        // The steady-state gain of steer_for holds on the nonlinear model within 5 %
+        // (tyre saturation at 0.4 g); the lane change and the slalom stay below their target.
+        let h = run(Manoeuvre::Corner, 20.0, 12.0);
+        let ay = h[10_000].2.ay;
+        assert!((ay - 4.0).abs() < 0.2, "{ay}");
+        let h = run(Manoeuvre::DoubleLaneChange, 80.0 / 3.6, 10.0);
+        let first = h.iter().find(|(_, _, r)| r.ay.abs() > 1.0).unwrap();
+        assert!(first.2.ay > 0.0, "the lane change starts to the left");
+        let p = peak(&h, |_, r| r.ay);
+        assert!(p > 2.5 && p < 4.0, "{p}");
+    }
+
+    #[test]
+    fn the_city_stop_stops_without_a_jerk_and_pulls_away() {
+        let h = run(Manoeuvre::CityStop, 13.9, 24.0);
+        let standing: Vec<_> = h
+            .iter()
+            .filter(|(t, _, _)| *t > 10.0 && *t < 13.0)
+            .collect();
+        assert!(standing.iter().all(|(_, s, r)| s.u == 0.0 && r.ax == 0.0));
         let worst = h
             .iter()
-            .map(|(_, s, _)| (s.y - lane_change_path(s.x)).abs())
-            .fold(0.0, f64::max);
-        assert!(worst < 0.6, "{worst}");
-        let peak = h.iter().map(|(_, s, _)| s.y).fold(0.0, f64::max);
-        assert!((peak - 3.5).abs() < 0.6, "{peak}");
+            .filter(|(t, _, _)| *t > 2.6 && *t < 12.0)
+            .map(|(_, _, r)| r.ax)
+            .fold(0.0, f64::min);
+        assert!((worst + 2.5).abs() < 0.1, "{worst}");
+        let (_, s, _) = h.last().unwrap();
+        // 2 m/s² for 7.5 s (the ramps included) from rest.
+        assert!((s.u - 15.0).abs() < 0.5, "{}", s.u);
+    }
+
+    #[test]
+    fn the_rough_road_heaves_the_body_by_its_class() {
+        // Quarter car at 20 m/s: the body's RMS acceleration doubles from class B to class C
+        // (the profile's amplitude doubles, the model is linear).
+        let h = run(Manoeuvre::RoughRoad, 20.0, 24.0);
+        let rms = |t0: f64, t1: f64| {
+            let v: Vec<f64> = h
+                .iter()
+                .filter(|(t, _, _)| *t > t0 && *t < t1)
+                .map(|(_, _, r)| r.heave_acc * r.heave_acc)
+                .collect();
+            (v.iter().sum::<f64>() / v.len() as f64).sqrt()
+        };
+        let (b, c) = (rms(3.0, 11.0), rms(14.0, 22.0));
+        assert!(b > 0.2 && (c / b - 2.0).abs() < 0.5, "{b} {c}");
+        assert!(peak(&h[..500], |_, r| r.heave_acc) == 0.0);
+        assert!(peak(&h, |_, r| r.ax) < 0.05 && peak(&h, |_, r| r.ay) < 1e-9);
+    }
+
+    #[test]
+    fn the_road_profile_has_the_iso_8608_variance() {
+        // Σ 2 G_d(n) Δn / 2 over the components = the variance of a unit class.
+        let want: f64 = (0..282)
+            .map(|k| {
+                let n = 0.011 + 0.01 * k as f64;
+                (0.1 / n) * (0.1 / n) * 0.01
+            })
+            .sum();
+        let n = 50_000;
+        let var = (0..n)
+            .map(|i| road_profile(8608, i as f64 * 0.37).powi(2))
+            .sum::<f64>()
+            / n as f64;
+        assert!((var / want - 1.0).abs() < 0.1, "{var} vs {want}");
     }
 
     #[test]
