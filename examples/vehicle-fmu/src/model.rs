@@ -264,7 +264,7 @@ fn stop(t: f64, u: f64, t0: f64, t1: f64, d: f64) -> f64 {
 }
 
 /// The scripted driver: manoeuvre, initial speed u0, time t, state s. The plan of each
-/// manoeuvre and its source: examples/README.md. Manoeuvres 3 to 9 are the steer, speed and
+/// manoeuvre and its source: examples/README.md. Manoeuvres 2 to 9 are the steer, speed and
 /// road scripts of the scenario library (scenarios/generate.py) with the steer amplitudes of
 /// this car's own steady-state gain ([`steer_for`]).
 pub fn driver(m: Manoeuvre, u0: f64, t: f64, s: &State) -> Command {
@@ -292,10 +292,11 @@ pub fn driver(m: Manoeuvre, u0: f64, t: f64, s: &State) -> Command {
                 road: 0.0,
             }
         }
-        // Launch at t = 1 s: 4 m/s² for 5 s, released over 0.5 s.
+        // Launch from rest: 4 m/s² from t = 1 s to 4.6 s, overlapped from 4.3 s by 2 m/s² to
+        // 9.3 s (0.3 s ramps), then coasting without resistance.
         Manoeuvre::Launch => Command {
             steer: 0.0,
-            accel: 4.0 * (ramp(t, 1.0, 0.3) - ramp(t, 6.0, 0.5)),
+            accel: 4.0 * pulse(t, 1.0, 4.6, 0.3) + 2.0 * pulse(t, 4.3, 9.3, 0.3) + resistance(s.u),
             road: 0.0,
         },
         // Two one-period steer sines of 2.6 s, 1.1 s apart, from t = 2 s, for a_y = 3.5 m/s²
