@@ -4,7 +4,10 @@ drives MotionCueing.fmu through its CG outputs with the head 0.2 m behind, 0.37 
 libcosim. The platform response must equal a run of MotionCueing.fmu alone fed with the head
 motion computed here, in Python, from the inputs MotionCueing received in the co-simulation:
 a_head = a + alpha x r + w x (w x r), with alpha from an independent implementation of the
-derivative filter of docs/vehicle.md."""
+derivative filter of docs/vehicle.md. Every manoeuvre of the vehicle's driver (the scenario
+library's, by name) runs through fmpy, two through libcosim; each vehicle head motion is
+compared with the library scenario of its name, and the false-cue metrics of the default
+algorithm on it go to target/examples/vehicle-cosim/metrics.md (examples/README.md)."""
 
 import functools
 import math
