@@ -115,10 +115,10 @@ def libcosim_run(fmu_path, integers=None, reals=None, after=None, outputs=OUT, n
     return np.array(out).T
 
 
-#: The adaptive family with anti-windup (and mpc's re-solves) is sensitive to the last bit of the
-#: step size: libcosim's step (integer nanoseconds) and fmpy's differ there, and after 3 s
-#: the outputs differ by ~1e-5 (a 1-ulp change of h, measured with fmpy alone: 5.7e-6 m for
-#: adaptive, 1e-16 for classical). A known sensitivity, not a master dependence.
+#: libcosim and fmpy runs of the adaptive family with anti-windup (and of mpc) differ by up to
+#: ~1e-2 after the run; classical and optimal agree to 1e-12. The adaptive family is sensitive
+#: to the last bit of the step size (measured with fmpy alone: a 1-ulp change of h moves
+#: adaptive by 5.7e-6 m within 3 s, classical by 1e-16), the likely cause; not proven.
 SENSITIVE = ("adaptive", "cnsBased", "mpc")
 
 
