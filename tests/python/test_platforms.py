@@ -26,7 +26,8 @@ FMU = pathlib.Path(os.environ.get("MOTION_CUEING_FMU", ROOT / "target" / "fmu" /
 CROSS = ROOT / "target" / "cross"
 HOST_C = ROOT / "tests" / "c" / "host.c"
 BCRYPT_C = ROOT / "tests" / "c" / "bcryptprimitives.c"
-ALGORITHMS = {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4}
+ALGORITHMS = {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4, "mpc": 5}
+FMU3 = FMU.parent / "fmi3" / FMU.name
 STEPS = 20_000  # 20 s at 1 ms
 GLIBC_BASELINE = (2, 17)
 
@@ -121,6 +122,20 @@ def test_the_fmu_carries_linux64_win64_and_a_universal_darwin64(unzipped):
     cputypes = sorted(struct.unpack(">I", data[8 + 20 * i:12 + 20 * i])[0] for i in range(n))
     assert cputypes == [0x01000007, 0x0100000C], "x86_64 and arm64"
     assert (unzipped / "binaries" / "win64" / "MotionCueing.dll").read_bytes()[:2] == b"MZ"
+
+
+def test_the_fmi3_fmu_carries_the_five_platforms_of_the_standard(tmp_path):
+    """FMI 3.0 §2.5: one folder per <architecture>-<operating system>; the same libraries as
+    the FMI 2.0 FMU (the macOS slices thin, each in its own folder)."""
+    with zipfile.ZipFile(FMU3) as z:
+        names = sorted(n for n in z.namelist() if n.startswith("binaries/") and not n.endswith("/"))
+        assert names == ["binaries/aarch64-darwin/MotionCueing.dylib", "binaries/aarch64-linux/MotionCueing.so",
+                         "binaries/x86_64-darwin/MotionCueing.dylib", "binaries/x86_64-linux/MotionCueing.so",
+                         "binaries/x86_64-windows/MotionCueing.dll"], names
+        assert z.read("binaries/x86_64-windows/MotionCueing.dll") == (
+            zipfile.ZipFile(FMU).read("binaries/win64/MotionCueing.dll"))
+        assert z.read("binaries/x86_64-linux/MotionCueing.so") == zipfile.ZipFile(FMU).read("binaries/linux64/MotionCueing.so")
+        assert z.read("binaries/aarch64-linux/MotionCueing.so")[:4] == b"\x7fELF"
 
 
 def test_no_binary_holds_an_absolute_build_path(unzipped):
