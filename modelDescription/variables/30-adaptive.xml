@@ -8,9 +8,9 @@
   <Real name="adaptive.x.d" causality="parameter" variability="fixed" unit="1/s" start="1.5" min="0"
         description="d_x: velocity feedback of the surge filter S''=lambda a_I - d S' - e S, [P] Eq. 7"
         source="[P] Table 3 (zeta 0.75, omega_n 1 rad/s), d = 2 zeta omega_n (docs/algorithms.md §3.3, inference on the mapping)"/>
-  <Real name="adaptive.x.e" causality="parameter" variability="fixed" unit="1/s2" start="1.0" min="0"
+  <Real name="adaptive.x.e" causality="parameter" variability="fixed" unit="1/s2" start="0.852092" min="0"
         description="e_x: position feedback of the surge filter, [P] Eq. 7"
-        source="[P] Table 3 (omega_n 1 rad/s), e = omega_n^2 (docs/algorithms.md §3.3, inference on the mapping)"/>
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)"/>
   <Real name="adaptive.x.w1" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
         description="W_x1: weight of the pitch-rate error (rate_A - rate_S)^2 in J_x, [P] Eq. 9 (SI value)"
         source="calibration, docs/algorithms.md §3.3 (inference)"/>
@@ -35,9 +35,9 @@
   <Real name="adaptive.x.w8" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
         description="W_x8: weight of (delta_x - P_delta)^2 in J_x, [P] Eq. 9 (SI value)"
         source="calibration, docs/algorithms.md §3.3 (inference)"/>
-  <Real name="adaptive.x.rho" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
+  <Real name="adaptive.x.rho" causality="parameter" variability="tunable" unit="1" start="0.266364" min="0"
         description="rho_x: workspace weight multiplying W_x2..W_x5 in J_x, [P] Eq. 9 (undefined in [P])"
-        source="calibration, docs/algorithms.md §3.3 (inference)"/>
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)"/>
   <Real name="adaptive.x.gain.lambda" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
         description="G_lambdax: steepest-descent gain of the translational scale lambda_x, [P] Eq. 10 (SI value)"
         source="calibration, docs/algorithms.md §3.3 (inference)"/>
@@ -47,12 +47,12 @@
   <Real name="adaptive.x.gain.delta" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
         description="G_deltax: steepest-descent gain of the rotational scale delta_x, [P] Eq. 12 (SI value)"
         source="calibration, docs/algorithms.md §3.3 (inference)"/>
-  <Real name="adaptive.x.initial.lambda" causality="parameter" variability="fixed" unit="1" start="1.0" min="0"
+  <Real name="adaptive.x.initial.lambda" causality="parameter" variability="fixed" unit="1" start="0.0990756" min="0"
         description="P_lambda: initial value of lambda_x and its reference in J_x, [P] Eq. 9"
-        source="docs/algorithms.md §3.3 (inference)"/>
-  <Real name="adaptive.x.initial.gamma" causality="parameter" variability="fixed" unit="rad.s/m" start="2.0" min="0"
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)"/>
+  <Real name="adaptive.x.initial.gamma" causality="parameter" variability="fixed" unit="rad.s/m" start="4.56883" min="0"
         description="P_gamma: initial value of the tilt gain gamma_x (tilt rate per m/s2 of inertial specific force) and its reference in J_x, [P] Eq. 9"
-        source="calibrated to [P] Table 5, docs/algorithms.md §3.3 and §9.2 (inference)"/>
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 2.0 ([P] values: presets/paper.ssv)"/>
   <Real name="adaptive.x.initial.delta" causality="parameter" variability="fixed" unit="1" start="1.0" min="0" max="1"
         description="P_delta: initial value of delta_x and its reference in J_x, [P] Eq. 9"
         source="docs/algorithms.md §3.3 (inference)"/>
@@ -60,9 +60,9 @@
   <Real name="adaptive.y.d" causality="parameter" variability="fixed" unit="1/s" start="1.5" min="0"
         description="d_y: velocity feedback of the sway filter S''=lambda a_I - d S' - e S, [P] Eq. 7"
         source="[P] Table 3 (zeta 0.75, omega_n 1 rad/s), d = 2 zeta omega_n (docs/algorithms.md §3.3, inference on the mapping)"/>
-  <Real name="adaptive.y.e" causality="parameter" variability="fixed" unit="1/s2" start="1.0" min="0"
+  <Real name="adaptive.y.e" causality="parameter" variability="fixed" unit="1/s2" start="0.275252" min="0"
         description="e_y: position feedback of the sway filter, [P] Eq. 7"
-        source="[P] Table 3 (omega_n 1 rad/s), e = omega_n^2 (docs/algorithms.md §3.3, inference on the mapping)"/>
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)"/>
   <Real name="adaptive.y.w1" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
         description="W_y1: weight of the roll-rate error (rate_A - rate_S)^2 in J_y, [P] Eq. 9 (SI value)"
         source="calibration, docs/algorithms.md §3.3 (inference)"/>
@@ -87,9 +87,9 @@
   <Real name="adaptive.y.w8" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
         description="W_y8: weight of (delta_y - P_delta)^2 in J_y, [P] Eq. 9 (SI value)"
         source="calibration, docs/algorithms.md §3.3 (inference)"/>
-  <Real name="adaptive.y.rho" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
+  <Real name="adaptive.y.rho" causality="parameter" variability="tunable" unit="1" start="17.5291" min="0"
         description="rho_y: workspace weight multiplying W_y2..W_y5 in J_y, [P] Eq. 9 (undefined in [P])"
-        source="calibration, docs/algorithms.md §3.3 (inference)"/>
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)"/>
   <Real name="adaptive.y.gain.lambda" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
         description="G_lambday: steepest-descent gain of the translational scale lambda_y, [P] Eq. 10 (SI value)"
         source="calibration, docs/algorithms.md §3.3 (inference)"/>
@@ -99,12 +99,12 @@
   <Real name="adaptive.y.gain.delta" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
         description="G_deltay: steepest-descent gain of the rotational scale delta_y, [P] Eq. 12 (SI value)"
         source="calibration, docs/algorithms.md §3.3 (inference)"/>
-  <Real name="adaptive.y.initial.lambda" causality="parameter" variability="fixed" unit="1" start="1.0" min="0"
+  <Real name="adaptive.y.initial.lambda" causality="parameter" variability="fixed" unit="1" start="0.175818" min="0"
         description="P_lambda: initial value of lambda_y and its reference in J_y, [P] Eq. 9"
-        source="docs/algorithms.md §3.3 (inference)"/>
-  <Real name="adaptive.y.initial.gamma" causality="parameter" variability="fixed" unit="rad.s/m" start="2.0" min="0"
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)"/>
+  <Real name="adaptive.y.initial.gamma" causality="parameter" variability="fixed" unit="rad.s/m" start="1.15914" min="0"
         description="P_gamma: initial value of the tilt gain gamma_y (tilt rate per m/s2 of inertial specific force) and its reference in J_y, [P] Eq. 9"
-        source="calibrated to [P] Table 5, docs/algorithms.md §3.3 and §9.2 (inference)"/>
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 2.0 ([P] values: presets/paper.ssv)"/>
   <Real name="adaptive.y.initial.delta" causality="parameter" variability="fixed" unit="1" start="1.0" min="0" max="1"
         description="P_delta: initial value of delta_y and its reference in J_y, [P] Eq. 9"
         source="docs/algorithms.md §3.3 (inference)"/>
@@ -130,9 +130,9 @@
   <Real name="adaptive.yaw.gain.delta" causality="parameter" variability="tunable" unit="1" start="1.0" min="0"
         description="G_delta_psi: steepest-descent gain of the yaw scale delta_psi, [P] Eq. 15 (SI value)"
         source="calibration, docs/algorithms.md §3.3 (inference)"/>
-  <Real name="adaptive.yaw.initial.delta" causality="parameter" variability="fixed" unit="1" start="1.0" min="0" max="1"
+  <Real name="adaptive.yaw.initial.delta" causality="parameter" variability="fixed" unit="1" start="0.0223068" min="0" max="1"
         description="P_psi: initial value of delta_psi and its reference in J_psi, [P] Eq. 14"
-        source="docs/algorithms.md §3.3 (inference)"/>
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)"/>
   <!-- Heave mode, [P] Eqs 16-18 with the errata of docs/algorithms.md 9.5 (a_I^z in Eq. 16, lambda_z in Eq. 17). -->
   <Boolean name="adaptive.z.tiltCoupling" causality="parameter" variability="fixed" start="false"
         description="Drive the heave mode with the inertial a_I^z = (L_IS(beta_S) f_A)_z + g as [P] Eq. 16 does, so that the tilt modes alone move heave; false: the vehicle's own vertical specific force motion part f_A,z + g"
@@ -161,9 +161,9 @@
   <Real name="adaptive.z.gain.lambda" causality="parameter" variability="tunable" unit="1" start="0.0" min="0"
         description="G_lambda_z: steepest-descent gain of the heave scale lambda_z, [P] Eq. 18 (0: lambda_z frozen at P_z)"
         source="docs/algorithms.md §3.3 and §9.2 (inference)"/>
-  <Real name="adaptive.z.initial.lambda" causality="parameter" variability="fixed" unit="1" start="1.0" min="0"
+  <Real name="adaptive.z.initial.lambda" causality="parameter" variability="fixed" unit="1" start="0.538796" min="0"
         description="P_z: initial value of lambda_z and its reference in J_z, [P] Eq. 17"
-        source="docs/algorithms.md §3.3 (inference)"/>
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)"/>
   <!-- Bounds and guards of the adaptation (docs/algorithms.md 3.1 and 10: clamp all adaptive parameters). -->
   <Real name="adaptive.bound.lambdaMax" causality="parameter" variability="tunable" unit="1" start="2.0" min="0"
         description="Upper bound of the translational scales lambda_x, lambda_y, lambda_z (lower bound 0)"

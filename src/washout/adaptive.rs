@@ -751,13 +751,29 @@ mod tests {
 
     const DEG: f64 = std::f64::consts::PI / 180.0;
 
+    /// [P]'s values (presets/paper.ssv) of the parameters whose defaults were tuned for the
+    /// default envelope (docs/assessment.md): the tests below check [P]'s design.
+    fn paper() -> Defaults {
+        Defaults::new()
+            .with("adaptive.x.initial.lambda", 1.0)
+            .with("adaptive.y.initial.lambda", 1.0)
+            .with("adaptive.x.initial.gamma", 2.0)
+            .with("adaptive.y.initial.gamma", 2.0)
+            .with("adaptive.z.initial.lambda", 1.0)
+            .with("adaptive.yaw.initial.delta", 1.0)
+            .with("adaptive.x.e", 1.0)
+            .with("adaptive.y.e", 1.0)
+            .with("adaptive.x.rho", 1.0)
+            .with("adaptive.y.rho", 1.0)
+    }
+
     /// One scalar of a demand.
     type Signal = fn(&PlatformDemand) -> f64;
 
     /// The parameters of step4 (docs/interface.md): defaults with the tilt-rate limit opened and
     /// the heave mode driven by the tilted specific force, as in [P].
     fn open() -> Defaults {
-        Defaults::new()
+        paper()
             .with("tilt.rateLimit", 100.0)
             .with("adaptive.z.tiltCoupling", 1.0)
     }
@@ -897,7 +913,7 @@ mod tests {
     #[test]
     fn three_deg_per_s_tilt_rate_limit_grows_the_surge() {
         // Defaults: tilt.rateLimit = 3°/s. §9.2: the surge grows to ≈ 1.77 m (loose check).
-        let r = step4(&Defaults::new(), 1e-3);
+        let r = step4(&paper(), 1e-3);
         let surge = r.max(|d| d.position.x.abs());
         let rate = r.max(|d| d.attitude_rate.y.abs());
         eprintln!(
@@ -918,7 +934,7 @@ mod tests {
     /// [P]'s coupling it reaches −0.81 m, Table 5), the tilt is that of the coupled run.
     #[test]
     fn the_tilt_does_not_drive_heave_by_default() {
-        let r = step4(&Defaults::new().with("tilt.rateLimit", 100.0), 1e-3);
+        let r = step4(&paper().with("tilt.rateLimit", 100.0), 1e-3);
         let heave = r.max(|d| d.position.z.abs());
         assert!(heave < 1e-9, "heave {heave}");
         let coupled = step4(&open(), 1e-3);
@@ -942,7 +958,7 @@ mod tests {
 
     /// The demand after `t` seconds of a constant input, at 1 ms.
     fn hold(u: VehicleMotion, t: f64) -> Run {
-        run(&Defaults::new(), 1e-3, t, |_| u)
+        run(&paper(), 1e-3, t, |_| u)
     }
 
     #[test]
@@ -1219,7 +1235,7 @@ mod tests {
     #[test]
     fn violent_random_inputs_with_the_default_tilt_rate_limit() {
         // 1.5 simulated minutes with tilt.rateLimit = 3°/s (LIM mostly saturated).
-        let (gr, lr, big) = torture(&Defaults::new(), 0x5EED_0002, 90.0);
+        let (gr, lr, big) = torture(&paper(), 0x5EED_0002, 90.0);
         eprintln!(
             "torture, 3 deg/s: gamma {:.3}..{:.3}, lambda {:.3}..{:.3}, max |state| {big:.3e}",
             gr.0, gr.1, lr.0, lr.1

@@ -1,15 +1,19 @@
 """The cue targets of issue 12 (point 5) on every scenario of the library, through the packed FMU.
 
-With its default parameters (the default algorithm, nothing else set but the platform) the FMU
-must give on every scenario of scenarios/: no wrong-way cue above 0.5 m/s², no spurious cue
-above 1.5 m/s², no angular false cue above 3 °/s (vehicle and platform smoothed alike over
-0.1 s) and an output stage that shapes at most 10 % of the steps — on the default 6-DOF
-envelope, with only fd301.enabled = true, and on a user envelope (every platform limit halved).
-The metrics are those of tools/assess/metrics.py (docs/metrics.md), defined once.
+With its default parameters (nothing else set but `algorithm` and the platform) the FMU must
+give on every scenario of scenarios/: no wrong-way cue above 0.5 m/s², no spurious cue above
+1.5 m/s², no angular false cue above 3 °/s (vehicle and platform smoothed alike over 0.1 s)
+and an output stage that shapes at most 10 % of the steps — on the default 6-DOF envelope,
+with only fd301.enabled = true, and on a user envelope (every platform limit halved). The
+metrics are those of tools/assess/metrics.py (docs/metrics.md), defined once.
 
-Where the defaults do not yet meet a target, the case is listed in SHORT with what it measured
-(the command in its comment): a strict expected failure, so a case that starts to pass fails
+Every algorithm of the FMU runs with its own defaults. The default algorithm (classical) must
+meet every target everywhere. Where another algorithm's defaults miss a target, the case is
+listed in SHORT with the values it measured (docs/assessment.md, "How the defaults were
+obtained", says why): the test then checks that the targets it met still hold and that the
+missed ones get no worse than listed (plus 5 %); a listed case that meets every target fails
 the suite until it is removed from the list, and a case not listed must pass.
+`target/venv/bin/python tests/python/test_cue_targets.py` prints SHORT as measured now.
 """
 
 import sys
@@ -24,16 +28,99 @@ sys.path.insert(0, str(ROOT / "scenarios"))
 import generate  # noqa: E402
 import metrics  # noqa: E402
 import runner  # noqa: E402
+from assess import LIBRARY_OUTPUTS  # noqa: E402
 
 DT = 1e-3
 SCENARIOS = list(generate.SCENARIOS)
 ENVELOPES = ("6dof", "fd301", "halved")
 AXES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+DEFAULT_ALGORITHM = "classical"
+#: The algorithms checked; one the FMU does not have is reported, not skipped.
+ALGORITHMS = ("classical", "adaptive", "optimal", "cnsBased")
+#: How much worse than listed a missed target may measure (runs are deterministic; this
+#: admits compiler and libm differences across platforms).
+SLACK = 1.05
 
-# (scenario, envelope): the targets the defaults miss there, as measured with
-# `target/venv/bin/python -m pytest tests/python/test_cue_targets.py -q -rx` (the reason
-# strings print the measured values).
-SHORT = {}
+# (algorithm, scenario, envelope): {target: value measured with the defaults} for the targets
+# the defaults miss there (angularFalse in rad/s, limitedShare a fraction), as printed by
+# `target/venv/bin/python tests/python/test_cue_targets.py`.
+# Measured 2026-12-15 with the defaults (docs/assessment.md): adaptive tuned, cnsBased with the
+# adaptive defaults it shares (its own tuning: presets/6dof-cnsBased.ssv), optimal with [P]'s
+# values (its tuning, presets/6dof-optimal.ssv, is not the default: see docs/assessment.md).
+SHORT = {
+    ('adaptive', 'hardBrake', '6dof'): {'wrongWay': 0.5894, 'spurious': 1.925, 'angularFalse': 0.05346, 'limitedShare': 0.1519},
+    ('adaptive', 'launch', '6dof'): {'spurious': 1.642, 'angularFalse': 0.05265, 'limitedShare': 0.1021},
+    ('adaptive', 'cityStop', '6dof'): {'spurious': 1.832, 'angularFalse': 0.05251},
+    ('adaptive', 'corner', '6dof'): {'spurious': 2.743, 'angularFalse': 0.0668, 'limitedShare': 0.1238},
+    ('adaptive', 'doubleLaneChange', '6dof'): {'angularFalse': 0.05537},
+    ('adaptive', 'slalom', '6dof'): {'wrongWay': 0.5391, 'angularFalse': 0.05663},
+    ('adaptive', 'stepSteer', '6dof'): {'spurious': 2.41, 'angularFalse': 0.09482},
+    ('adaptive', 'composite', '6dof'): {'wrongWay': 0.5532, 'spurious': 2.423, 'angularFalse': 0.05523},
+    ('adaptive', 'hardBrake', 'fd301'): {'wrongWay': 1.804, 'spurious': 1.976, 'angularFalse': 0.05346},
+    ('adaptive', 'launch', 'fd301'): {'spurious': 1.868, 'angularFalse': 0.05265},
+    ('adaptive', 'cityStop', 'fd301'): {'spurious': 1.819, 'angularFalse': 0.05251},
+    ('adaptive', 'corner', 'fd301'): {'spurious': 2.638, 'angularFalse': 0.06677, 'limitedShare': 0.1238},
+    ('adaptive', 'doubleLaneChange', 'fd301'): {'wrongWay': 0.6949, 'angularFalse': 0.05538},
+    ('adaptive', 'slalom', 'fd301'): {'wrongWay': 0.579, 'angularFalse': 0.05664},
+    ('adaptive', 'stepSteer', 'fd301'): {'spurious': 2.401, 'angularFalse': 0.09452},
+    ('adaptive', 'composite', 'fd301'): {'wrongWay': 1.125, 'spurious': 2.324, 'angularFalse': 0.0553},
+    ('adaptive', 'hardBrake', 'halved'): {'wrongWay': 1.493, 'spurious': 1.653, 'angularFalse': 0.05346, 'limitedShare': 0.2791},
+    ('adaptive', 'launch', 'halved'): {'spurious': 1.646, 'angularFalse': 0.05265, 'limitedShare': 0.4025},
+    ('adaptive', 'cityStop', 'halved'): {'spurious': 1.821, 'angularFalse': 0.05251, 'limitedShare': 0.2956},
+    ('adaptive', 'corner', 'halved'): {'spurious': 1.779, 'angularFalse': 0.05245, 'limitedShare': 0.4081},
+    ('adaptive', 'doubleLaneChange', 'halved'): {'angularFalse': 0.05536},
+    ('adaptive', 'slalom', 'halved'): {'angularFalse': 0.05662},
+    ('adaptive', 'stepSteer', 'halved'): {'spurious': 2.192, 'angularFalse': 0.09102, 'limitedShare': 0.1907},
+    ('adaptive', 'composite', 'halved'): {'wrongWay': 0.5879, 'spurious': 2.462, 'angularFalse': 0.05523, 'limitedShare': 0.174},
+    ('optimal', 'hardBrake', '6dof'): {'wrongWay': 2.655, 'spurious': 2.827, 'angularFalse': 0.2978, 'limitedShare': 0.4105},
+    ('optimal', 'launch', '6dof'): {'angularFalse': 0.1655, 'limitedShare': 0.1592},
+    ('optimal', 'cityStop', '6dof'): {'angularFalse': 0.1006},
+    ('optimal', 'corner', '6dof'): {'angularFalse': 0.1183, 'limitedShare': 0.6112},
+    ('optimal', 'doubleLaneChange', '6dof'): {'angularFalse': 0.18},
+    ('optimal', 'slalom', '6dof'): {'angularFalse': 0.1468},
+    ('optimal', 'stepSteer', '6dof'): {'angularFalse': 0.1563, 'limitedShare': 0.5517},
+    ('optimal', 'composite', '6dof'): {'wrongWay': 1.821, 'spurious': 1.992, 'angularFalse': 0.2029, 'limitedShare': 0.1364},
+    ('optimal', 'hardBrake', 'fd301'): {'wrongWay': 4.313, 'spurious': 4.487, 'angularFalse': 0.3043, 'limitedShare': 0.2285},
+    ('optimal', 'launch', 'fd301'): {'angularFalse': 0.1655},
+    ('optimal', 'cityStop', 'fd301'): {'angularFalse': 0.1006},
+    ('optimal', 'corner', 'fd301'): {'angularFalse': 0.1205},
+    ('optimal', 'doubleLaneChange', 'fd301'): {'wrongWay': 1.14, 'angularFalse': 0.1816},
+    ('optimal', 'slalom', 'fd301'): {'wrongWay': 0.7601, 'angularFalse': 0.1468},
+    ('optimal', 'stepSteer', 'fd301'): {'spurious': 2.116, 'angularFalse': 0.1627},
+    ('optimal', 'composite', 'fd301'): {'wrongWay': 3.084, 'spurious': 3.256, 'angularFalse': 0.2029},
+    ('optimal', 'hardBrake', 'halved'): {'wrongWay': 1.111, 'angularFalse': 0.2002, 'limitedShare': 0.4165},
+    ('optimal', 'launch', 'halved'): {'angularFalse': 0.1592, 'limitedShare': 0.3214},
+    ('optimal', 'cityStop', 'halved'): {'angularFalse': 0.1006, 'limitedShare': 0.2922},
+    ('optimal', 'corner', 'halved'): {'angularFalse': 0.1181, 'limitedShare': 0.7006},
+    ('optimal', 'doubleLaneChange', 'halved'): {'angularFalse': 0.1809, 'limitedShare': 0.1299},
+    ('optimal', 'slalom', 'halved'): {'angularFalse': 0.1468},
+    ('optimal', 'stepSteer', 'halved'): {'angularFalse': 0.1536, 'limitedShare': 0.6325},
+    ('optimal', 'composite', 'halved'): {'wrongWay': 1.537, 'spurious': 1.615, 'angularFalse': 0.1493, 'limitedShare': 0.2988},
+    ('cnsBased', 'hardBrake', '6dof'): {'wrongWay': 2.655, 'spurious': 2.834, 'angularFalse': 0.1282, 'limitedShare': 0.1217},
+    ('cnsBased', 'launch', '6dof'): {'spurious': 1.619, 'angularFalse': 0.09908},
+    ('cnsBased', 'cityStop', '6dof'): {'spurious': 1.588, 'angularFalse': 0.08249},
+    ('cnsBased', 'corner', '6dof'): {'spurious': 3.25, 'angularFalse': 0.0795, 'limitedShare': 0.1956},
+    ('cnsBased', 'doubleLaneChange', '6dof'): {'wrongWay': 0.9028, 'angularFalse': 0.09323},
+    ('cnsBased', 'slalom', '6dof'): {'wrongWay': 0.5664, 'angularFalse': 0.08972},
+    ('cnsBased', 'stepSteer', '6dof'): {'spurious': 3.185, 'angularFalse': 0.09015},
+    ('cnsBased', 'composite', '6dof'): {'wrongWay': 1.51, 'spurious': 2.622, 'angularFalse': 0.1081},
+    ('cnsBased', 'hardBrake', 'fd301'): {'wrongWay': 3.057, 'spurious': 3.23, 'angularFalse': 0.1282},
+    ('cnsBased', 'launch', 'fd301'): {'spurious': 1.849, 'angularFalse': 0.09908},
+    ('cnsBased', 'cityStop', 'fd301'): {'spurious': 1.762, 'angularFalse': 0.08249},
+    ('cnsBased', 'corner', 'fd301'): {'spurious': 3.082, 'angularFalse': 0.07949, 'limitedShare': 0.2397},
+    ('cnsBased', 'doubleLaneChange', 'fd301'): {'wrongWay': 1.028, 'angularFalse': 0.09321},
+    ('cnsBased', 'slalom', 'fd301'): {'wrongWay': 0.7741, 'angularFalse': 0.08973},
+    ('cnsBased', 'stepSteer', 'fd301'): {'spurious': 3.179, 'angularFalse': 0.09015},
+    ('cnsBased', 'composite', 'fd301'): {'wrongWay': 1.838, 'spurious': 2.619, 'angularFalse': 0.1081},
+    ('cnsBased', 'hardBrake', 'halved'): {'wrongWay': 2.277, 'spurious': 2.452, 'angularFalse': 0.1282, 'limitedShare': 0.2435},
+    ('cnsBased', 'launch', 'halved'): {'spurious': 1.613, 'angularFalse': 0.09908, 'limitedShare': 0.5023},
+    ('cnsBased', 'cityStop', 'halved'): {'spurious': 1.584, 'angularFalse': 0.08249, 'limitedShare': 0.2536},
+    ('cnsBased', 'corner', 'halved'): {'spurious': 1.906, 'angularFalse': 0.0795, 'limitedShare': 0.4595},
+    ('cnsBased', 'doubleLaneChange', 'halved'): {'wrongWay': 0.9168, 'angularFalse': 0.09323},
+    ('cnsBased', 'slalom', 'halved'): {'wrongWay': 0.5789, 'angularFalse': 0.08972},
+    ('cnsBased', 'stepSteer', 'halved'): {'spurious': 2.316, 'angularFalse': 0.09015, 'limitedShare': 0.2808},
+    ('cnsBased', 'composite', 'halved'): {'wrongWay': 1.579, 'spurious': 2.143, 'angularFalse': 0.1081, 'limitedShare': 0.1745},
+}
 
 
 def envelope_params(fmu, name):
@@ -52,20 +139,27 @@ def fmu(tmp_path_factory):
     return runner.Fmu(FMU, workdir=tmp_path_factory.mktemp("targets"))
 
 
+def measure(fmu, workers=2):
+    """{(algorithm, scenario, envelope): metrics} with the FMU's defaults."""
+    keys, cases = [], []
+    for alg in ALGORITHMS:
+        for env in ENVELOPES:
+            params = envelope_params(fmu, env)
+            for name in SCENARIOS:
+                table = generate.read_csv(ROOT / "scenarios" / f"{name}.csv")
+                cases.append(runner.Case(inputs=runner.resample(table, DT), dt=DT, params={**params, "algorithm": alg},
+                                         outputs=LIBRARY_OUTPUTS, label=f"{alg}/{name}/{env}"))
+                keys.append((alg, name, env, params))
+    results = fmu.run_many(cases, workers=workers)
+    out = {}
+    for (alg, name, env, params), case, r in zip(keys, cases, results):
+        out[(alg, name, env)] = metrics.assess_run(case.inputs, r, DT, metrics.envelope(params, fmu.start))
+    return out
+
+
 @pytest.fixture(scope="module")
 def assessed(fmu):
-    keys, cases = [], []
-    for env in ENVELOPES:
-        params = envelope_params(fmu, env)
-        for name in SCENARIOS:
-            table = generate.read_csv(ROOT / "scenarios" / f"{name}.csv")
-            cases.append(runner.Case(inputs=runner.resample(table, DT), dt=DT, params=params, label=f"{name}/{env}"))
-            keys.append((name, env, params))
-    results = fmu.run_many(cases, workers=2)
-    out = {}
-    for (name, env, params), case, r in zip(keys, cases, results):
-        out[(name, env)] = metrics.assess_run(case.inputs, r, DT, metrics.envelope(params, fmu.start))
-    return out
+    return measure(fmu)
 
 
 def summary(m):
@@ -73,17 +167,48 @@ def summary(m):
             f"angularFalse {np.degrees(m['angularFalse']):.2f} °/s, limited {100 * m['limitedShare']:.1f} %")
 
 
+def missed(m):
+    return {k: float(m[k]) for k, limit in metrics.TARGETS.items() if not m[k] <= limit}
+
+
+def test_every_algorithm_checked_is_in_the_fmu(fmu):
+    assert set(ALGORITHMS) <= set(fmu.enumeration("algorithm")), fmu.enumeration("algorithm")
+
+
+def test_the_default_algorithm_has_no_listed_miss():
+    assert not [k for k in SHORT if k[0] == DEFAULT_ALGORITHM]
+
+
 @pytest.mark.parametrize("env", ENVELOPES)
 @pytest.mark.parametrize("name", SCENARIOS)
-def test_the_defaults_meet_the_cue_targets(assessed, name, env, request):
-    m = assessed[(name, env)]
-    if (name, env) in SHORT:
-        request.applymarker(pytest.mark.xfail(strict=True, reason=f"{SHORT[(name, env)]}; now {summary(m)}"))
-    failed = [k for k, limit in metrics.TARGETS.items() if not m[k] <= limit]
-    assert not failed, f"{name} on {env}: {', '.join(failed)} above target: {summary(m)}"
+@pytest.mark.parametrize("alg", ALGORITHMS)
+def test_the_defaults_meet_the_cue_targets(assessed, alg, name, env):
+    m = assessed[(alg, name, env)]
+    now = missed(m)
+    listed = SHORT.get((alg, name, env))
+    if listed is None:
+        assert not now, f"{alg}, {name} on {env}: {', '.join(now)} above target: {summary(m)}"
+        return
+    assert now, f"{alg}, {name} on {env} now meets every target ({summary(m)}): remove it from SHORT"
+    new = sorted(set(now) - set(listed))
+    assert not new, f"{alg}, {name} on {env}: {', '.join(new)} above target, not listed in SHORT: {summary(m)}"
+    worse = [k for k in now if now[k] > SLACK * listed[k]]
+    assert not worse, f"{alg}, {name} on {env}: {', '.join(worse)} worse than listed {listed}: {summary(m)}"
 
 
 def test_the_default_algorithm_is_what_the_targets_were_measured_for(fmu):
     """The targets above hold for the default algorithm; naming it here makes a change of
     the default a conscious one (retune, re-measure SHORT)."""
-    assert fmu.start("algorithm") == fmu.enumeration("algorithm")["classical"]
+    assert fmu.start("algorithm") == fmu.enumeration("algorithm")[DEFAULT_ALGORITHM]
+
+
+if __name__ == "__main__":
+    import tempfile
+
+    fmu = runner.Fmu(FMU, workdir=tempfile.mkdtemp(prefix="cue-targets-"))
+    print("SHORT = {")
+    for key, m in measure(fmu).items():
+        miss = missed(m)
+        if miss:
+            print(f"    {key!r}: {{{', '.join(f'{k!r}: {v:.4g}' for k, v in miss.items())}}},")
+    print("}")

@@ -107,7 +107,10 @@ def runs(fmu):
 def test_the_platform_returns_to_the_steady_state_after_a_minute_at_its_limits(runs, algorithm, preset, fd301, parked):
     r, ref = runs[(algorithm, preset, fd301, parked, True, True)], runs[(algorithm, preset, fd301, parked, False, True)]
     unbounded = runs[(algorithm, preset, fd301, parked, True, False)]
-    if not fd301 and (preset == "paper" or algorithm != "classical"):
+    # [P]'s values of every algorithm and the adaptive defaults drive the 6-DOF stage into its
+    # limits on this input; the tuned classical defaults and cnsBased with the tuned adaptive
+    # ones it shares stay inside (docs/assessment.md)
+    if not fd301 and (preset == "paper" or algorithm == "adaptive"):
         assert r["status.limited"].any(), "the run drives the 6-DOF stage into its limits"
     after = r["time"] >= SETTLED + CHECK
     for axis in AXES:

@@ -310,7 +310,50 @@ def trace_figure(path, results, traces, env, algorithms):
     plt.close(fig)
 
 
-def report(results, traces, omct_results, omct_limited, algorithms, envs, user_spec, elapsed, workers, fig_dir, fig_prefix, fig_rel, command, preset):
+#: The hand-written section of the committed page that a run keeps (how the defaults were
+#: obtained: the tuner's commands and logs, which this script does not run).
+KEPT_BEGIN, KEPT_END = "<!-- tuning: begin (kept by cargo xtask assess) -->", "<!-- tuning: end -->"
+
+
+def kept_section(md):
+    """The text between KEPT_BEGIN and KEPT_END of an existing page, markers included ('' if none)."""
+    try:
+        text = pathlib.Path(md).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        return ""
+    i, j = text.find(KEPT_BEGIN), text.find(KEPT_END)
+    return text[i:j + len(KEPT_END)] if 0 <= i < j else ""
+
+
+def traded_section(results, paper_results, algorithms):
+    """Perceived specific-force error per scenario on the 6-DOF envelope, [P]'s values
+    (presets/paper.ssv) against the defaults, with the false cues both give."""
+    lines = ["## What was traded", "",
+             "RMS of `perception.error.specificForce` (m/s²) per scenario on the default 6-DOF envelope: "
+             "[P]'s parameter values (`presets/paper.ssv`) against the FMU's defaults, the same platform, "
+             "and the runs meeting every target. Measured by this run.", "",
+             "| scenario | " + " | ".join(f"{a} [P] | {a} default" for a in algorithms) + " |",
+             "|---|" + "---|---|" * len(algorithms)]
+    for s in generate.SCENARIOS:
+        cells = []
+        for a in algorithms:
+            cells += [fmt(paper_results[("6-DOF", a, s)]["perceivedForceRms"]), fmt(results[("6-DOF", a, s)]["perceivedForceRms"])]
+        lines.append(f"| {s} | " + " | ".join(cells) + " |")
+    cells = []
+    for a in algorithms:
+        cells += [fmt(np.mean([paper_results[("6-DOF", a, s)]["perceivedForceRms"] for s in generate.SCENARIOS])),
+                  fmt(np.mean([results[("6-DOF", a, s)]["perceivedForceRms"] for s in generate.SCENARIOS]))]
+    lines.append("| **mean** | " + " | ".join(cells) + " |")
+    cells = []
+    for a in algorithms:
+        cells += [f"{sum(paper_results[('6-DOF', a, s)]['pass'] for s in generate.SCENARIOS)}/{len(generate.SCENARIOS)}",
+                  f"{sum(results[('6-DOF', a, s)]['pass'] for s in generate.SCENARIOS)}/{len(generate.SCENARIOS)}"]
+    lines.append("| runs meeting every target | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
+def report(results, traces, omct_results, omct_limited, algorithms, envs, user_spec, elapsed, workers, fig_dir, fig_prefix, fig_rel, command, preset,
+           paper_results=None, kept=""):
     env_names = list(envs)
     lines = ["# Cue assessment", ""]
     lines += [
@@ -345,6 +388,10 @@ def report(results, traces, omct_results, omct_limited, algorithms, envs, user_s
     for i, (fails, err, alg) in enumerate(ranking(results, algorithms, env_names), 1):
         lines.append(f"| {i} | {alg} | {fails} | {err:.3f} |")
     lines.append("")
+    if kept:
+        lines += [kept, ""]
+    if paper_results:
+        lines += traded_section(results, paper_results, algorithms)
     lines += ["## Summary per envelope", "",
               "Worst value over the library (its scenario in brackets), the largest limited share, "
               "the mean perceived specific-force and angular-velocity errors.", ""]
@@ -446,6 +493,10 @@ def main(argv=None):
     scen = library()
     try:
         results, traces = run_library(fmu, algorithms, envs, scen, args.workers, base)
+        paper_results = None
+        if not args.preset:  # what was traded: [P]'s values on the 6-DOF envelope
+            paper = ssp.read(ROOT / "presets" / "paper.ssv")
+            paper_results, _ = run_library(fmu, algorithms, {"6-DOF": {}}, scen, args.workers, paper, traces=False)
         omct_results, omct_limited = ({}, {}) if args.no_omct else run_omct(fmu, algorithms, envs, args.workers, base)
     except RunError as e:
         raise SystemExit(f"assess: the FMU refused a run: {e}")
@@ -469,7 +520,7 @@ def main(argv=None):
             for name in figures:
                 shutil.copyfile(fig_dir / name, fdir / f"{prefix}{name}")
         text = report(results, traces, omct_results, omct_limited, algorithms, envs, args.envelope, elapsed,
-                      args.workers, fdir, prefix, rel, command, args.preset)
+                      args.workers, fdir, prefix, rel, command, args.preset, paper_results, kept_section(md))
         md.write_text(text, encoding="utf-8")
         print(f"assess: wrote {md}")
     print(f"assess: {elapsed:.1f} s of wall time before the report, {cpu_seconds():.1f} s of CPU in all")

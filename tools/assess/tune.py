@@ -2,13 +2,16 @@
 scenario library, through the packed FMU, and writes an SSP parameter-value preset.
 
     python tools/assess/tune.py --fmu target/fmu/MotionCueing.fmu --algorithm classical \
-        [--envelope key=value,...] [--preset FILE.ssv] [--param NAME:LO:HI ...] \
+        [--envelope key=value,... ...] [--preset FILE.ssv] [--param NAME:LO:HI ...] \
         [--scenarios a,b,...] [--budget SECONDS] [--out presets/x.ssv]
 
 The objective (docs/metrics.md for the metrics), over the scenarios of the library:
 
-    J = mean over scenarios of RMS(perception.error.specificForce)
-        + 10 m/s² · Σ_scenarios Σ_targets max(0, value/target − 1)
+    J = mean over runs of RMS(perception.error.specificForce)
+        + 10 m/s² · Σ_runs Σ_targets max(0, value/target − 1)
+
+a run being one scenario on one envelope (--envelope, repeatable: the search then fits every
+envelope given at once; `default` is the FMU's 6-DOF envelope, the default),
 
 with the four targets of issue 12 (wrong-way 0.5 m/s², spurious 1.5 m/s², angular false cue
 3 °/s, 10 % of steps limited): a penalty that is zero when every target holds, so inside the
@@ -46,7 +49,11 @@ PENALTY = 10.0  # m/s² per unit of relative violation
 
 DEG = math.pi / 180.0
 
-#: Default search space per algorithm: name -> (low, high), SI units.
+#: Default search space per algorithm: name -> (low, high), SI units. `tilt.rateLimit` is
+#: shared by every algorithm (00-interface.xml, 3 °/s from the canal threshold) and stays out
+#: of the adaptive, optimal and cnsBased spaces so that each algorithm's defaults are its own
+#: parameters. cnsBased is the adaptive washout fed with the CNS estimates ([P] 2.4): it has
+#: no parameters of its own, so its space is the adaptive one and its tuning is a preset.
 TUNED = {
     "classical": {
         "classical.translation.omega": (0.3, 5.0),
@@ -59,24 +66,29 @@ TUNED = {
         "tilt.rateLimit": (0.5 * DEG, 6.0 * DEG),
     },
     "adaptive": {
+        "adaptive.x.initial.lambda": (0.02, 2.0),
+        "adaptive.y.initial.lambda": (0.02, 2.0),
+        "adaptive.x.initial.gamma": (0.02, 5.0),
+        "adaptive.y.initial.gamma": (0.02, 5.0),
+        "adaptive.z.initial.lambda": (0.02, 2.0),
+        "adaptive.yaw.initial.delta": (0.02, 2.0),
+        "adaptive.x.e": (0.2, 5.0),
+        "adaptive.y.e": (0.2, 5.0),
         "adaptive.x.rho": (0.1, 100.0),
         "adaptive.y.rho": (0.1, 100.0),
-        "adaptive.z.rho": (0.1, 100.0),
-        "adaptive.x.gain.lambda": (0.01, 10.0),
-        "adaptive.y.gain.lambda": (0.01, 10.0),
-        "adaptive.x.gain.gamma": (0.01, 10.0),
-        "adaptive.y.gain.gamma": (0.01, 10.0),
-        "tilt.rateLimit": (0.5 * DEG, 6.0 * DEG),
     },
     "optimal": {
-        "optimal.pitch.Rd.position": (1e-3, 1e3),
-        "optimal.pitch.Rd.velocity": (1e-3, 1e3),
-        "optimal.roll.Rd.position": (1e-3, 1e3),
-        "optimal.roll.Rd.velocity": (1e-3, 1e3),
-        "optimal.heave.Rd.position": (1e-3, 1e3),
-        "optimal.pitch.R.tiltRate": (1e-3, 1e3),
-        "optimal.roll.R.tiltRate": (1e-3, 1e3),
-        "tilt.rateLimit": (0.5 * DEG, 6.0 * DEG),
+        "optimal.pitch.Q.otolith": (1e-3, 10.0),
+        "optimal.roll.Q.otolith": (1e-3, 10.0),
+        "optimal.pitch.R.tiltRate": (1e-2, 1e3),
+        "optimal.roll.R.tiltRate": (1e-2, 1e3),
+        "optimal.pitch.Rd.position": (1e-2, 1e3),
+        "optimal.roll.Rd.position": (1e-2, 1e3),
+        "optimal.pitch.R.acceleration": (1e-2, 1e3),
+        "optimal.roll.R.acceleration": (1e-2, 1e3),
+        "optimal.yaw.Q.canal": (1e-2, 1e2),
+        "optimal.yaw.Rd.angle": (1e-2, 1e3),
+        "optimal.heave.Rd.position": (1e-2, 1e3),
     },
 }
 TUNED["cnsBased"] = dict(TUNED["adaptive"])
@@ -133,7 +145,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "MotionCueing.fmu"))
     ap.add_argument("--algorithm", required=True)
-    ap.add_argument("--envelope", default="", help="as for assess; default: the FMU's 6-DOF envelope")
+    ap.add_argument("--envelope", action="append", default=[],
+                    help="as for assess, repeatable (every envelope given is in the objective); "
+                         "`default`: the FMU's 6-DOF envelope (the default)")
     ap.add_argument("--preset", help="start from the values of this SSV file")
     ap.add_argument("--param", action="append", default=[], help="NAME:LOW:HIGH, repeatable")
     ap.add_argument("--scenarios", help="comma-separated subset of the library")
@@ -144,11 +158,12 @@ def main(argv=None):
     if not (args.budget > 0 and math.isfinite(args.budget)):
         raise SystemExit("--budget must be a positive number of seconds")
     t0 = time.time()
-    fmu = Fmu(args.fmu, ROOT / "target" / "tune" / "work")
+    fmu = Fmu(args.fmu, ROOT / "target" / "tune" / f"work-{args.algorithm}-{os.getpid()}")
     algorithms = fmu.enumeration("algorithm")
     if args.algorithm not in algorithms:
         raise SystemExit(f"--algorithm {args.algorithm!r}: the FMU has {', '.join(algorithms)}")
-    envelope = assess.parse_envelope(fmu, args.envelope)
+    specs = args.envelope or ["default"]
+    envs = {spec: ({} if spec == "default" else assess.parse_envelope(fmu, spec)) for spec in specs}
     base = ssp.read(args.preset) if args.preset else {}
     bounds = dict(parse_param(fmu, p) for p in args.param) if args.param else TUNED.get(args.algorithm)
     if not bounds:
@@ -166,9 +181,9 @@ def main(argv=None):
     best = {"J": math.inf}
 
     def evaluate(values):
-        params = {**base, **values, **envelope}
-        res, _ = assess.run_library(fmu, [args.algorithm], {"env": params}, scen, args.workers, traces=False, quiet=True)
-        return {s: res[("env", args.algorithm, s)] for s in scen}
+        runs = {e: {**base, **values, **p} for e, p in envs.items()}
+        res, _ = assess.run_library(fmu, [args.algorithm], runs, scen, args.workers, traces=False, quiet=True)
+        return {(e, s): res[(e, args.algorithm, s)] for e in envs for s in scen}
 
     def f(u):
         if time.time() - t0 > args.budget and evaluations:
@@ -188,7 +203,7 @@ def main(argv=None):
               f"{passing}/{len(results)} pass) best {best['J']:.3f}, {time.time() - t0:.0f} s", flush=True)
         return J
 
-    print(f"tune: {args.algorithm}, {len(space.names)} parameters, {len(scen)} scenarios, budget {args.budget:.0f} s", flush=True)
+    print(f"tune: {args.algorithm}, {len(space.names)} parameters, {len(scen)} scenarios × {len(envs)} envelopes, budget {args.budget:.0f} s", flush=True)
     u0 = space.to_unit(start)
     J0 = f(u0)
     if not math.isfinite(best["J"]):
@@ -213,14 +228,15 @@ def main(argv=None):
             p = params.get(n, {"type": "Real", "unit": None})
             text = ssp.format_real(v) if p["type"] == "Real" else (str(v).lower() if isinstance(v, bool) else str(v))
             entries.append((n, p["type"], text, p.get("unit")))
-    env_text = args.envelope or "the FMU's default 6-DOF envelope"
+    env_text = " and ".join("the FMU's default 6-DOF envelope" if e == "default" else e for e in envs)
     description = (
         f"{args.algorithm} tuned by `cargo xtask tune --algorithm {args.algorithm}"
-        + (f" --envelope {args.envelope}" if args.envelope else "")
+        + "".join(f" --envelope {e}" for e in args.envelope)
+        + (f" --preset {pathlib.Path(args.preset).name}" if args.preset else "")
         + f" --budget {args.budget:g}` for {env_text} over {', '.join(scen)}: "
         f"J {J0:.3f} -> {best['J']:.3f} (mean RMS perceived specific-force error "
         f"{initial['err']:.3f} -> {best['err']:.3f} m/s², penalty {initial['pen']:.3f} -> {best['pen']:.3f}, "
-        f"{initial['passing']} -> {best['passing']} of {len(scen)} scenarios meeting every target) "
+        f"{initial['passing']} -> {best['passing']} of {len(scen) * len(envs)} runs meeting every target) "
         f"in {len(evaluations)} evaluations, {elapsed:.0f} s. Sets no envelope."
     )
     out.write_text(ssp.write(out, out.stem, description, entries), encoding="utf-8")
