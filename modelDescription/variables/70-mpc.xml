@@ -19,30 +19,33 @@
   <Real name="mpc.reference.timeConstant" causality="parameter" variability="fixed" unit="s" start="1.0" min="0.001" max="1000000"
         description="Without preview, the vehicle's specific force and angular velocity are assumed to decay as exp(-t/timeConstant) over the horizon; a large value holds them"
         source="our choice, measured on the scenario library (docs/metrics.md): 1 s cues sustained accelerations (step4, default envelope: 1.46 of 4 m/s2 felt while held) with spurious cues of 1.21 (6-DOF) and 1.74 m/s2 (FD301); 0.5 s lowers them to 0.80 and 1.04 but cues step4 at 0.51 m/s2; a held reference (1000 s) at 3.63 (tests/python/test_mpc.py settings)"/>
+  <Real name="mpc.tilt.maxSpecificForce" causality="parameter" variability="fixed" unit="m/s2" start="0.55" min="0" max="9.81"
+        description="Largest specific force the MPC cues by tilt (roll and pitch planned within asin(maxSpecificForce/g)): a tilt cue the vehicle stops giving returns at tilt.rateLimit and is felt at most this much spuriously or the wrong way; g (9.81) or more: no bound but the envelope"
+        source="our choice, measured on the scenario library, docs/algorithms.md §12: a hard brake's tilt must be back within 0.5 m/s2 when the vehicle's force reverses (the FD301 has no surge to help)"/>
   <Real name="mpc.weight.perceivedSpecificForce" causality="parameter" variability="fixed" unit="1" start="1.0" min="0"
         description="Weight of the squared perceived specific-force error (otolith output, multiples of the perception threshold)"
         source="our choice (inference)"/>
   <Real name="mpc.weight.perceivedAngularVelocity" causality="parameter" variability="fixed" unit="1" start="1.0" min="0"
         description="Weight of the squared perceived angular-velocity error (canal output, multiples of the perception threshold)"
         source="our choice (inference)"/>
-  <Real name="mpc.weight.specificForce" causality="parameter" variability="fixed" unit="s4/m2" start="4.0" min="0"
+  <Real name="mpc.weight.specificForce" causality="parameter" variability="fixed" unit="s4/m2" start="40" min="0"
         description="Weight of the squared physical specific-force error at the head (simulator minus vehicle): keeps the cue in the right direction"
-        source="issue 13: needed against wrong-way cues; value our choice (inference)"/>
-  <Real name="mpc.weight.angularVelocity" causality="parameter" variability="fixed" unit="s2/rad2" start="1.0" min="0"
+        source="issue 13: needed against wrong-way cues; value our choice, measured on the scenario library, docs/algorithms.md §12"/>
+  <Real name="mpc.weight.angularVelocity" causality="parameter" variability="fixed" unit="s2/rad2" start="10000" min="0"
         description="Weight of the squared physical angular-velocity error (simulator minus vehicle)"
-        source="our choice (inference)"/>
-  <Real name="mpc.weight.position" causality="parameter" variability="fixed" unit="1/m2" start="2" min="0"
+        source="our choice, measured on the scenario library, docs/algorithms.md §12: the platform follows the vehicle's own roll, pitch and yaw rates (angular false cues at most 3 deg/s)"/>
+  <Real name="mpc.weight.position" causality="parameter" variability="fixed" unit="1/m2" start="6" min="0"
         description="Weight of the squared platform translation (surge, sway, heave): return to neutral"
-        source="our choice (inference)"/>
-  <Real name="mpc.weight.velocity" causality="parameter" variability="fixed" unit="s2/m2" start="2" min="0"
+        source="our choice, measured: back within 2 % of the limits 60 s after the input stops (tests/envelope.rs) with the library's targets met (docs/algorithms.md §12)"/>
+  <Real name="mpc.weight.velocity" causality="parameter" variability="fixed" unit="s2/m2" start="6" min="0"
         description="Weight of the squared platform translational velocity"
-        source="our choice (inference)"/>
+        source="our choice, measured: back within 2 % of the limits 60 s after the input stops (tests/envelope.rs) with the library's targets met (docs/algorithms.md §12)"/>
   <Real name="mpc.weight.angle" causality="parameter" variability="fixed" unit="1/rad2" start="0.1" min="0"
         description="Weight of the squared platform roll and pitch angles: return to neutral"
         source="our choice (inference)"/>
   <Real name="mpc.weight.yaw" causality="parameter" variability="fixed" unit="1/rad2" start="100" min="0"
-        description="Weight of the squared platform yaw angle: return to neutral (larger than for roll and pitch, which carry sustained cues by tilt; a slow return below the canal threshold must pay off within the horizon)"
-        source="our choice (measured: the return to neutral after 60 s, tests/envelope.rs)"/>
+        description="Weight of the squared platform yaw angle: return to neutral"
+        source="our choice, measured on the scenario library, docs/algorithms.md §12: against mpc.weight.angularVelocity, a yaw return near the canal threshold, within 2 % of the limit 60 s after the input stops (tests/envelope.rs)"/>
   <Real name="mpc.weight.angleRate" causality="parameter" variability="fixed" unit="s2/rad2" start="0.1" min="0"
         description="Weight of the squared platform angular rates (roll, pitch, yaw)"
         source="our choice (inference)"/>

@@ -45,8 +45,14 @@
 //!
 //! With ℓ = `mpc.limitFraction` and the envelope in force (`platform.limit.*`, or
 //! `fd301.limit.*` when `fd301.enabled`; [`crate::limits::Envelope`]): |u| ≤ ℓA on every
-//! block, |q| ≤ ℓL and |q̇| ≤ ℓV at every block end (for roll and pitch |q̇| ≤
-//! min(ℓV, `tilt.rateLimit`)), and **terminal stoppability**: |q_N + c·q̇_N| ≤ ℓL with
+//! block, |q| ≤ ℓL and |q̇| ≤ ℓV at every block end, and for roll and pitch (the tilt)
+//! |q| ≤ asin(F_t/g), F_t = `mpc.tilt.maxSpecificForce`, and |q̇ − ω_ref(t)| ≤
+//! ℓ·`tilt.rateLimit` (the platform's rate beyond the vehicle's own roll or pitch rate, as
+//! predicted by the reference, stays below the canal threshold with a margin; widened to
+//! what the platform can reach from its present rate at ℓA, so it is never infeasible by
+//! itself). The angle bound is what makes the false-cue targets reachable without preview:
+//! a tilt the vehicle stops asking for returns at the tilt rate, so it is felt at most F_t
+//! spuriously or the wrong way. And **terminal stoppability**: |q_N + c·q̇_N| ≤ ℓL with
 //! c = V_ℓ/(2A_ℓ). Because the stopping distance q̇²/(2A) lies between 0 and c·|q̇| for
 //! |q̇| ≤ V, the stopping point of a full-deceleration brake from the end of the plan is
 //! inside the limits: the plan always ends where the platform can stop. ℓ = 0.75 keeps the
@@ -111,6 +117,7 @@ pub mod names {
     pub const MAX_ITERATIONS: &str = "mpc.solver.maxIterations";
     pub const RHO: &str = "mpc.solver.rho";
     pub const TOLERANCE: &str = "mpc.solver.tolerance";
+    pub const TILT_MAX_FORCE: &str = "mpc.tilt.maxSpecificForce";
     pub const TILT_RATE_LIMIT: &str = "tilt.rateLimit";
     pub const FD301: &str = "fd301.enabled";
 }
@@ -124,6 +131,9 @@ struct DofLimits {
     position: f64,
     velocity: f64,
     acceleration: f64,
+    /// Roll and pitch: the largest rate of the platform beyond the vehicle's own angular
+    /// velocity (the tilt's rate, kept below the canal threshold), rad/s.
+    tilt_rate: Option<f64>,
 }
 
 /// The constraint rows of a group as a linear map of the normalised inputs x (the input
@@ -214,6 +224,8 @@ struct Group<const NZ: usize, const NW: usize, const NY: usize> {
     step_d: Discrete<NZ, NW, NY>,
     /// Block lengths, s, and their start times.
     start: Vec<f64>,
+    /// The reference decay `e^{−t/τ_r}` at each block end.
+    decay_end: Vec<f64>,
     horizon: f64,
     map: ConstraintMap,
     admm: Admm,
@@ -253,6 +265,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         let horizon: f64 = tau.iter().sum();
         let mut start = Vec::with_capacity(nb);
         let mut decay = Vec::with_capacity(nb);
+        let mut decay_end = Vec::with_capacity(nb);
         let mut t0 = 0.0;
         for &t in tau {
             start.push(t0);
@@ -261,6 +274,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 (-(t0 + t) / reference_tau).exp(),
             );
             decay.push(reference_tau * (a - b) / t);
+            decay_end.push(b);
             t0 += t;
         }
         let disc: Vec<Discrete<NZ, NW, NY>> = tau.iter().map(|&t| model.discretize(t)).collect();
@@ -334,7 +348,8 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         for d in 0..nd {
             input_scale[d] = scale(limits[d].acceleration);
             position_scale[d] = scale(limits[d].position);
-            velocity_scale[d] = scale(limits[d].velocity);
+            // the tilt's rows in units of the tilt rate (its bound is the tight one)
+            velocity_scale[d] = scale(limits[d].tilt_rate.unwrap_or(limits[d].velocity));
             if limits[d].acceleration > 0.0 {
                 terminal[d] = limits[d].velocity / (2.0 * limits[d].acceleration);
             }
@@ -373,6 +388,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             model,
             step_d: model.discretize(1e-3),
             start,
+            decay_end,
             horizon,
             map,
             admm,
@@ -439,8 +455,20 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 self.hi[o + k] = lim.acceleration / is;
                 self.lo[o + nb + k] = (-lim.position - qf) / ps;
                 self.hi[o + nb + k] = (lim.position - qf) / ps;
-                self.lo[o + 2 * nb + k] = (-lim.velocity - v0) / vs;
-                self.hi[o + 2 * nb + k] = (lim.velocity - v0) / vs;
+                let (mut vlo, mut vhi) = (-lim.velocity, lim.velocity);
+                if let Some(tilt_rate) = lim.tilt_rate {
+                    // |q̇ − ω_ref(t)| ≤ tilt rate, widened to what the platform can reach
+                    // from its rate now (the bound is never infeasible by itself).
+                    let w = r[r.len() - 1] * self.decay_end[k];
+                    let reach = lim.acceleration * t_end;
+                    vlo = vlo.max((w - tilt_rate).min(v0 + reach));
+                    vhi = vhi.min((w + tilt_rate).max(v0 - reach));
+                    if vlo > vhi {
+                        (vlo, vhi) = (-lim.velocity, lim.velocity);
+                    }
+                }
+                self.lo[o + 2 * nb + k] = (vlo - v0) / vs;
+                self.hi[o + 2 * nb + k] = (vhi - v0) / vs;
             }
             let qt = q0 + v0 * self.horizon + self.map.terminal[d] * v0;
             self.lo[o + 3 * nb] = (-lim.position - qt) / ps;
@@ -725,7 +753,10 @@ pub struct Mpc {
 }
 
 /// The planned limits of every axis (surge, sway, heave, roll, pitch, yaw) from the
-/// envelope in force, ℓ and the tilt-rate limit.
+/// envelope in force, ℓ, the tilt-rate limit and the tilt's largest specific force
+/// F_t = `mpc.tilt.maxSpecificForce`: |θ|, |φ| ≤ asin(F_t/g), so that a tilt cue the
+/// vehicle stops giving returns to neutral at the tilt-rate limit within F_t/(g·rate)
+/// and is never felt as more than F_t the wrong way or spuriously.
 fn planned_limits(
     src: &dyn ParamSource,
     fd301: bool,
@@ -736,16 +767,25 @@ fn planned_limits(
     } else {
         Envelope::from_source(src)?
     };
-    let tilt_rate = non_negative(src, names::TILT_RATE_LIMIT)?;
+    let tilt_rate = fraction * non_negative(src, names::TILT_RATE_LIMIT)?;
+    let tilt_force = non_negative(src, names::TILT_MAX_FORCE)?;
+    // F_t ≥ g: no bound on the tilt but the envelope.
+    let tilt_angle = if tilt_force >= GRAVITY {
+        f64::INFINITY
+    } else {
+        (tilt_force / GRAVITY).asin()
+    };
     let mut out = [DofLimits::default(); 6];
     for (i, o) in out.iter_mut().enumerate() {
         *o = DofLimits {
             position: fraction * env.position[i],
             velocity: fraction * env.velocity[i],
             acceleration: fraction * env.acceleration[i],
+            tilt_rate: None,
         };
         if i == 3 || i == 4 {
-            o.velocity = o.velocity.min(tilt_rate);
+            o.tilt_rate = Some(tilt_rate.min(o.velocity));
+            o.position = o.position.min(tilt_angle);
         }
     }
     Ok(out)
@@ -1037,6 +1077,7 @@ mod state_visit {
                 model: _,
                 step_d: _,
                 start: _,
+                decay_end: _,
                 horizon: _,
                 map: _,
                 admm,
@@ -1433,7 +1474,11 @@ mod tests {
             .with("platform.limit.acceleration.pitch", 10000.0)
             .with("tilt.rateLimit", 1000.0)
             .with(names::MAX_ITERATIONS, 100_000.0)
-            .with(names::TOLERANCE, 1e-13);
+            .with(names::TOLERANCE, 1e-13)
+            // a well-conditioned cost: the solver's accuracy is what is tested here
+            .with(names::W_RATE, 1.0)
+            .with(names::W_FORCE, 4.0)
+            .with(names::TILT_MAX_FORCE, GRAVITY);
         let mut m = Mpc::new(&src).unwrap();
         // A state with motion in every part of the model, then one solve.
         for k in 0..1500 {
@@ -1444,7 +1489,7 @@ mod tests {
         let r = [2.0, 0.1];
         let (o, taken) = g.solve(&r, 100_000);
         assert!(o.converged && taken, "{o:?}");
-        let d = Defaults::new();
+        let d = &src;
         let wo = [
             d.real(names::W_PERCEIVED_FORCE),
             d.real(names::W_PERCEIVED_RATE),
@@ -1549,6 +1594,7 @@ mod tests {
             .with(names::W_ANGULAR_ACCELERATION, 0.01)
             .with(names::W_JERK, 1e-4)
             .with(names::W_ANGULAR_JERK, 1e-4)
+            .with(names::TILT_MAX_FORCE, 0.6)
             .with(names::RHO, 0.1)
             .with(names::TOLERANCE, 1e-13)
             .with(names::MAX_ITERATIONS, 100_000.0)

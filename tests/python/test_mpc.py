@@ -66,13 +66,20 @@ def test_the_plan_keeps_inside_its_limit_fraction(runs, scenario):
 
 
 def test_step4_is_cued_forward_and_by_tilt(fmu_path, runs):
-    # With the reference held over the horizon (mpc.reference.timeConstant large), the plan
-    # carries the sustained 4 m/s² by tilt; the default (0.5 s) assumes the cue fades and tilts
-    # less (docs: the parameter's source), still never the wrong way.
+    # With the reference held over the horizon (mpc.reference.timeConstant large) and the tilt
+    # not bounded (mpc.tilt.maxSpecificForce = g), the plan carries the sustained 4 m/s² by
+    # tilt; the default (1 s) assumes the cue fades, and its tilt is bounded to
+    # asin(mpc.tilt.maxSpecificForce/g) (docs/algorithms.md §12), still never the wrong way.
     held = simulate(fmu_path, "mpc", "step4", reproduction=False, outputs=OUT,
-                    start_values={"frame": 2, "mpc.reference.timeConstant": 1000.0})
+                    start_values={"frame": 2, "mpc.reference.timeConstant": 1000.0,
+                                  "mpc.tilt.maxSpecificForce": G})
     for r, tilt, share in ((held, 5.0, 0.25), (runs["step4"], 1.0, 0.05)):
         check_step4(r, tilt, share)
+    bound = np.degrees(np.arcsin(0.55 / G))
+    pitch = np.degrees(runs["step4"]["platform.pitch"])
+    assert pitch.max() <= bound * 1.02
+    # the bound is what holds the default's tilt (it is reached while the vehicle pushes)
+    assert pitch.max() >= bound * 0.95
 
 
 def check_step4(r, tilt, share):
