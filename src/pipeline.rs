@@ -38,20 +38,7 @@ use crate::washout::mpc::Mpc;
 use crate::washout::optimal::Optimal;
 use nalgebra::Vector3;
 
-/// The vehicle inputs of one communication step, in the user's frame (docs/interface.md).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Inputs {
-    /// `vehicle.acceleration.*`, m/s².
-    pub acceleration: Vector3<f64>,
-    /// `vehicle.angularVelocity.*`, rad/s.
-    pub angular_velocity: Vector3<f64>,
-    /// `vehicle.attitude.roll`, rad.
-    pub roll: f64,
-    /// `vehicle.attitude.pitch`, rad.
-    pub pitch: f64,
-    /// What a vehicle model may give instead, converted by [`crate::vehicle::Converter`].
-    pub vehicle: crate::vehicle::OtherInputs,
-}
+pub use crate::vehicle::Inputs;
 
 /// What `vehicle.acceleration` contains (enumeration `AccelerationKind`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

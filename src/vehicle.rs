@@ -44,9 +44,23 @@
 use crate::frames::{EulerTrig, euler_rates_to_body_rates};
 use crate::math;
 use crate::params::{ParamError, ParamSource, finite, positive};
-use crate::pipeline::Inputs;
 use crate::snapshot::{StateVisitor, VisitState};
 use nalgebra::Vector3;
+
+/// The vehicle inputs of one communication step, in the user's frame (docs/interface.md).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// `vehicle.acceleration.*`, m/s².
+    pub acceleration: Vector3<f64>,
+    /// `vehicle.angularVelocity.*`, rad/s.
+    pub angular_velocity: Vector3<f64>,
+    /// `vehicle.attitude.roll`, rad.
+    pub roll: f64,
+    /// `vehicle.attitude.pitch`, rad.
+    pub pitch: f64,
+    /// What a vehicle model may give instead, converted by [`Converter`].
+    pub vehicle: OtherInputs,
+}
 
 /// The inputs a vehicle model may give instead of the head's acceleration and body rates
 /// (user frame, SI); which of them are read is chosen by the `vehicle.*Kind` parameters.

@@ -774,7 +774,7 @@ fn planned_limits(
     let tilt_angle = if tilt_force >= GRAVITY {
         f64::INFINITY
     } else {
-        (tilt_force / GRAVITY).asin()
+        math::asin(tilt_force / GRAVITY)
     };
     let mut out = [DofLimits::default(); 6];
     for (i, o) in out.iter_mut().enumerate() {

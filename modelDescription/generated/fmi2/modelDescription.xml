@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{90f9d0b3-0cba-6765-d1f0-f863df9e98d8}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{8d29d83c-69e2-1c53-43c8-8a7cb27f8c7a}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -673,8 +673,8 @@
       <Real unit="1/s" start="1.5" min="0"/>
     </ScalarVariable>
     <!-- 134 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.e" valueReference="110" description="e_x: position feedback of the surge filter, [P] Eq. 7 [source: [P] Table 3 (omega_n 1 rad/s), e = omega_n^2 (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" start="1" min="0"/>
+    <ScalarVariable name="adaptive.x.e" valueReference="110" description="e_x: position feedback of the surge filter, [P] Eq. 7 [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="0.852092" min="0"/>
     </ScalarVariable>
     <!-- 135 (30-adaptive.xml) -->
     <ScalarVariable name="adaptive.x.w1" valueReference="111" description="W_x1: weight of the pitch-rate error (rate_A - rate_S)^2 in J_x, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
@@ -709,8 +709,8 @@
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 143 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.rho" valueReference="119" description="rho_x: workspace weight multiplying W_x2..W_x5 in J_x, [P] Eq. 9 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="adaptive.x.rho" valueReference="119" description="rho_x: workspace weight multiplying W_x2..W_x5 in J_x, [P] Eq. 9 (undefined in [P]) [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.266364" min="0"/>
     </ScalarVariable>
     <!-- 144 (30-adaptive.xml) -->
     <ScalarVariable name="adaptive.x.gain.lambda" valueReference="120" description="G_lambdax: steepest-descent gain of the translational scale lambda_x, [P] Eq. 10 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
@@ -725,12 +725,12 @@
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 147 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.initial.lambda" valueReference="123" description="P_lambda: initial value of lambda_x and its reference in J_x, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="adaptive.x.initial.lambda" valueReference="123" description="P_lambda: initial value of lambda_x and its reference in J_x, [P] Eq. 9 [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0990756" min="0"/>
     </ScalarVariable>
     <!-- 148 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.x.initial.gamma" valueReference="124" description="P_gamma: initial value of the tilt gain gamma_x (tilt rate per m/s2 of inertial specific force) and its reference in J_x, [P] Eq. 9 [source: calibrated to [P] Table 5, docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s/m" displayUnit="deg.s/m" start="2" min="0"/>
+    <ScalarVariable name="adaptive.x.initial.gamma" valueReference="124" description="P_gamma: initial value of the tilt gain gamma_x (tilt rate per m/s2 of inertial specific force) and its reference in J_x, [P] Eq. 9 [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 2.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" displayUnit="deg.s/m" start="4.56883" min="0"/>
     </ScalarVariable>
     <!-- 149 (30-adaptive.xml) -->
     <ScalarVariable name="adaptive.x.initial.delta" valueReference="125" description="P_delta: initial value of delta_x and its reference in J_x, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
@@ -741,8 +741,8 @@
       <Real unit="1/s" start="1.5" min="0"/>
     </ScalarVariable>
     <!-- 151 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.e" valueReference="127" description="e_y: position feedback of the sway filter, [P] Eq. 7 [source: [P] Table 3 (omega_n 1 rad/s), e = omega_n^2 (docs/algorithms.md §3.3, inference on the mapping)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" start="1" min="0"/>
+    <ScalarVariable name="adaptive.y.e" valueReference="127" description="e_y: position feedback of the sway filter, [P] Eq. 7 [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="0.275252" min="0"/>
     </ScalarVariable>
     <!-- 152 (30-adaptive.xml) -->
     <ScalarVariable name="adaptive.y.w1" valueReference="128" description="W_y1: weight of the roll-rate error (rate_A - rate_S)^2 in J_y, [P] Eq. 9 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
@@ -777,8 +777,8 @@
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 160 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.rho" valueReference="136" description="rho_y: workspace weight multiplying W_y2..W_y5 in J_y, [P] Eq. 9 (undefined in [P]) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="adaptive.y.rho" valueReference="136" description="rho_y: workspace weight multiplying W_y2..W_y5 in J_y, [P] Eq. 9 (undefined in [P]) [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="17.5291" min="0"/>
     </ScalarVariable>
     <!-- 161 (30-adaptive.xml) -->
     <ScalarVariable name="adaptive.y.gain.lambda" valueReference="137" description="G_lambday: steepest-descent gain of the translational scale lambda_y, [P] Eq. 10 (SI value) [source: calibration, docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="tunable" initial="exact">
@@ -793,12 +793,12 @@
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 164 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.initial.lambda" valueReference="140" description="P_lambda: initial value of lambda_y and its reference in J_y, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="adaptive.y.initial.lambda" valueReference="140" description="P_lambda: initial value of lambda_y and its reference in J_y, [P] Eq. 9 [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.175818" min="0"/>
     </ScalarVariable>
     <!-- 165 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.y.initial.gamma" valueReference="141" description="P_gamma: initial value of the tilt gain gamma_y (tilt rate per m/s2 of inertial specific force) and its reference in J_y, [P] Eq. 9 [source: calibrated to [P] Table 5, docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s/m" displayUnit="deg.s/m" start="2" min="0"/>
+    <ScalarVariable name="adaptive.y.initial.gamma" valueReference="141" description="P_gamma: initial value of the tilt gain gamma_y (tilt rate per m/s2 of inertial specific force) and its reference in J_y, [P] Eq. 9 [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 2.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" displayUnit="deg.s/m" start="1.15914" min="0"/>
     </ScalarVariable>
     <!-- 166 (30-adaptive.xml) -->
     <ScalarVariable name="adaptive.y.initial.delta" valueReference="142" description="P_delta: initial value of delta_y and its reference in J_y, [P] Eq. 9 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
@@ -833,8 +833,8 @@
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 174 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.yaw.initial.delta" valueReference="150" description="P_psi: initial value of delta_psi and its reference in J_psi, [P] Eq. 14 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0" max="1"/>
+    <ScalarVariable name="adaptive.yaw.initial.delta" valueReference="150" description="P_psi: initial value of delta_psi and its reference in J_psi, [P] Eq. 14 [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0223068" min="0" max="1"/>
     </ScalarVariable>
     <!-- 175 (30-adaptive.xml) -->
     <ScalarVariable name="adaptive.z.tiltCoupling" valueReference="6" description="Drive the heave mode with the inertial a_I^z = (L_IS(beta_S) f_A)_z + g as [P] Eq. 16 does, so that the tilt modes alone move heave; false: the vehicle&apos;s own vertical specific force motion part f_A,z + g [source: [P] Eq. 16 (true); false is our structural fix (issue 12)]" causality="parameter" variability="fixed" initial="exact">
@@ -873,8 +873,8 @@
       <Real unit="1" start="0" min="0"/>
     </ScalarVariable>
     <!-- 184 (30-adaptive.xml) -->
-    <ScalarVariable name="adaptive.z.initial.lambda" valueReference="159" description="P_z: initial value of lambda_z and its reference in J_z, [P] Eq. 17 [source: docs/algorithms.md §3.3 (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="adaptive.z.initial.lambda" valueReference="159" description="P_z: initial value of lambda_z and its reference in J_z, [P] Eq. 17 [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.538796" min="0"/>
     </ScalarVariable>
     <!-- 185 (30-adaptive.xml) -->
     <ScalarVariable name="adaptive.bound.lambdaMax" valueReference="160" description="Upper bound of the translational scales lambda_x, lambda_y, lambda_z (lower bound 0) [source: calibration, docs/algorithms.md §3.1 and §10 (inference)]" causality="parameter" variability="tunable" initial="exact">
@@ -1285,67 +1285,71 @@
       <Real unit="s" start="1" min="0.001" max="1000000"/>
     </ScalarVariable>
     <!-- 287 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.perceivedSpecificForce" valueReference="260" description="Weight of the squared perceived specific-force error (otolith output, multiples of the perception threshold) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0"/>
+    <ScalarVariable name="mpc.tilt.maxSpecificForce" valueReference="260" description="Largest specific force the MPC cues by tilt (roll and pitch planned within asin(maxSpecificForce/g)): a tilt cue the vehicle stops giving returns at tilt.rateLimit and is felt at most this much spuriously or the wrong way; g (9.81) or more: no bound but the envelope [source: our choice, measured on the scenario library, docs/algorithms.md §12: a hard brake&apos;s tilt must be back within 0.5 m/s2 when the vehicle&apos;s force reverses (the FD301 has no surge to help)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="0.55" min="0" max="9.81"/>
     </ScalarVariable>
     <!-- 288 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.perceivedAngularVelocity" valueReference="261" description="Weight of the squared perceived angular-velocity error (canal output, multiples of the perception threshold) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mpc.weight.perceivedSpecificForce" valueReference="261" description="Weight of the squared perceived specific-force error (otolith output, multiples of the perception threshold) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 289 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.specificForce" valueReference="262" description="Weight of the squared physical specific-force error at the head (simulator minus vehicle): keeps the cue in the right direction [source: issue 13: needed against wrong-way cues; value our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s4/m2" start="4" min="0"/>
+    <ScalarVariable name="mpc.weight.perceivedAngularVelocity" valueReference="262" description="Weight of the squared perceived angular-velocity error (canal output, multiples of the perception threshold) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- 290 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.angularVelocity" valueReference="263" description="Weight of the squared physical angular-velocity error (simulator minus vehicle) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" start="1" min="0"/>
+    <ScalarVariable name="mpc.weight.specificForce" valueReference="263" description="Weight of the squared physical specific-force error at the head (simulator minus vehicle): keeps the cue in the right direction [source: issue 13: needed against wrong-way cues; value our choice, measured on the scenario library, docs/algorithms.md §12]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s4/m2" start="40" min="0"/>
     </ScalarVariable>
     <!-- 291 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.position" valueReference="264" description="Weight of the squared platform translation (surge, sway, heave): return to neutral [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" start="2" min="0"/>
+    <ScalarVariable name="mpc.weight.angularVelocity" valueReference="264" description="Weight of the squared physical angular-velocity error (simulator minus vehicle) [source: our choice, measured on the scenario library, docs/algorithms.md §12: the platform follows the vehicle&apos;s own roll, pitch and yaw rates (angular false cues at most 3 deg/s)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" start="10000" min="0"/>
     </ScalarVariable>
     <!-- 292 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.velocity" valueReference="265" description="Weight of the squared platform translational velocity [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" start="2" min="0"/>
+    <ScalarVariable name="mpc.weight.position" valueReference="265" description="Weight of the squared platform translation (surge, sway, heave): return to neutral [source: our choice, measured: back within 2 % of the limits 60 s after the input stops (tests/envelope.rs) with the library&apos;s targets met (docs/algorithms.md §12)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" start="6" min="0"/>
     </ScalarVariable>
     <!-- 293 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.angle" valueReference="266" description="Weight of the squared platform roll and pitch angles: return to neutral [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad2" start="0.1" min="0"/>
+    <ScalarVariable name="mpc.weight.velocity" valueReference="266" description="Weight of the squared platform translational velocity [source: our choice, measured: back within 2 % of the limits 60 s after the input stops (tests/envelope.rs) with the library&apos;s targets met (docs/algorithms.md §12)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" start="6" min="0"/>
     </ScalarVariable>
     <!-- 294 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.yaw" valueReference="267" description="Weight of the squared platform yaw angle: return to neutral (larger than for roll and pitch, which carry sustained cues by tilt; a slow return below the canal threshold must pay off within the horizon) [source: our choice (measured: the return to neutral after 60 s, tests/envelope.rs)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad2" start="100" min="0"/>
+    <ScalarVariable name="mpc.weight.angle" valueReference="267" description="Weight of the squared platform roll and pitch angles: return to neutral [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad2" start="0.1" min="0"/>
     </ScalarVariable>
     <!-- 295 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.angleRate" valueReference="268" description="Weight of the squared platform angular rates (roll, pitch, yaw) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" start="0.1" min="0"/>
+    <ScalarVariable name="mpc.weight.yaw" valueReference="268" description="Weight of the squared platform yaw angle: return to neutral [source: our choice, measured on the scenario library, docs/algorithms.md §12: against mpc.weight.angularVelocity, a yaw return near the canal threshold, within 2 % of the limit 60 s after the input stops (tests/envelope.rs)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad2" start="100" min="0"/>
     </ScalarVariable>
     <!-- 296 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.acceleration" valueReference="269" description="Weight of the squared planned translational acceleration (effort) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s4/m2" start="0.01" min="0"/>
+    <ScalarVariable name="mpc.weight.angleRate" valueReference="269" description="Weight of the squared platform angular rates (roll, pitch, yaw) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" start="0.1" min="0"/>
     </ScalarVariable>
     <!-- 297 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.angularAcceleration" valueReference="270" description="Weight of the squared planned angular acceleration (effort) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s4/rad2" start="0.01" min="0"/>
+    <ScalarVariable name="mpc.weight.acceleration" valueReference="270" description="Weight of the squared planned translational acceleration (effort) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s4/m2" start="0.01" min="0"/>
     </ScalarVariable>
     <!-- 298 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.jerk" valueReference="271" description="Weight of the squared translational jerk, the change of the planned acceleration between intervals (smoothness) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s6/m2" start="0.0001" min="0"/>
+    <ScalarVariable name="mpc.weight.angularAcceleration" valueReference="271" description="Weight of the squared planned angular acceleration (effort) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s4/rad2" start="0.01" min="0"/>
     </ScalarVariable>
     <!-- 299 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.weight.angularJerk" valueReference="272" description="Weight of the squared change of the planned angular acceleration between intervals (smoothness) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s6/rad2" start="0.0001" min="0"/>
+    <ScalarVariable name="mpc.weight.jerk" valueReference="272" description="Weight of the squared translational jerk, the change of the planned acceleration between intervals (smoothness) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s6/m2" start="0.0001" min="0"/>
     </ScalarVariable>
     <!-- 300 (70-mpc.xml) -->
+    <ScalarVariable name="mpc.weight.angularJerk" valueReference="273" description="Weight of the squared change of the planned angular acceleration between intervals (smoothness) [source: our choice (inference)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s6/rad2" start="0.0001" min="0"/>
+    </ScalarVariable>
+    <!-- 301 (70-mpc.xml) -->
     <ScalarVariable name="mpc.solver.maxIterations" valueReference="18" description="Most ADMM iterations of one solve of one group; the solve is warm-started by the previous plan [source: our choice (measured, docs/performance.md)]" causality="parameter" variability="fixed" initial="exact">
       <Integer start="40" min="1" max="100000"/>
     </ScalarVariable>
-    <!-- 301 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.solver.rho" valueReference="273" description="ADMM step of the QP solver, for the normalised problem (unit mean cost curvature, constraints in units of their limits) [source: our choice (measured, docs/performance.md)]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 302 (70-mpc.xml) -->
+    <ScalarVariable name="mpc.solver.rho" valueReference="274" description="ADMM step of the QP solver, for the normalised problem (unit mean cost curvature, constraints in units of their limits) [source: our choice (measured, docs/performance.md)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.1" min="0.000001" max="1000000"/>
     </ScalarVariable>
-    <!-- 302 (70-mpc.xml) -->
-    <ScalarVariable name="mpc.solver.tolerance" valueReference="274" description="Relative-and-absolute tolerance of the solver&apos;s primal and dual residuals (OSQP criterion) [source: our choice]" causality="parameter" variability="fixed" initial="exact">
+    <!-- 303 (70-mpc.xml) -->
+    <ScalarVariable name="mpc.solver.tolerance" valueReference="275" description="Relative-and-absolute tolerance of the solver&apos;s primal and dual residuals (OSQP criterion) [source: our choice]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.001" min="0.00000000000001" max="1"/>
     </ScalarVariable>
   </ModelVariables>
