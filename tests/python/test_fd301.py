@@ -68,15 +68,23 @@ def test_tilt_carries_the_sustained_cue(runs, algorithm):
     the FD301 feels it — forward, at least half of what the vehicle gives — from the tilt."""
     r, six = runs[(algorithm, True)], runs[(algorithm, False)]
     k = hold(r)
-    # aerospace axes: a forward acceleration pitches the driver back, nose up, positive
-    assert scenarios.deg(r["platform.pitch"][k]).mean() > 5.0
+    # aerospace axes: a forward acceleration pitches the driver back, nose up, positive.
+    # mpc without preview bounds its tilt to asin(mpc.tilt.maxSpecificForce/g) (0.55 m/s², 3.2°:
+    # the false-cue targets on a hard brake, docs/algorithms.md §12) and holds it at that bound
+    share = 0.5
+    if algorithm == "mpc":
+        bound = np.degrees(np.arcsin(0.55 / G))
+        assert scenarios.deg(r["platform.pitch"][k]).mean() == pytest.approx(bound, rel=0.02)
+        share = 0.25
+    else:
+        assert scenarios.deg(r["platform.pitch"][k]).mean() > 5.0
     # the projection leaves the algorithm's tilt as it is (no FD301 limit acts on pitch here);
     # mpc plans for the platform in force, so on the FD301 (no surge) it plans another tilt
     if algorithm != "mpc":
         np.testing.assert_allclose(r["platform.pitch"], six["platform.pitch"], atol=1e-12)
     felt, vehicle = r["perception.simulator.specificForce.x"][k].mean(), r["perception.vehicle.specificForce.x"][k].mean()
     assert vehicle == pytest.approx(2.0, abs=0.1)
-    assert felt > 0.5 * vehicle
+    assert felt > share * vehicle
     # and it is the tilt that gives it: g·sin(pitch) accounts for the felt force (no surge)
     assert felt == pytest.approx(G * np.sin(r["platform.pitch"][k]).mean(), rel=0.1)
 
