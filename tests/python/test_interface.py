@@ -57,7 +57,7 @@ def test_declared(model_description, causality, names):
 
 def test_enumerations_have_the_values_of_interface_md(model_description):
     types = {t.name: {i.name: int(i.value) for i in t.items} for t in model_description.typeDefinitions}
-    # interface.md's four, and mpc (issue 13) after them
+    # the four of docs/interface.md, and mpc (issue 13) after them
     assert types["Algorithm"] == {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4, "mpc": 5}
     assert types["Frame"] == {"iso8855": 1, "aerospace": 2}
     assert types["AccelerationKind"] == {"kinematic": 1, "specificForce": 2}
