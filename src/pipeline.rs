@@ -30,6 +30,7 @@ use crate::motion::{PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, positive};
 use crate::perception::observer::{Observer, Perception};
 use crate::perception::simulator::{head_motion, head_offset};
+use crate::preview::{self, Rows, Table};
 use crate::variables::enums::{acceleration_kind, algorithm};
 use crate::variables::names;
 use crate::washout::adaptive::Adaptive;
@@ -145,6 +146,13 @@ pub struct Pipeline {
     /// `platform.antiWindup`: the algorithm re-bases on the commanded motion (module
     /// documentation).
     anti_windup: bool,
+    /// The preview of the vehicle's motion from `mpc.preview.file` ([`Pipeline::set_preview`]),
+    /// configuration like the parameters.
+    preview: Option<Table>,
+    /// The FMI 3.0 array preview, refilled at every step (not state), and its row spacing
+    /// `mpc.preview.samplePeriod`, s.
+    array_preview: Table,
+    array_period: f64,
     /// Derived, not state: the perception fields of `outputs` (vehicle, simulator, the
     /// errors) are not yet computed for the current observer states. [`Pipeline::advance`]
     /// leaves them to [`Pipeline::outputs`] (a platform loop reads only the platform
@@ -200,6 +208,9 @@ impl Pipeline {
             outputs: Outputs::default(),
             fd301,
             anti_windup: src.boolean("platform.antiWindup"),
+            preview: None,
+            array_preview: Table::for_array(),
+            array_period: positive(src, preview::SAMPLE_PERIOD)?,
             perception_stale: false,
         };
         p.publish(false);
@@ -279,16 +290,50 @@ impl Pipeline {
     /// −g cosφ cosθ]`. With `specificForce`, the input already contains it. The washout and
     /// the vehicle-side CNS observer both take this one specific force, so they agree.
     pub fn vehicle_motion(&self, u: &Inputs) -> VehicleMotion {
-        let a = self.frame.to_aerospace(u.acceleration);
-        let attitude = self.frame.to_aerospace(Vector3::new(u.roll, u.pitch, 0.0));
-        let specific_force = match self.kind {
-            AccelerationKind::Kinematic => a + specific_force_at_rest(attitude.x, attitude.y),
-            AccelerationKind::SpecificForce => a,
-        };
-        VehicleMotion {
-            specific_force,
-            angular_velocity: self.frame.to_aerospace(u.angular_velocity),
+        vehicle_motion(self.frame, self.kind, u)
+    }
+
+    /// At exitInitializationMode, after `initialise`: converts the rows (the same conversion
+    /// as the live inputs: the vehicle conversion of `crate::vehicle` run over the rows in
+    /// order, then [`Pipeline::vehicle_motion`]) into the preview table of felt specific
+    /// force and angular velocity (internal aerospace axes) that `mpc` reads. Err naming
+    /// `mpc.preview.file` on non-finite values, non-increasing times, fewer than 2 rows.
+    /// With another algorithm than mpc it is stored and unused.
+    pub fn set_preview(&mut self, rows: &Rows) -> Result<(), ParamError> {
+        let err = |reason: String| ParamError::new(preview::FILE, reason);
+        if rows.time.len() != rows.inputs.len() {
+            return Err(err(format!(
+                "{} times but {} rows of inputs",
+                rows.time.len(),
+                rows.inputs.len()
+            )));
         }
+        if let Some(i) = rows.inputs.iter().position(|u| !inputs_finite(u)) {
+            return Err(err(format!("row {}: an input is not finite", i + 1)));
+        }
+        // Checked here so that the conversion below only sees good times.
+        Table::new(
+            rows.time.clone(),
+            &vec![VehicleMotion::default(); rows.time.len()],
+        )
+        .map_err(err)?;
+        let mut converter = self.vehicle;
+        let mut samples = Vec::with_capacity(rows.inputs.len());
+        for (i, u) in rows.inputs.iter().enumerate() {
+            let converted = if i == 0 {
+                converter.initialise(u)
+            } else {
+                converter.convert(u, rows.time[i] - rows.time[i - 1])
+            };
+            samples.push(self.vehicle_motion(&converted));
+        }
+        self.preview = Some(Table::new(rows.time.clone(), &samples).map_err(err)?);
+        Ok(())
+    }
+
+    /// The preview table set by [`Pipeline::set_preview`], if any.
+    pub fn preview(&self) -> Option<&Table> {
+        self.preview.as_ref()
     }
 
     /// Advances one communication step of `h` seconds (h > 0, finite) with the inputs held.
@@ -299,14 +344,48 @@ impl Pipeline {
 
     /// [`Pipeline::step`] without computing the perception outputs, which
     /// [`Pipeline::outputs`] computes when they are asked for (the same values: they depend
-    /// only on the state the step ends in).
+    /// only on the state the step ends in). No preview.
     pub fn advance(&mut self, u: &Inputs, h: f64) {
+        self.run(u, h, f64::NAN, Source::None);
+    }
+
+    /// `advance` at simulation time `t` (the communication point at the step's start), with,
+    /// for FMI 3.0, the array preview of this step (`Some(&[f64; ARRAY_ROWS*8])`, user frame;
+    /// `None` when `mpc.preview.useArray` is false): the mpc plans with the array if given
+    /// (an array of another length or with a non-finite value: without preview for this
+    /// step, the instance reports it), otherwise with the table of
+    /// [`Pipeline::set_preview`] if any. Allocates nothing.
+    pub fn advance_at(&mut self, u: &Inputs, h: f64, t: f64, array: Option<&[f64]>) {
+        let source = match array {
+            Some(a) => {
+                let (frame, kind) = (self.frame, self.kind);
+                self.array_preview.refill_from_array(
+                    t,
+                    self.array_period,
+                    a,
+                    self.vehicle.head(),
+                    |u| vehicle_motion(frame, kind, u),
+                );
+                Source::Array
+            }
+            None => Source::File,
+        };
+        self.run(u, h, t, source);
+    }
+
+    /// The step of [`Pipeline::advance`] and [`Pipeline::advance_at`].
+    fn run(&mut self, u: &Inputs, h: f64, t: f64, source: Source) {
         let u = &self.vehicle.convert(u, h);
         let vehicle = self.vehicle_motion(u);
         let n = (h / self.max_step - 1e-9).ceil().max(1.0);
         let dt = h / n;
         let mut limited = false;
-        for _ in 0..n as u64 {
+        let table = match source {
+            Source::None => None,
+            Source::File => self.preview.as_ref(),
+            Source::Array => Some(&self.array_preview),
+        };
+        for i in 0..n as u64 {
             self.vehicle_observer.advance(&vehicle, dt);
             let demand = match &mut self.algorithm {
                 Algorithm::Classical(a) => a.step(&vehicle, dt),
@@ -315,7 +394,7 @@ impl Pipeline {
                 // [P] §4, docs/algorithms.md §5.4: the CNS estimates (f̂ = â − ĝ, ω̂, already in
                 // body aerospace axes) replace the vehicle inputs of the adaptive washout.
                 Algorithm::CnsBased(a) => a.step(&self.vehicle_observer.estimate(), dt),
-                Algorithm::Mpc(a) => a.step(&vehicle, dt),
+                Algorithm::Mpc(a) => a.step_with(&vehicle, dt, t + i as f64 * dt, table),
             };
             let demand = if self.fd301 {
                 fd301::project(&demand)
@@ -360,6 +439,42 @@ impl Pipeline {
             fd301::Command::default()
         };
     }
+}
+
+/// Which preview a step plans with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Source {
+    None,
+    File,
+    Array,
+}
+
+/// [`Pipeline::vehicle_motion`] of the frame and the acceleration kind.
+fn vehicle_motion(frame: Frame, kind: AccelerationKind, u: &Inputs) -> VehicleMotion {
+    let a = frame.to_aerospace(u.acceleration);
+    let attitude = frame.to_aerospace(Vector3::new(u.roll, u.pitch, 0.0));
+    let specific_force = match kind {
+        AccelerationKind::Kinematic => a + specific_force_at_rest(attitude.x, attitude.y),
+        AccelerationKind::SpecificForce => a,
+    };
+    VehicleMotion {
+        specific_force,
+        angular_velocity: frame.to_aerospace(u.angular_velocity),
+    }
+}
+
+/// Every number of the inputs is finite.
+fn inputs_finite(u: &Inputs) -> bool {
+    let o = &u.vehicle;
+    u.acceleration
+        .iter()
+        .chain(u.angular_velocity.iter())
+        .chain(o.velocity.iter())
+        .chain(o.euler_rates.iter())
+        .chain(o.angular_acceleration.iter())
+        .chain(o.quaternion.iter())
+        .chain([u.roll, u.pitch, o.yaw].iter())
+        .all(|x| x.is_finite())
 }
 
 /// The perception outputs of `o` for the two observers' current states.
@@ -419,6 +534,9 @@ mod state_visit {
                 outputs,
                 fd301: _,
                 anti_windup: _,
+                preview: _,
+                array_preview: _,
+                array_period: _,
                 perception_stale,
             } = self;
             let tag = match algorithm {

@@ -330,6 +330,12 @@ impl Converter {
         })
     }
 
+    /// `vehicle.headPosition`: the head relative to the reference point, body axes of
+    /// `frame`, m.
+    pub fn head(&self) -> Vector3<f64> {
+        self.head
+    }
+
     /// The attitude (φ, θ, ψ) of the inputs, or the last good one.
     fn attitude(&mut self, u: &Inputs) -> Vector3<f64> {
         match self.attitude_kind {

@@ -70,4 +70,7 @@
   <Real name="mpc.solver.tolerance" causality="parameter" variability="fixed" unit="1" start="0.001" min="1e-14" max="1"
         description="Relative-and-absolute tolerance of the solver's primal and dual residuals (OSQP criterion)"
         source="our choice"/>
+  <Real name="mpc.preview.samplePeriod" causality="parameter" variability="fixed" unit="s" start="0.05" min="0.001" max="10"
+        description="FMI 3.0 array preview mpc.preview.vehicle: time between two of its rows (row i is the vehicle's motion at the step's start + i times this); 51 rows at 0.05 s cover 2.5 s, the default horizon"
+        source="our choice: 51 rows x 0.05 s = the default mpc.horizon (2.5 s); 50 ms resolves the library's fastest onsets (hard brake, 0.2 s)"/>
 </Variables>

@@ -93,6 +93,7 @@ use crate::math;
 use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
 use crate::perception::vestibular::{Canal, Otolith};
+use crate::preview::Table;
 use nalgebra::{DMatrix, SMatrix, SVector, Vector3};
 
 /// The parameter names (modelDescription/variables/70-mpc.xml).
@@ -227,10 +228,18 @@ struct Group<const NZ: usize, const NW: usize, const NY: usize> {
     start: Vec<f64>,
     /// The reference decay `e^{−t/τ_r}` at each block end.
     decay_end: Vec<f64>,
+    /// The group's references (f and/or ω components, in the order of the model's
+    /// reference inputs) of a vehicle motion.
+    select: fn(&VehicleMotion) -> [f64; 2],
     horizon: f64,
     map: ConstraintMap,
     admm: Admm,
-    /// Linear term q̃ = m_theta · [z; r; u_applied], row-major n × np.
+    /// κ: the condensed cost is κ times the cost of the module documentation, in the
+    /// normalised inputs.
+    #[cfg_attr(not(test), allow(dead_code))]
+    cost_scale: f64,
+    /// Linear term q̃ = m_theta · θ, θ = [z; r; u_applied; p_0 … p_{N−1}] (module
+    /// documentation, "Reference"), row-major n × np.
     m_theta: Vec<f64>,
     theta: Vec<f64>,
     q: Vec<f64>,
@@ -258,11 +267,13 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         weights: GroupWeights,
         limits: [DofLimits; 2],
         settings: Settings,
+        select: fn(&VehicleMotion) -> [f64; 2],
     ) -> Result<Self, &'static str> {
         let nb = tau.len();
         let n = nb * nd;
         let nr = NW - nd;
-        let np = NZ + nr + nd;
+        // θ = [z; r; u_applied; p_0 … p_{N−1}] (module documentation, "Reference").
+        let np = NZ + nr + nd + nb * nr;
         let horizon: f64 = tau.iter().sum();
         let mut start = Vec::with_capacity(nb);
         let mut decay = Vec::with_capacity(nb);
@@ -311,6 +322,23 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 let y = disc[k].step(&mut z, &w);
                 for i in 0..NY {
                     fy[(k * NY + i, c)] = y[i];
+                }
+            }
+        }
+        // The preview's columns: reference c over block kb alone.
+        for kb in 0..nb {
+            for c in 0..nr {
+                let col = NZ + nr + nd + kb * nr + c;
+                let mut z = SVector::<f64, NZ>::zeros();
+                for k in kb..nb {
+                    let mut w = SVector::<f64, NW>::zeros();
+                    if k == kb {
+                        w[nd + c] = 1.0;
+                    }
+                    let y = disc[k].step(&mut z, &w);
+                    for i in 0..NY {
+                        fy[(k * NY + i, col)] = y[i];
+                    }
                 }
             }
         }
@@ -390,9 +418,11 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             step_d: model.discretize(1e-3),
             start,
             decay_end,
+            select,
             horizon,
             map,
             admm,
+            cost_scale: kappa,
             m_theta,
             theta: vec![0.0; np],
             q: vec![0.0; n],
@@ -419,13 +449,35 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         Some(self.plan[k * self.nd + d])
     }
 
-    /// Solves the group's QP from the current state for the references `r`; returns the
-    /// outcome and whether the new plan was taken.
-    fn solve(&mut self, r: &[f64], max_iterations: u32) -> (Outcome, bool) {
+    /// The angular-velocity reference (the last one) at the end of block k (module
+    /// documentation, "Reference"), from the present references `r` and the preview if any.
+    fn rate_reference_at_end(&self, r: &[f64], preview: Option<&Lookahead>, k: usize) -> f64 {
+        let c = r.len() - 1;
+        match preview {
+            None => r[c] * self.decay_end[k],
+            Some(p) => {
+                (self.select)(&p.end[k])[c] + (r[c] - (self.select)(&p.now)[c]) * self.decay_end[k]
+            }
+        }
+    }
+
+    /// Solves the group's QP from the current state for the present references `r` and the
+    /// preview of the vehicle's motion over the blocks, if any; returns the outcome and
+    /// whether the new plan was taken.
+    fn solve(
+        &mut self,
+        r: &[f64],
+        preview: Option<&Lookahead>,
+        max_iterations: u32,
+    ) -> (Outcome, bool) {
         let nd = self.nd;
         let nb = self.start.len();
         let np = self.theta.len();
-        // Parameters θ = [z; r; u_applied] and the linear term.
+        let nr = NW - nd;
+        // Parameters θ = [z; r; u_applied; p_0 … p_{N−1}] and the linear term. Without
+        // preview the p_k are not used (the product stops before them); with one, r is
+        // replaced by the mismatch r − p(now) and p_k is the preview's block mean.
+        let used = NZ + nr + nd;
         for i in 0..NZ {
             self.theta[i] = self.z[i];
         }
@@ -433,10 +485,30 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             self.theta[NZ + c] = rc;
         }
         for d in 0..nd {
-            self.theta[np - nd + d] = self.applied[d];
+            self.theta[NZ + nr + d] = self.applied[d];
         }
+        let used = match preview {
+            None => used,
+            Some(p) => {
+                let now = (self.select)(&p.now);
+                for c in 0..nr {
+                    self.theta[NZ + c] = r[c] - now[c];
+                }
+                for (k, m) in p.mean.iter().enumerate() {
+                    let pk = (self.select)(m);
+                    for c in 0..nr {
+                        self.theta[used + k * nr + c] = pk[c];
+                    }
+                }
+                np
+            }
+        };
         for (qi, row) in self.q.iter_mut().zip(self.m_theta.chunks_exact(np)) {
-            *qi = row.iter().zip(&self.theta).map(|(a, b)| a * b).sum();
+            *qi = row[..used]
+                .iter()
+                .zip(&self.theta[..used])
+                .map(|(a, b)| a * b)
+                .sum();
         }
         // Bounds: the planned limits less the free motion from the current state.
         let rpd = self.map.rows_per_dof();
@@ -460,7 +532,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 if let Some(tilt_rate) = lim.tilt_rate {
                     // |q̇ − ω_ref(t)| ≤ tilt rate, widened to what the platform can reach
                     // from its rate now (the bound is never infeasible by itself).
-                    let w = r[r.len() - 1] * self.decay_end[k];
+                    let w = self.rate_reference_at_end(r, preview, k);
                     let reach = lim.acceleration * t_end;
                     vlo = vlo.max((w - tilt_rate).min(v0 + reach));
                     vhi = vhi.min((w + tilt_rate).max(v0 - reach));
@@ -722,6 +794,53 @@ pub fn block_lengths(ts: f64, horizon: f64, blocks: usize) -> Vec<f64> {
     out
 }
 
+/// The preview over the blocks of the horizon at the time of a solve (module documentation,
+/// "Reference with preview"); derived from the table at every solve, not state; its buffers
+/// are allocated at initialisation.
+#[derive(Clone, Debug)]
+struct Lookahead {
+    /// Block starts (from now) and lengths, s.
+    start: Vec<f64>,
+    tau: Vec<f64>,
+    /// τ_r, s: past the table's end its last value decays with it.
+    reference_tau: f64,
+    /// The preview now, its mean over each block, its value at each block's end.
+    now: VehicleMotion,
+    mean: Vec<VehicleMotion>,
+    end: Vec<VehicleMotion>,
+}
+
+impl Lookahead {
+    fn new(tau: &[f64], reference_tau: f64) -> Self {
+        let mut start = Vec::with_capacity(tau.len());
+        let mut t0 = 0.0;
+        for &t in tau {
+            start.push(t0);
+            t0 += t;
+        }
+        Lookahead {
+            start,
+            tau: tau.to_vec(),
+            reference_tau,
+            now: VehicleMotion::default(),
+            mean: vec![VehicleMotion::default(); tau.len()],
+            end: vec![VehicleMotion::default(); tau.len()],
+        }
+    }
+
+    /// The preview of `table` over the horizon from time `t` (allocates nothing).
+    fn fill(&mut self, table: &Table, t: f64) {
+        let tr = self.reference_tau;
+        self.now = table.at_held(t, tr);
+        for k in 0..self.tau.len() {
+            let a = t + self.start[k];
+            let b = a + self.tau[k];
+            self.mean[k] = table.mean_held(a, b, tr);
+            self.end[k] = table.at_held(b, tr);
+        }
+    }
+}
+
 /// What the solver did, for tests and the benchmark.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Stats {
@@ -751,6 +870,8 @@ pub struct Mpc {
     started: bool,
     stats: Stats,
     demand: PlatformDemand,
+    /// Workspace of the solves with preview (not state).
+    lookahead: Lookahead,
 }
 
 /// The planned limits of every axis (surge, sway, heave, roll, pitch, yaw) from the
@@ -870,7 +991,11 @@ impl Mpc {
         let tau = block_lengths(ts, horizon, blocks as usize);
         let err = |e: &str| ParamError::new("mpc.weight.*", e.to_string());
         let tilt_w = [wpf, wpw, wf, ww, wp, wv, wa, wav];
-        let tilt = |coupling: f64, oto: &Otolith, canal: &Canal, l: [DofLimits; 2]| {
+        let tilt = |coupling: f64,
+                    oto: &Otolith,
+                    canal: &Canal,
+                    l: [DofLimits; 2],
+                    select: fn(&VehicleMotion) -> [f64; 2]| {
             Group::new(
                 tilt_model(coupling, oto, canal).expect("valid organ constants"),
                 2,
@@ -884,6 +1009,7 @@ impl Mpc {
                 },
                 l,
                 settings,
+                select,
             )
         };
         let surge_pitch = tilt(
@@ -891,6 +1017,7 @@ impl Mpc {
             &Otolith::SURGE_SWAY,
             &Canal::PITCH_ROLL,
             [lim[0], lim[4]],
+            |m| [m.specific_force.x, m.angular_velocity.y],
         )
         .map_err(err)?;
         let sway_roll = tilt(
@@ -898,6 +1025,7 @@ impl Mpc {
             &Otolith::SURGE_SWAY,
             &Canal::PITCH_ROLL,
             [lim[1], lim[3]],
+            |m| [m.specific_force.y, m.angular_velocity.x],
         )
         .map_err(err)?;
         let heave = Group::new(
@@ -913,6 +1041,7 @@ impl Mpc {
             },
             [lim[2], DofLimits::default()],
             settings,
+            |m| [m.specific_force.z + GRAVITY, 0.0],
         )
         .map_err(err)?;
         let yaw = Group::new(
@@ -928,6 +1057,7 @@ impl Mpc {
             },
             [lim[5], DofLimits::default()],
             settings,
+            |m| [m.angular_velocity.z, 0.0],
         )
         .map_err(err)?;
         Ok(Mpc {
@@ -943,6 +1073,7 @@ impl Mpc {
             started: false,
             stats: Stats::default(),
             demand: PlatformDemand::default(),
+            lookahead: Lookahead::new(&tau, tau_r),
         })
     }
 
@@ -959,8 +1090,21 @@ impl Mpc {
 
     /// One internal step of `dt` s with the input held: re-plans when a sample period has
     /// passed since the last plan, plays the plan out, returns the demand at the end of the
-    /// step. Allocates nothing.
+    /// step. Allocates nothing. Without preview: [`Mpc::step_with`] with `None`.
     pub fn step(&mut self, input: &VehicleMotion, dt: f64) -> PlatformDemand {
+        self.step_with(input, dt, 0.0, None)
+    }
+
+    /// [`Mpc::step`] at simulation time `t` (the start of the step), planning with the
+    /// `preview` of the vehicle's motion if any (module documentation, "Reference with
+    /// preview"). Allocates nothing.
+    pub fn step_with(
+        &mut self,
+        input: &VehicleMotion,
+        dt: f64,
+        t: f64,
+        preview: Option<&Table>,
+    ) -> PlatformDemand {
         if !(dt > 0.0 && dt.is_finite()) {
             return self.demand;
         }
@@ -976,11 +1120,18 @@ impl Mpc {
             self.started = true;
             self.since_solve = 0.0;
             let it = self.max_iterations;
+            let ahead = match preview {
+                Some(table) if table.is_valid() && t.is_finite() => {
+                    self.lookahead.fill(table, t);
+                    Some(&self.lookahead)
+                }
+                _ => None,
+            };
             let outcomes = [
-                self.surge_pitch.solve(&rx, it),
-                self.sway_roll.solve(&ry, it),
-                self.heave.solve(&rz, it),
-                self.yaw.solve(&rr, it),
+                self.surge_pitch.solve(&rx, ahead, it),
+                self.sway_roll.solve(&ry, ahead, it),
+                self.heave.solve(&rz, ahead, it),
+                self.yaw.solve(&rr, ahead, it),
             ];
             for (o, taken) in outcomes {
                 self.stats.solves += 1;
@@ -1079,9 +1230,11 @@ mod state_visit {
                 step_d: _,
                 start: _,
                 decay_end: _,
+                select: _,
                 horizon: _,
                 map: _,
                 admm,
+                cost_scale: _,
                 m_theta: _,
                 theta: _,
                 q: _,
@@ -1119,6 +1272,7 @@ mod state_visit {
                 started,
                 stats,
                 demand,
+                lookahead: _,
             } = self;
             surge_pitch.visit_state(v);
             sway_roll.visit_state(v);
@@ -1420,14 +1574,15 @@ mod tests {
         assert!(Mpc::new(&src).is_err());
     }
 
-    /// The cost of a group's plan `u` (physical inputs per block) from state z0 with the
-    /// references r0, by direct simulation of the discretised model block by block — the
-    /// formula of the module documentation, independently of the condensation.
+    /// The cost of a group's plan `u` (physical inputs per block) from its state with the
+    /// block references `refs` (`refs[k·nr + c]`), by direct simulation of the discretised
+    /// model block by block — the formula of the module documentation, independently of the
+    /// condensation.
     fn simulated_cost<const NZ: usize, const NW: usize, const NY: usize>(
         g: &Group<NZ, NW, NY>,
         w: &GroupWeights,
         ts: f64,
-        tau_r: f64,
+        refs: &[f64],
         u: &[f64],
     ) -> f64 {
         let nd = g.nd;
@@ -1435,15 +1590,14 @@ mod tests {
         let mut j = 0.0;
         let mut prev_u = [g.applied[0], g.applied[1]];
         let mut prev_tau = ts;
+        let nr = NW - nd;
         for (k, &t) in g.map.tau.iter().enumerate() {
-            let t0 = g.start[k];
-            let decay = tau_r * (math::exp(-t0 / tau_r) - math::exp(-(t0 + t) / tau_r)) / t;
             let mut wv = SVector::<f64, NW>::zeros();
             for d in 0..nd {
                 wv[d] = u[k * nd + d];
             }
-            for c in 0..NW - nd {
-                wv[nd + c] = g.theta[NZ + c] * decay;
+            for c in 0..nr {
+                wv[nd + c] = refs[k * nr + c];
             }
             let y = g.model.discretize(t).step(&mut z, &wv);
             for i in 0..NY {
@@ -1458,6 +1612,22 @@ mod tests {
             prev_tau = t;
         }
         j
+    }
+
+    /// The block references without preview, independently of the group's tables: r times
+    /// the mean of e^{−t/τ_r} over each block.
+    fn decayed<const NZ: usize, const NW: usize, const NY: usize>(
+        g: &Group<NZ, NW, NY>,
+        r: &[f64],
+        tau_r: f64,
+    ) -> Vec<f64> {
+        let mut out = Vec::new();
+        for (k, &t) in g.map.tau.iter().enumerate() {
+            let t0 = g.start[k];
+            let decay = tau_r * (math::exp(-t0 / tau_r) - math::exp(-(t0 + t) / tau_r)) / t;
+            out.extend(r.iter().map(|rc| rc * decay));
+        }
+        out
     }
 
     #[test]
@@ -1488,7 +1658,7 @@ mod tests {
         }
         let g = &mut m.surge_pitch;
         let r = [2.0, 0.1];
-        let (o, taken) = g.solve(&r, 100_000);
+        let (o, taken) = g.solve(&r, None, 100_000);
         assert!(o.converged && taken, "{o:?}");
         let d = &src;
         let wo = [
@@ -1518,7 +1688,8 @@ mod tests {
         let n = g.plan.len();
         let h = 1.0;
         let zero = vec![0.0; n];
-        let cost = |u: &[f64]| simulated_cost(g, &w, ts, tau_r, u);
+        let refs = decayed(g, &r, tau_r);
+        let cost = |u: &[f64]| simulated_cost(g, &w, ts, &refs, u);
         let j0 = cost(&zero);
         let mut grad = DMatrix::<f64>::zeros(n, 1);
         let mut hess = DMatrix::<f64>::zeros(n, n);
@@ -1563,6 +1734,212 @@ mod tests {
         );
         assert!(rel < 1e-6, "{rel}");
         assert!(ls.norm() > 0.1, "a non-trivial plan: {}", ls.norm());
+    }
+
+    /// A preview of f_x = 1 + sin t, ω_y = 0.02 t, f_y = 0.5 t, ω_x = cos(2t), heave
+    /// f_z = −g + 0.3 t, yaw ω_z = 0.1 − 0.05 t, sampled every 20 ms on [0, t_end].
+    fn smooth_table(t_end: f64) -> Table {
+        let n = (t_end / 0.02).round() as usize + 1;
+        let time: Vec<f64> = (0..n).map(|i| i as f64 * 0.02).collect();
+        let s: Vec<_> = time
+            .iter()
+            .map(|&t| {
+                input(
+                    [1.0 + math::sin(t), 0.5 * t, -GRAVITY + 0.3 * t],
+                    [math::cos(2.0 * t), 0.02 * t, 0.1 - 0.05 * t],
+                )
+            })
+            .collect();
+        Table::new(time, &s).unwrap()
+    }
+
+    /// q = κ·s_i·∂J/∂u_i at u = 0, J the simulated cost of the block references `refs`
+    /// (a quadratic: its gradient by exact central differences).
+    fn check_linear_term<const NZ: usize, const NW: usize, const NY: usize>(
+        g: &Group<NZ, NW, NY>,
+        w: &GroupWeights,
+        ts: f64,
+        refs: &[f64],
+    ) -> f64 {
+        let n = g.q.len();
+        let mut e = vec![0.0; n];
+        let mut worst = 0.0f64;
+        let scale = g.q.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        assert!(scale > 1e-6, "a non-trivial linear term");
+        for i in 0..n {
+            e[i] = 1.0;
+            let jp = simulated_cost(g, w, ts, refs, &e);
+            e[i] = -1.0;
+            let jm = simulated_cost(g, w, ts, refs, &e);
+            e[i] = 0.0;
+            let grad = (jp - jm) / 2.0;
+            let want = g.cost_scale * g.map.input_scale[i % g.nd] * grad;
+            worst = worst.max((g.q[i] - want).abs() / scale);
+        }
+        worst
+    }
+
+    #[test]
+    fn the_linear_term_is_that_of_the_block_references_with_and_without_preview() {
+        // A random state of every part of the model, a random applied input, random present
+        // references; the linear term of the condensed QP against the simulated cost.
+        let src = Defaults::new();
+        let mut m = Mpc::new(&src).unwrap();
+        let (ts, tau_r) = (
+            src.real(names::SAMPLE_PERIOD),
+            src.real(names::REFERENCE_TIME_CONSTANT),
+        );
+        let d = &src;
+        let wo = [
+            d.real(names::W_PERCEIVED_FORCE),
+            d.real(names::W_PERCEIVED_RATE),
+            d.real(names::W_FORCE),
+            d.real(names::W_RATE),
+            d.real(names::W_POSITION),
+            d.real(names::W_VELOCITY),
+            d.real(names::W_ANGLE),
+            d.real(names::W_ANGLE_RATE),
+        ];
+        let we = [
+            d.real(names::W_ACCELERATION),
+            d.real(names::W_ANGULAR_ACCELERATION),
+        ];
+        let wj = [d.real(names::W_JERK), d.real(names::W_ANGULAR_JERK)];
+        let w = GroupWeights {
+            outputs: &wo,
+            effort: &we,
+            jerk: &wj,
+        };
+        let mut rng = Rng(11);
+        let g = &mut m.surge_pitch;
+        for i in 0..8 {
+            g.z[i] = rng.uniform(-0.3, 0.3);
+        }
+        g.applied = [rng.uniform(-1.0, 1.0), rng.uniform(-0.1, 0.1)];
+        let r = [rng.uniform(-3.0, 3.0), rng.uniform(-0.2, 0.2)];
+        // Without preview: r times the block means of e^{−t/τ_r} (the QP of before the
+        // preview, whose golden copy mpc_qp_matches_clarabel checks too).
+        g.solve(&r, None, 1);
+        let refs = decayed(g, &r, tau_r);
+        let worst = check_linear_term(g, &w, ts, &refs);
+        println!("no preview: worst |q - q_simulated| / max|q| = {worst:.2e}");
+        assert!(worst < 1e-9, "{worst}");
+        // The same q from the preview's columns given r·decay_k as block references (the
+        // layout of a preview) as from the columns of the decaying reference.
+        let np = g.theta.len();
+        let mut theta = g.theta.clone();
+        theta[8] = 0.0;
+        theta[9] = 0.0;
+        theta[12..].copy_from_slice(&refs);
+        let worst =
+            g.q.iter()
+                .zip(g.m_theta.chunks_exact(np))
+                .map(|(q, row)| (q - row.iter().zip(&theta).map(|(a, b)| a * b).sum::<f64>()).abs())
+                .fold(0.0, f64::max);
+        let scale = g.q.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        println!(
+            "decaying vs block columns: worst |Δq| / max|q| = {:.2e}",
+            worst / scale
+        );
+        assert!(worst < 1e-12 * scale, "{worst}");
+        // With a preview from t = 0.7: p_k + (r − p(now))·decay_k, the table ending inside
+        // the horizon (2 s), so the held part is in the test too.
+        let table = smooth_table(2.0);
+        let mut ahead = Lookahead::new(&g.map.tau, tau_r);
+        let t = 0.7;
+        ahead.fill(&table, t);
+        g.solve(&r, Some(&ahead), 1);
+        let now = table.at(t).unwrap();
+        let mut refs = Vec::new();
+        for (k, &tk) in g.map.tau.iter().enumerate() {
+            let (a, b) = (t + g.start[k], t + g.start[k] + tk);
+            let decay = tau_r * (math::exp(-(a - t) / tau_r) - math::exp(-(b - t) / tau_r)) / tk;
+            // the block mean: the table's own over the known part, by a fine Riemann sum of
+            // the held exponential past its end
+            let known = b.min(2.0);
+            let mut sum = 0.0;
+            if a < known {
+                sum += table.mean(a, known).unwrap().specific_force.x * (known - a);
+            }
+            let (steps, from) = (20_000, a.max(2.0));
+            let last = table.at(2.0).unwrap().specific_force.x;
+            if b > from {
+                let h = (b - from) / steps as f64;
+                for j in 0..steps {
+                    let s = from + (j as f64 + 0.5) * h;
+                    sum += last * math::exp(-(s - 2.0) / tau_r) * h;
+                }
+            }
+            let p_fx = sum / tk;
+            let p_wy = {
+                let mut sum = 0.0;
+                if a < known {
+                    sum += table.mean(a, known).unwrap().angular_velocity.y * (known - a);
+                }
+                if b > from {
+                    let last = table.at(2.0).unwrap().angular_velocity.y;
+                    sum += last
+                        * tau_r
+                        * (math::exp(-(from - 2.0) / tau_r) - math::exp(-(b - 2.0) / tau_r));
+                }
+                sum / tk
+            };
+            refs.push(p_fx + (r[0] - now.specific_force.x) * decay);
+            refs.push(p_wy + (r[1] - now.angular_velocity.y) * decay);
+        }
+        let worst = check_linear_term(g, &w, ts, &refs);
+        println!("preview: worst |q - q_simulated| / max|q| = {worst:.2e}");
+        assert!(worst < 1e-7, "{worst}");
+        // The preview changes the problem.
+        let with = g.q.clone();
+        g.solve(&r, None, 1);
+        let diff = with
+            .iter()
+            .zip(&g.q)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(diff > 1e-3, "{diff}");
+    }
+
+    #[test]
+    fn a_preview_ending_inside_the_horizon_falls_back_without_a_jump() {
+        // The problems (linear term and bounds) just before and just after the end of the
+        // table are the same, and from the end on they are those without preview.
+        let src = Defaults::new();
+        let mut m = Mpc::new(&src).unwrap();
+        step4(&mut m, 1.5);
+        let tau_r = src.real(names::REFERENCE_TIME_CONSTANT);
+        let table = smooth_table(2.0);
+        let g = &mut m.surge_pitch;
+        let r = [3.0, 0.05];
+        let mut ahead = Lookahead::new(&g.map.tau, tau_r);
+        let mut theta = |t: f64, preview: bool| {
+            ahead.fill(&table, t);
+            g.solve(&r, preview.then_some(&ahead), 1);
+            (g.q.clone(), g.lo.clone(), g.hi.clone())
+        };
+        let (before, lo_b, hi_b) = theta(2.0 - 1e-7, true);
+        let (after, lo_a, hi_a) = theta(2.0 + 1e-7, true);
+        let (none, lo_n, hi_n) = theta(2.0 + 1e-7, false);
+        let gap = |x: &[f64], y: &[f64]| {
+            x.iter()
+                .zip(y)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max)
+        };
+        println!(
+            "across the end: q {:.2e}, bounds {:.2e}; after vs none {:.2e}",
+            gap(&before, &after),
+            gap(&lo_b, &lo_a).max(gap(&hi_b, &hi_a)),
+            gap(&after, &none)
+        );
+        assert!(gap(&before, &after) < 1e-5);
+        assert!(gap(&lo_b, &lo_a).max(gap(&hi_b, &hi_a)) < 1e-5);
+        assert!(gap(&after, &none) < 1e-12 && gap(&lo_a, &lo_n).max(gap(&hi_a, &hi_n)) < 1e-12);
+        assert!(before.iter().any(|x| x.abs() > 0.01));
+        // Well before the end it is another problem.
+        let (early, _, _) = theta(1.0, true);
+        assert!(gap(&early, &none) > 0.1);
     }
 
     // --- Golden test: one QP solved by an independent solver (tools/mpc_qp_reference.py) ---
@@ -1655,7 +2032,7 @@ mod tests {
         // constraints are active.
         step4(&mut m, 1.5);
         let g = &mut m.surge_pitch;
-        let (o, taken) = g.solve(&[4.0, 0.0], 100_000);
+        let (o, taken) = g.solve(&[4.0, 0.0], None, 100_000);
         assert!(o.converged && taken, "{o:?}");
         let (n, rows) = (g.map.cols(), g.map.rows());
         let mut a = vec![0.0; rows * n];
