@@ -330,10 +330,11 @@ VARIABLES = {
     "mpc.solver.maxIterations": ("Integer", "parameter", "fixed", 40, 1, 100000, None, 18, 300),
     "mpc.solver.rho": ("Real", "parameter", "fixed", 0.1, 1e-6, 1000000.0, "1", 274, 301),
     "mpc.solver.tolerance": ("Real", "parameter", "fixed", 0.001, 1e-14, 1.0, "1", 275, 302),
+    "mpc.preview.samplePeriod": ("Real", "parameter", "fixed", 0.05, 0.001, 10.0, "s", 276, 303),
 }
 
 #: The FMI 3.0 value reference of the independent variable time (FMI 3.0 only).
-FMI3_TIME_VR = 303
+FMI3_TIME_VR = 304
 
 #: The Integer alias of each Enumeration (model.xml, "Integer aliases").
 ALIASES = {

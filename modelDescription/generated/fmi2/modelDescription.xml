@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{8d29d83c-69e2-1c53-43c8-8a7cb27f8c7a}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{83c8d9f0-1104-8f03-683a-95394f8d642a}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -1351,6 +1351,10 @@
     <!-- 303 (70-mpc.xml) -->
     <ScalarVariable name="mpc.solver.tolerance" valueReference="275" description="Relative-and-absolute tolerance of the solver&apos;s primal and dual residuals (OSQP criterion) [source: our choice]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.001" min="0.00000000000001" max="1"/>
+    </ScalarVariable>
+    <!-- 304 (70-mpc.xml) -->
+    <ScalarVariable name="mpc.preview.samplePeriod" valueReference="276" description="FMI 3.0 array preview mpc.preview.vehicle: time between two of its rows (row i is the vehicle&apos;s motion at the step&apos;s start + i times this); 51 rows at 0.05 s cover 2.5 s, the default horizon [source: our choice: 51 rows x 0.05 s = the default mpc.horizon (2.5 s); 50 ms resolves the library&apos;s fastest onsets (hard brake, 0.2 s)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.05" min="0.001" max="10"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

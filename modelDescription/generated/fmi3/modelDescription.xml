@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MotionCueing" instantiationToken="{8d29d83c-69e2-1c53-43c8-8a7cb27f8c7a}" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" version="0.1.0" copyright="MotionCueing developers" license="MIT" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="MotionCueing" instantiationToken="{83c8d9f0-1104-8f03-683a-95394f8d642a}" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" version="0.1.0" copyright="MotionCueing developers" license="MIT" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -732,8 +732,10 @@
     <Float64 name="mpc.solver.rho" valueReference="301" description="ADMM step of the QP solver, for the normalised problem (unit mean cost curvature, constraints in units of their limits) [source: our choice (measured, docs/performance.md)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.1" min="0.000001" max="1000000"/>
     <!-- 303 (70-mpc.xml) -->
     <Float64 name="mpc.solver.tolerance" valueReference="302" description="Relative-and-absolute tolerance of the solver&apos;s primal and dual residuals (OSQP criterion) [source: our choice]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.001" min="0.00000000000001" max="1"/>
+    <!-- 304 (70-mpc.xml) -->
+    <Float64 name="mpc.preview.samplePeriod" valueReference="303" description="FMI 3.0 array preview mpc.preview.vehicle: time between two of its rows (row i is the vehicle&apos;s motion at the step&apos;s start + i times this); 51 rows at 0.05 s cover 2.5 s, the default horizon [source: our choice: 51 rows x 0.05 s = the default mpc.horizon (2.5 s); 50 ms resolves the library&apos;s fastest onsets (hard brake, 0.2 s)]" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.05" min="0.001" max="10"/>
     <!-- the independent variable (FMI 3.0 only) -->
-    <Float64 name="time" valueReference="303" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="304" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="18" dependencies=""/>
