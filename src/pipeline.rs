@@ -587,3 +587,307 @@ mod state_visit {
         }
     }
 }
+
+#[cfg(test)]
+mod preview_tests {
+    use super::*;
+    use crate::frames::GRAVITY;
+    use crate::params::test_support::Defaults;
+    use crate::preview::{ARRAY_COLUMNS, ARRAY_LEN, ARRAY_ROWS};
+    use std::alloc::{GlobalAlloc, Layout, System};
+    use std::cell::Cell;
+
+    /// Counts the allocations of the current thread (the other tests run on other threads).
+    struct Counting;
+    thread_local! {
+        static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
+    }
+    // SAFETY-free wrapper: every call is forwarded to the system allocator.
+    #[allow(unsafe_code)]
+    unsafe impl GlobalAlloc for Counting {
+        unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+            ALLOCATIONS.with(|c| c.set(c.get() + 1));
+            // SAFETY: forwarded with the caller's layout.
+            unsafe { System.alloc(layout) }
+        }
+        unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+            // SAFETY: forwarded with the caller's pointer and layout.
+            unsafe { System.dealloc(ptr, layout) }
+        }
+        unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+            ALLOCATIONS.with(|c| c.set(c.get() + 1));
+            // SAFETY: forwarded with the caller's arguments.
+            unsafe { System.realloc(ptr, layout, new_size) }
+        }
+    }
+    #[global_allocator]
+    static COUNTING: Counting = Counting;
+
+    fn allocations() -> u64 {
+        ALLOCATIONS.with(Cell::get)
+    }
+
+    fn mpc(frame: f64) -> Defaults {
+        Defaults::new().with("algorithm", 5.0).with("frame", frame)
+    }
+
+    /// A surge step of the kinematic acceleration: 3 m/s² on [2 s, 6 s), level, at rest
+    /// otherwise.
+    fn surge_step(t: f64) -> Inputs {
+        Inputs {
+            acceleration: Vector3::new(if (2.0..6.0).contains(&t) { 3.0 } else { 0.0 }, 0.0, 0.0),
+            ..Default::default()
+        }
+    }
+
+    fn rows(f: impl Fn(f64) -> Inputs, h: f64, t_end: f64) -> Rows {
+        let n = (t_end / h).round() as usize + 1;
+        let time: Vec<f64> = (0..n).map(|i| i as f64 * h).collect();
+        Rows {
+            inputs: time.iter().map(|&t| f(t)).collect(),
+            time,
+        }
+    }
+
+    #[test]
+    fn bad_rows_are_refused_with_the_parameter_name() {
+        let mut p = Pipeline::new(&mpc(1.0)).unwrap();
+        let good = rows(surge_step, 0.01, 1.0);
+        let mut bad = Vec::new();
+        let mut r = good.clone();
+        r.time[5] = r.time[4];
+        bad.push(("non-increasing", r));
+        let mut r = good.clone();
+        r.time[3] = f64::NAN;
+        bad.push(("NaN time", r));
+        let mut r = good.clone();
+        r.inputs[7].angular_velocity.y = f64::INFINITY;
+        bad.push(("infinite rate", r));
+        let mut r = good.clone();
+        r.inputs[2].vehicle.quaternion[1] = f64::NAN;
+        bad.push(("NaN quaternion", r));
+        let mut r = good.clone();
+        r.time.pop();
+        bad.push(("lengths", r));
+        let mut r = good.clone();
+        r.time.truncate(1);
+        r.inputs.truncate(1);
+        bad.push(("one row", r));
+        bad.push(("empty", Rows::default()));
+        for (what, r) in bad {
+            let e = p.set_preview(&r).unwrap_err();
+            assert_eq!(e.name, preview::FILE, "{what}: {e}");
+            println!("{what}: {e}");
+        }
+        assert!(p.preview().is_none());
+        p.set_preview(&good).unwrap();
+        assert_eq!(p.preview().unwrap().samples().count(), 101);
+    }
+
+    /// The same motion in ISO 8855 and in aerospace axes (y, z and the pitch flip sign).
+    fn mirrored(u: &Inputs) -> Inputs {
+        let f = Frame::Iso8855;
+        let mut m = *u;
+        m.acceleration = f.from_aerospace(u.acceleration);
+        m.angular_velocity = f.from_aerospace(u.angular_velocity);
+        let e = f.from_aerospace(Vector3::new(u.roll, u.pitch, 0.0));
+        (m.roll, m.pitch) = (e.x, e.y);
+        m
+    }
+
+    fn wavy(t: f64) -> Inputs {
+        Inputs {
+            acceleration: Vector3::new(
+                crate::math::sin(t),
+                0.5 * crate::math::cos(2.0 * t),
+                0.2 * t,
+            ),
+            angular_velocity: Vector3::new(0.1, -0.2 * t, 0.3 * crate::math::sin(t)),
+            roll: 0.05 * t,
+            pitch: -0.03,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn iso8855_and_aerospace_rows_give_the_same_table() {
+        // With the head away from the reference point, so that the conversion's derivative
+        // and cross products are in it.
+        let head = Vector3::new(1.2, -0.4, 0.3);
+        let set = |frame: f64, r: Vector3<f64>| {
+            mpc(frame)
+                .with("vehicle.headPosition.x", r.x)
+                .with("vehicle.headPosition.y", r.y)
+                .with("vehicle.headPosition.z", r.z)
+        };
+        let mut aero = Pipeline::new(&set(2.0, head)).unwrap();
+        let mut iso = Pipeline::new(&set(1.0, Frame::Iso8855.from_aerospace(head))).unwrap();
+        let ra = rows(wavy, 0.01, 3.0);
+        let ri = Rows {
+            time: ra.time.clone(),
+            inputs: ra.inputs.iter().map(mirrored).collect(),
+        };
+        aero.set_preview(&ra).unwrap();
+        iso.set_preview(&ri).unwrap();
+        let mut moving = 0.0f64;
+        for ((ta, a), (ti, i)) in aero
+            .preview()
+            .unwrap()
+            .samples()
+            .zip(iso.preview().unwrap().samples())
+        {
+            assert_eq!(ta, ti);
+            assert!((a.specific_force - i.specific_force).norm() < 1e-12, "{ta}");
+            assert!((a.angular_velocity - i.angular_velocity).norm() < 1e-12);
+            moving = moving.max((a.specific_force - Vector3::new(0.0, 0.0, -GRAVITY)).norm());
+        }
+        assert!(moving > 0.5);
+        // And the table is the live conversion: the felt force of the rows at 1 s, converted
+        // step by step as the live inputs would be.
+        let mut live = Pipeline::new(&set(2.0, head)).unwrap();
+        live.initialise(&ra.inputs[0]);
+        let mut conv = live.vehicle;
+        conv.initialise(&ra.inputs[0]);
+        let mut m = VehicleMotion::default();
+        for u in &ra.inputs[1..=100] {
+            m = live.vehicle_motion(&conv.convert(u, 0.01));
+        }
+        let t = aero.preview().unwrap().at(1.0).unwrap();
+        assert!((t.specific_force - m.specific_force).norm() < 1e-12);
+    }
+
+    /// The array of `f(t0 + i·Ts)` (user frame), row-major.
+    fn array(f: impl Fn(f64) -> Inputs, t0: f64, ts: f64) -> Vec<f64> {
+        (0..ARRAY_ROWS)
+            .flat_map(|i| {
+                let u = f(t0 + i as f64 * ts);
+                let (a, w) = (u.acceleration, u.angular_velocity);
+                [a.x, a.y, a.z, w.x, w.y, w.z, u.roll, u.pitch]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_array_of_a_level_still_vehicle_is_one_g_up_in_either_frame() {
+        assert_eq!(ARRAY_LEN, 51 * ARRAY_COLUMNS.len());
+        let zero = vec![0.0; ARRAY_LEN];
+        for frame in [1.0, 2.0] {
+            let mut p = Pipeline::new(&mpc(frame)).unwrap();
+            p.initialise(&Inputs::default());
+            p.advance_at(&Inputs::default(), 0.01, 0.5, Some(&zero));
+            assert!(p.array_preview.is_valid());
+            for (i, (t, m)) in p.array_preview.samples().enumerate() {
+                assert!((t - (0.5 + 0.05 * i as f64)).abs() < 1e-12);
+                assert_eq!(m.specific_force, Vector3::new(0.0, 0.0, -GRAVITY));
+                assert_eq!(m.angular_velocity, Vector3::zeros());
+            }
+        }
+        // A moving vehicle: the same table from either frame's array.
+        let mut aero = Pipeline::new(&mpc(2.0)).unwrap();
+        let mut iso = Pipeline::new(&mpc(1.0)).unwrap();
+        aero.advance_at(&Inputs::default(), 0.01, 1.0, Some(&array(wavy, 1.0, 0.05)));
+        iso.advance_at(
+            &Inputs::default(),
+            0.01,
+            1.0,
+            Some(&array(|t| mirrored(&wavy(t)), 1.0, 0.05)),
+        );
+        for ((_, a), (_, i)) in aero
+            .array_preview
+            .samples()
+            .zip(iso.array_preview.samples())
+        {
+            assert!((a.specific_force - i.specific_force).norm() < 1e-12);
+            assert!((a.angular_velocity - i.angular_velocity).norm() < 1e-12);
+        }
+        // Kinematic: roll and pitch add gravity as for the live inputs.
+        let u = wavy(1.0);
+        let (_, m) = aero.array_preview.samples().next().unwrap();
+        assert!((m.specific_force - aero.vehicle_motion(&u).specific_force).norm() < 1e-12);
+    }
+
+    /// Runs the surge step for 10 s at h = 10 ms; returns (pitch and surge at 1.9 s, Σ of the
+    /// squared physical felt-force error and of the squared perceived error, times h).
+    fn run_surge_step(preview: Option<&str>) -> ((f64, f64), f64, f64) {
+        let mut p = Pipeline::new(&mpc(2.0)).unwrap();
+        p.initialise(&surge_step(0.0));
+        let h = 0.01;
+        match preview {
+            Some("file") => p.set_preview(&rows(surge_step, h, 10.0)).unwrap(),
+            Some("short") => p.set_preview(&rows(surge_step, h, 1.0)).unwrap(),
+            _ => {}
+        }
+        let (mut before, mut physical, mut perceived) = ((0.0, 0.0), 0.0, 0.0);
+        for k in 0..1000 {
+            let t = k as f64 * h;
+            let u = surge_step(t);
+            match preview {
+                None => p.advance(&u, h),
+                Some("array") => p.advance_at(&u, h, t, Some(&array(surge_step, t, 0.05))),
+                Some(_) => p.advance_at(&u, h, t, None),
+            }
+            let o = p.outputs();
+            let felt =
+                o.platform.acceleration.x + GRAVITY * crate::math::sin(o.platform.attitude.y);
+            let vehicle = surge_step(t + h).acceleration.x;
+            physical += (felt - vehicle).powi(2) * h;
+            perceived += o.error_specific_force.powi(2) * h;
+            if k == 189 {
+                before = (o.platform.attitude.y, o.platform.position.x);
+            }
+        }
+        (before, physical, perceived)
+    }
+
+    #[test]
+    fn an_exact_preview_anticipates_a_surge_step_and_lowers_the_errors() {
+        let (b0, phys0, perc0) = run_surge_step(None);
+        println!(
+            "no preview: at 1.9 s pitch {:.2e} rad, surge {:.2e} m; ∫e² physical {phys0:.3}, perceived {perc0:.3}",
+            b0.0, b0.1
+        );
+        assert!(b0.0.abs() < 1e-9 && b0.1.abs() < 1e-9, "{b0:?}");
+        for source in ["file", "array"] {
+            let (b, phys, perc) = run_surge_step(Some(source));
+            println!(
+                "{source}: at 1.9 s pitch {:.2e} rad, surge {:.2e} m; ∫e² physical {phys:.3}, perceived {perc:.3}",
+                b.0, b.1
+            );
+            // Before the step: nose up and surging back or forward, ahead of the force.
+            assert!(b.0 > 1e-3, "{source}: {b:?}");
+            assert!(phys < 0.9 * phys0, "{source}: {phys} vs {phys0}");
+            assert!(perc < perc0, "{source}: {perc} vs {perc0}");
+        }
+        // A preview that ends at 1 s (before the step): as without preview once it ended.
+        let (b, phys, _) = run_surge_step(Some("short"));
+        assert!(b.0.abs() < 1e-9 && b.1.abs() < 1e-9, "{b:?}");
+        assert!((phys - phys0).abs() < 1e-9 * phys0);
+    }
+
+    #[test]
+    fn a_step_with_preview_allocates_nothing() {
+        let ts = 0.05;
+        let a = array(wavy, 0.0, ts);
+        for source in ["file", "array"] {
+            let mut p = Pipeline::new(&mpc(1.0)).unwrap();
+            p.initialise(&wavy(0.0));
+            p.set_preview(&rows(wavy, 0.01, 5.0)).unwrap();
+            // Past the first solves (and the end of the file at 5 s: the held part too).
+            for k in 0..50 {
+                let t = k as f64 * 0.1;
+                p.advance_at(&wavy(t), 0.01, t, (source == "array").then_some(&a[..]));
+            }
+            let before = allocations();
+            for k in 0..700 {
+                let t = 0.5 + k as f64 * 0.01;
+                p.advance_at(&wavy(t), 0.01, t, (source == "array").then_some(&a[..]));
+            }
+            let n = allocations() - before;
+            assert_eq!(n, 0, "{source}: {n} allocations in 700 steps");
+        }
+        // The counter counts.
+        let before = allocations();
+        let v = std::hint::black_box(vec![1u8; 10]);
+        assert!(allocations() > before && v.len() == 10);
+    }
+}

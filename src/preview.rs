@@ -235,10 +235,10 @@ impl Table {
     /// The mean motion over [a, b] (a < b; the value at a if b ≤ a); `None` if b is past the
     /// last time.
     pub fn mean(&self, a: f64, b: f64) -> Option<VehicleMotion> {
-        if !(b <= self.end()) {
+        if b.is_nan() || b > self.end() {
             return None;
         }
-        if !(b > a) {
+        if a.is_nan() || b <= a {
             return self.at(a);
         }
         let (fa, fb) = (self.integral(a), self.integral(b));
@@ -260,7 +260,7 @@ impl Table {
     /// [`Table::mean`]; past the last time t_e the last sample decaying towards rest as in
     /// [`Table::at_held`] (the exact mean of that exponential for the part of [a, b] past t_e).
     pub fn mean_held(&self, a: f64, b: f64, tau: f64) -> VehicleMotion {
-        if !(b > a) {
+        if a.is_nan() || b.is_nan() || b <= a {
             return self.at_held(a, tau);
         }
         let e = self.end();

@@ -496,9 +496,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 }
                 for (k, m) in p.mean.iter().enumerate() {
                     let pk = (self.select)(m);
-                    for c in 0..nr {
-                        self.theta[used + k * nr + c] = pk[c];
-                    }
+                    self.theta[used + k * nr..used + (k + 1) * nr].copy_from_slice(&pk[..nr]);
                 }
                 np
             }
