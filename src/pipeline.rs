@@ -891,3 +891,134 @@ mod preview_tests {
         assert!(allocations() > before && v.len() == 10);
     }
 }
+
+/// A measurement, not a test (ignored; docs/algorithms.md §12 quotes it): every scenario of
+/// the library (`scenarios/*.csv`, 100 Hz, ISO 8855, kinematic) through the pipeline with
+/// `algorithm = mpc`, without preview and with the scenario itself as the preview file. The
+/// false cues follow tools/assess/metrics.py on the x and y axes (0.1 s causal moving average
+/// of both signals; vehicle cue when |f| > 0.17 m/s²; wrong-way = |platform| when of the
+/// other sign, spurious = |platform − vehicle| when the vehicle gives none), with the
+/// platform's felt force linearised at the motion reference point (f_x = ẍ + g·sin θ,
+/// f_y = ÿ − g·sin φ, aerospace axes). Run with
+/// `cargo test --release --lib measure_scenarios_with_preview -- --ignored --nocapture`.
+#[cfg(test)]
+mod preview_measure {
+    use super::*;
+    use crate::frames::GRAVITY;
+    use crate::params::test_support::Defaults;
+
+    fn read(path: &std::path::Path) -> Rows {
+        let text = std::fs::read_to_string(path).unwrap();
+        let mut rows = Rows::default();
+        for line in text.lines().skip(1).filter(|l| !l.trim().is_empty()) {
+            let v: Vec<f64> = line.split(',').map(|x| x.trim().parse().unwrap()).collect();
+            rows.time.push(v[0]);
+            rows.inputs.push(Inputs {
+                acceleration: Vector3::new(v[1], v[2], v[3]),
+                angular_velocity: Vector3::new(v[4], v[5], v[6]),
+                roll: v[7],
+                pitch: v[8],
+                ..Default::default()
+            });
+        }
+        rows
+    }
+
+    fn smooth(x: &[f64], n: usize) -> Vec<f64> {
+        let mut out = Vec::with_capacity(x.len());
+        let mut sum = 0.0;
+        for i in 0..x.len() {
+            sum += x[i];
+            if i >= n {
+                sum -= x[i - n];
+            }
+            out.push(sum / (i + 1).min(n) as f64);
+        }
+        out
+    }
+
+    /// (wrong-way, spurious, RMS of the physical error, RMS of the perceived error).
+    fn run(rows: &Rows, preview: bool) -> [f64; 4] {
+        let mut p = Pipeline::new(&Defaults::new().with("algorithm", 5.0)).unwrap();
+        p.initialise(&rows.inputs[0]);
+        if preview {
+            p.set_preview(rows).unwrap();
+        }
+        let (mut veh, mut plat) = ([Vec::new(), Vec::new()], [Vec::new(), Vec::new()]);
+        let mut perceived = 0.0;
+        let n = rows.time.len();
+        for i in 0..n - 1 {
+            let (t, h) = (rows.time[i], rows.time[i + 1] - rows.time[i]);
+            let u = &rows.inputs[i];
+            let converted = p.vehicle;
+            let v = p.vehicle_motion(&converted.clone().convert(u, h));
+            if preview {
+                p.advance_at(u, h, t, None);
+            } else {
+                p.advance(u, h);
+            }
+            let m = p.outputs.platform;
+            veh[0].push(v.specific_force.x);
+            veh[1].push(v.specific_force.y);
+            plat[0].push(m.acceleration.x + GRAVITY * crate::math::sin(m.attitude.y));
+            plat[1].push(m.acceleration.y - GRAVITY * crate::math::sin(m.attitude.x));
+            perceived += p.outputs().error_specific_force.powi(2);
+        }
+        let (mut wrong, mut spurious, mut physical) = (0.0f64, 0.0f64, 0.0);
+        for a in 0..2 {
+            let (v, q) = (smooth(&veh[a], 10), smooth(&plat[a], 10));
+            for (v, q) in v.iter().zip(&q) {
+                if v.abs() > 0.17 {
+                    if v * q < 0.0 {
+                        wrong = wrong.max(q.abs());
+                    }
+                } else {
+                    spurious = spurious.max((q - v).abs());
+                }
+            }
+            physical += veh[a]
+                .iter()
+                .zip(&plat[a])
+                .map(|(v, q)| (q - v).powi(2))
+                .sum::<f64>();
+        }
+        let k = (n - 1) as f64;
+        [
+            wrong,
+            spurious,
+            (physical / k).sqrt(),
+            (perceived / k).sqrt(),
+        ]
+    }
+
+    #[test]
+    #[ignore]
+    fn measure_scenarios_with_preview() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+        let mut files: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "csv"))
+            .collect();
+        files.sort();
+        println!(
+            "| scenario | preview | wrong-way m/s² | spurious m/s² | physical f error RMS m/s² | perceived f error RMS m/s² |"
+        );
+        println!("|---|---|---|---|---|---|");
+        for f in files {
+            let rows = read(&f);
+            let name = f.file_stem().unwrap().to_string_lossy().to_string();
+            for preview in [false, true] {
+                let m = run(&rows, preview);
+                println!(
+                    "| {name} | {} | {:.2} | {:.2} | {:.3} | {:.3} |",
+                    if preview { "yes" } else { "no" },
+                    m[0],
+                    m[1],
+                    m[2],
+                    m[3]
+                );
+            }
+        }
+    }
+}
