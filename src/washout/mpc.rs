@@ -68,11 +68,32 @@
 //! between solves the plan is played out at the internal step (exact double integration of
 //! the planned accelerations, so the output stage's pass-through reproduces it exactly).
 //!
-//! # Reference (no preview)
+//! # Reference
 //!
-//! The vehicle's felt specific force and angular velocity now, decaying over the horizon as
-//! `e^{−t/τ_r}`, τ_r = `mpc.reference.timeConstant` (block averages of the exponential);
-//! a large τ_r holds the present value.
+//! The cost and the tilt-rate bound compare the platform with a reference r(s) of the
+//! vehicle's felt signals over the horizon (s from now; per group the components of the
+//! table above: f_x and ω_y, f_y and ω_x, f_z + g, ω_z). In the QP it enters per block as
+//! its block mean r_k, and at the block ends for the tilt-rate bound; the parameter vector
+//! of the linear term is θ = [z; r; u_applied; p_0 … p_{N−1}] (`m_theta`: the columns of r
+//! carry the block means d_k of `e^{−s/τ_r}`, those of p_k a reference over block k alone).
+//!
+//! - **No preview**: r(s) = r_now·e^{−s/τ_r}, τ_r = `mpc.reference.timeConstant`, so
+//!   r_k = r_now·d_k (θ's p part unused: the QP is exactly that of before the preview); a
+//!   large τ_r holds the present value.
+//! - **With preview** ([`crate::preview::Table`], [`Mpc::step_with`]): p(t) the preview's
+//!   value at simulation time t, p̄_k its mean over block k (the exact mean of the linearly
+//!   interpolated rows). `r_k = p̄_k + (r_now − p(t))·d_k`: the preview, corrected by the
+//!   present mismatch between the live input and the preview, the correction decaying with
+//!   τ_r (θ: r replaced by r_now − p(t), p_k = p̄_k). An exact preview has no correction.
+//!   The tilt-rate bound uses `ω_ref(t_k) = p(t + t_k) + (ω_now − p(t))·e^{−t_k/τ_r}` at
+//!   the block ends t_k.
+//! - **Past the end of the preview** (t_e, its last value p_e), the preview continues as
+//!   `rest + (p_e − rest)·e^{−(t − t_e)/τ_r}` (rest: f = [0, 0, −g], ω = 0): the assumption
+//!   without preview, from the last known value. Blocks straddling t_e take the exact mean
+//!   of the two parts; once t ≥ t_e, r_k = r_now·d_k exactly (the same linear term and
+//!   bounds as without preview, to rounding), and as t crosses t_e the problem changes
+//!   continuously, so the plan does not jump. Before the preview's first time its first
+//!   value holds.
 //!
 //! # Solver, fallback
 //!
