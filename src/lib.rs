@@ -14,6 +14,7 @@ pub mod motion;
 pub mod params;
 pub mod perception;
 pub mod pipeline;
+pub mod preview;
 pub mod snapshot;
 pub mod variables;
 pub mod vehicle;

@@ -10,6 +10,7 @@ pub enum Kind {
     Integer,
     Enumeration,
     Boolean,
+    String,
 }
 
 /// FMI 2.0 causality (only those this FMU uses).
@@ -30,7 +31,7 @@ pub enum Variability {
 }
 
 /// One declared variable. Start, min and max are stored as f64 for every type (a Boolean's
-/// start is 0 or 1); `start` is NaN for outputs.
+/// start is 0 or 1); `start` is NaN for outputs and Strings, whose start is `start_str`.
 #[derive(Clone, Copy, Debug)]
 pub struct Variable {
     pub name: &'static str,
@@ -39,6 +40,8 @@ pub struct Variable {
     pub causality: Causality,
     pub variability: Variability,
     pub start: f64,
+    /// The start of a String variable ("" for the other types).
+    pub start_str: &'static str,
     pub min: f64,
     pub max: f64,
     pub unit: &'static str,
@@ -48,25 +51,40 @@ pub struct Variable {
     /// For the Integer alias `<name>Code` that build.rs generates for every Enumeration
     /// parameter: the value reference of that Enumeration (model.xml, "Integer aliases").
     pub alias_of: Option<u32>,
+    /// The dimensions of an array (FMI 3.0 only, row-major); empty for a scalar.
+    pub dimensions: &'static [usize],
+    /// Declared in the FMI 3.0 description only (the arrays): no FMI 2.0 value reference;
+    /// `vr` is the offset of its first element in [`Slot::Array`].
+    pub fmi3_only: bool,
 }
 
 impl Variable {
     /// The array (Real, Integer/Enumeration, Boolean) the variable's value lives in.
     pub fn slot(&self) -> Slot {
         match self.kind {
+            _ if !self.dimensions.is_empty() => Slot::Array,
             Kind::Real => Slot::Real,
             Kind::Integer | Kind::Enumeration => Slot::Integer,
             Kind::Boolean => Slot::Boolean,
+            Kind::String => Slot::String,
         }
+    }
+    /// The number of values: the product of the dimensions (1 for a scalar).
+    pub fn elements(&self) -> usize {
+        self.dimensions.iter().product()
     }
 }
 
-/// The three value arrays of an instance.
+/// The value stores of an instance: the FMI 2.0 value-reference spaces (Real,
+/// Integer/Enumeration, Boolean, String), and the elements of the FMI 3.0-only Float64
+/// arrays.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Slot {
     Real,
     Integer,
     Boolean,
+    String,
+    Array,
 }
 
 include!(concat!(env!("OUT_DIR"), "/variables.rs"));
@@ -99,6 +117,14 @@ pub fn by_vr(slot: Slot, vr: u32) -> Option<&'static Variable> {
         Slot::Real => &REAL_INDEX,
         Slot::Integer => &INTEGER_INDEX,
         Slot::Boolean => &BOOLEAN_INDEX,
+        Slot::String => &STRING_INDEX,
+        // By the offset of the first element.
+        Slot::Array => {
+            return ARRAY_INDEX
+                .iter()
+                .map(|&i| &VARIABLES[i as usize])
+                .find(|v| v.vr == vr);
+        }
     };
     table.get(vr as usize).map(|&i| &VARIABLES[i as usize])
 }
@@ -113,6 +139,7 @@ mod tests {
             (Slot::Real, N_REAL),
             (Slot::Integer, N_INTEGER),
             (Slot::Boolean, N_BOOLEAN),
+            (Slot::String, N_STRING),
         ] {
             for vr in 0..n as u32 {
                 let v = by_vr(slot, vr).unwrap();
@@ -132,6 +159,37 @@ mod tests {
         assert_eq!(
             lookup("status.limited").unwrap().vr,
             boolean::STATUS_LIMITED
+        );
+    }
+
+    #[test]
+    fn the_preview_array_has_the_shape_of_the_preview() {
+        let v = lookup(names::MPC_PREVIEW_VEHICLE).unwrap();
+        assert_eq!(
+            v.dimensions,
+            [
+                crate::preview::ARRAY_ROWS,
+                crate::preview::ARRAY_COLUMNS.len()
+            ]
+        );
+        assert!(v.fmi3_only && v.slot() == Slot::Array);
+        assert_eq!(v.elements(), N_ARRAY_ELEMENTS);
+        assert_eq!(
+            by_vr(Slot::Array, array::MPC_PREVIEW_VEHICLE).map(|x| x.name),
+            Some(v.name)
+        );
+        // The columns are inputs of the FMU, in that order.
+        for c in crate::preview::ARRAY_COLUMNS {
+            assert_eq!(
+                lookup(c).map(|v| v.causality),
+                Some(Causality::Input),
+                "{c}"
+            );
+        }
+        let s = lookup(names::MPC_PREVIEW_FILE).unwrap();
+        assert_eq!(
+            (s.slot(), s.vr, s.start_str),
+            (Slot::String, string::MPC_PREVIEW_FILE, "")
         );
     }
 

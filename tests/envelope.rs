@@ -44,6 +44,7 @@ fn set(v: &mut Values, name: &str, x: f64) {
         Slot::Real => v.real[var.vr as usize] = x,
         Slot::Integer => v.integer[var.vr as usize] = x as i32,
         Slot::Boolean => v.boolean[var.vr as usize] = x != 0.0,
+        Slot::String | Slot::Array => panic!("{name} is not a number"),
     }
 }
 
@@ -526,7 +527,7 @@ fn instance(algorithm: i32, fd301: bool) -> (Instance, Rc<RefCell<Vec<String>>>)
 fn reals(causality: Causality) -> Vec<&'static vars::Variable> {
     vars::VARIABLES
         .iter()
-        .filter(|v| v.kind == Kind::Real && v.causality == causality)
+        .filter(|v| v.kind == Kind::Real && v.causality == causality && v.dimensions.is_empty())
         .collect()
 }
 

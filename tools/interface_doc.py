@@ -51,6 +51,8 @@ def start_text(var, kind, enums):
     start = var.get("start")
     if start is None:
         return ""
+    if kind == "String":
+        return f'"{start}"'
     if kind == "Enumeration":
         name = enums.get(var.get("declaredType"), {}).get(start)
         return f"`{name}` ({start})" if name else start
@@ -115,11 +117,15 @@ def block():
                 role = f"parameter, {variability}"
             else:
                 role = causality
+            dims = [d.get("start") for d in var if d.tag == "Dimension"]
+            type_text = var.get("declaredType", kind)
+            if dims:  # an array: FMI 3.0 only, its elements all of the start
+                type_text = f"{type_text}[{', '.join(dims)}], FMI 3.0 only"
             rows.append(
                 "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} |".format(
                     var.get("name"),
                     role,
-                    var.get("declaredType", kind),
+                    type_text,
                     cell(var.get("unit", "")),
                     frame_of(var.get("name"), causality, kind),
                     cell(start_text(var, kind, enums)),

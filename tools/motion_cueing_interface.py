@@ -25,7 +25,7 @@ ANGULAR_RATE_KIND = ENUMERATIONS["AngularRateKind"]
 ATTITUDE_KIND = ENUMERATIONS["AttitudeKind"]
 ANGULAR_ACCELERATION_KIND = ENUMERATIONS["AngularAccelerationKind"]
 
-#: name -> (type, causality, variability, start, min, max, unit, FMI 2.0 value reference, FMI 3.0 value reference)
+#: name -> (type, causality, variability, start, min, max, unit, FMI 2.0 value reference (None: FMI 3.0 only), FMI 3.0 value reference)
 VARIABLES = {
     "vehicle.acceleration.x": ("Real", "input", "continuous", 0.0, -200.0, 200.0, "m/s2", 0, 0),
     "vehicle.acceleration.y": ("Real", "input", "continuous", 0.0, -200.0, 200.0, "m/s2", 1, 1),
@@ -330,10 +330,18 @@ VARIABLES = {
     "mpc.solver.maxIterations": ("Integer", "parameter", "fixed", 40, 1, 100000, None, 18, 300),
     "mpc.solver.rho": ("Real", "parameter", "fixed", 0.1, 1e-6, 1000000.0, "1", 274, 301),
     "mpc.solver.tolerance": ("Real", "parameter", "fixed", 0.001, 1e-14, 1.0, "1", 275, 302),
+    "mpc.preview.file": ("String", "parameter", "fixed", "", None, None, None, 0, 303),
+    "mpc.preview.useArray": ("Boolean", "parameter", "fixed", False, None, None, None, 8, 304),
+    "mpc.preview.vehicle": ("Real", "input", "continuous", 0.0, None, None, None, None, 305),
+}
+
+#: The dimensions of every array variable (FMI 3.0 only; row-major, FMI 3.0 §2.2.6.3).
+DIMENSIONS = {
+    "mpc.preview.vehicle": (51, 8,),
 }
 
 #: The FMI 3.0 value reference of the independent variable time (FMI 3.0 only).
-FMI3_TIME_VR = 303
+FMI3_TIME_VR = 306
 
 #: The Integer alias of each Enumeration (model.xml, "Integer aliases").
 ALIASES = {

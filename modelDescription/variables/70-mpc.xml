@@ -70,4 +70,15 @@
   <Real name="mpc.solver.tolerance" causality="parameter" variability="fixed" unit="1" start="0.001" min="1e-14" max="1"
         description="Relative-and-absolute tolerance of the solver's primal and dual residuals (OSQP criterion)"
         source="our choice"/>
+  <String name="mpc.preview.file" causality="parameter" variability="fixed" start=""
+          description="Preview of the vehicle's future motion for algorithm = mpc: a CSV file with a time column (s, simulation time, strictly increasing) and columns named like the vehicle.* inputs (missing ones take their start values); a relative path is relative to the FMU's resources folder; empty: no preview (docs/interface.md#preview)"
+          source="issue 13; our choice: empty, no preview"/>
+  <Boolean name="mpc.preview.useArray" causality="parameter" variability="fixed" start="false"
+           description="FMI 3.0 only: take the preview from the array input mpc.preview.vehicle at every step instead of a file (true with a non-empty mpc.preview.file, or in FMI 2.0, is refused)"
+           source="our choice: off"/>
+  <Real name="mpc.preview.vehicle" causality="input" fmi3Only="true" start="0"
+        description="FMI 3.0 only, with mpc.preview.useArray: the vehicle's future motion over the horizon, 51 rows (row k at the communication point + k mpc.horizon/50) of 8 columns vehicle.acceleration.x, .y, .z (m/s2), vehicle.angularVelocity.x, .y, .z (rad/s), vehicle.attitude.roll, .pitch (rad), row-major, in the user's frame (docs/interface.md#preview)">
+    <Dimension start="51"/>
+    <Dimension start="8"/>
+  </Real>
 </Variables>

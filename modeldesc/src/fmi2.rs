@@ -125,7 +125,9 @@ pub fn write(d: &Description, guid: &str, date: &str, version: &str) -> String {
     root.children.extend(log_categories(m));
     root.children.extend(default_experiment(m));
     let mut mv = Element::new("ModelVariables");
-    for (i, v) in d.variables.iter().enumerate() {
+    // FMI 2.0 has no arrays: the FMI 3.0-only variables are left out, and the indices of
+    // <ModelStructure> count the variables written here.
+    for (i, v) in d.fmi2_variables().enumerate() {
         let mut sv = Element::new("ScalarVariable")
             .with("name", &v.name)
             .with("valueReference", v.vr)
@@ -139,9 +141,9 @@ pub fn write(d: &Description, guid: &str, date: &str, version: &str) -> String {
                 .with_opt("declaredType", v.declared_type.as_ref())
                 .with_opt("unit", v.unit.as_ref())
                 .with_opt("displayUnit", v.display_unit(m))
-                .with_opt("start", v.start)
-                .with_opt("min", v.min)
-                .with_opt("max", v.max),
+                .with_opt("start", v.start.as_ref())
+                .with_opt("min", v.min.as_ref())
+                .with_opt("max", v.max.as_ref()),
         );
         mv.push(sv);
     }
@@ -151,8 +153,7 @@ pub fn write(d: &Description, guid: &str, date: &str, version: &str) -> String {
     // dependencies="" (FMI 2.0 §2.2.8; docs/fmi-conformance.md §1.11). InitialUnknowns:
     // exactly the outputs (all initial calculated), without dependencies (= all knowns).
     let outputs: Vec<usize> = d
-        .variables
-        .iter()
+        .fmi2_variables()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, _)| i + 1)
@@ -251,6 +252,8 @@ pub fn parse(text: &str) -> Result<Packed> {
                 .parse()
                 .map_err(|_| Error(format!("{vctx}: valueReference")))?,
             alias_of,
+            dimensions: Vec::new(),
+            fmi3_only: false,
             name,
         });
     }

@@ -79,6 +79,19 @@ pub fn write(d: &Description, token: &str, date: &str, version: &str) -> String 
     root.children.extend(default_experiment(m));
     let mut mv = Element::new("ModelVariables");
     for (i, v) in d.variables.iter().enumerate() {
+        // FMI 3.0 §2.4.7.5: a String's start is a <Start value="..."/> child (one per
+        // element), not an attribute.
+        let start = match &v.start {
+            Some(Scalar::String(_)) => None,
+            // An array lists the start of every element, row-major (FMI 3.0 §2.4.7.4, the
+            // serialisation of arrays); the source gives one value for all.
+            Some(s) if !v.dimensions.is_empty() => Some(
+                std::iter::repeat_n(s.to_string(), v.elements() as usize)
+                    .collect::<Vec<_>>()
+                    .join(" "),
+            ),
+            s => s.as_ref().map(Scalar::to_string),
+        };
         let mut e = Element::new(v.kind.fmi3_element())
             .with("name", &v.name)
             .with("valueReference", i)
@@ -89,10 +102,21 @@ pub fn write(d: &Description, token: &str, date: &str, version: &str) -> String 
             .with_opt("declaredType", v.declared_type.as_ref())
             .with_opt("unit", v.unit.as_ref())
             .with_opt("displayUnit", v.display_unit(m))
-            .with_opt("start", v.start)
-            .with_opt("min", v.min)
-            .with_opt("max", v.max);
-        e.comment = Some(format!("{} ({})", i + 1, v.file));
+            .with_opt("start", start)
+            .with_opt("min", v.min.as_ref())
+            .with_opt("max", v.max.as_ref());
+        if let Some(Scalar::String(s)) = &v.start {
+            e.push(Element::new("Start").with("value", s));
+        }
+        for n in &v.dimensions {
+            e.push(Element::new("Dimension").with("start", n));
+        }
+        e.comment = Some(format!(
+            "{} ({}){}",
+            i + 1,
+            v.file,
+            if v.fmi3_only { ", FMI 3.0 only" } else { "" }
+        ));
         mv.push(e);
     }
     // FMI 3.0 §2.4.7: exactly one independent variable, the time; its value reference

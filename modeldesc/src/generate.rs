@@ -38,9 +38,9 @@ fn capital(s: &str) -> String {
         .unwrap_or_default()
 }
 
-fn f64_literal(x: Option<Scalar>, default: &str) -> String {
+fn f64_literal(x: Option<&Scalar>, default: &str) -> String {
     match x {
-        None => default.to_string(),
+        None | Some(Scalar::String(_)) => default.to_string(),
         Some(s) => format!("{:?}", s.as_f64()),
     }
 }
@@ -99,6 +99,19 @@ pub fn rust(d: &Description, guid: &str, fmi2_file: &str, fmi3_file: &str) -> St
     let _ = writeln!(w, "pub const N_INTEGER: usize = {};", count(1));
     let _ = writeln!(w, "/// Number of Boolean variables.");
     let _ = writeln!(w, "pub const N_BOOLEAN: usize = {};", count(2));
+    let _ = writeln!(w, "/// Number of String variables.");
+    let _ = writeln!(w, "pub const N_STRING: usize = {};", count(3));
+    let elements: u64 = d
+        .variables
+        .iter()
+        .filter(|v| v.slot() == ARRAY_SLOT)
+        .map(Variable::elements)
+        .sum();
+    let _ = writeln!(
+        w,
+        "/// Number of elements of all the FMI 3.0-only Float64 arrays (one flat store)."
+    );
+    let _ = writeln!(w, "pub const N_ARRAY_ELEMENTS: usize = {elements};");
     let cats: Vec<&str> = d
         .model
         .log_categories
@@ -107,10 +120,21 @@ pub fn rust(d: &Description, guid: &str, fmi2_file: &str, fmi3_file: &str) -> St
         .collect();
     let _ = writeln!(w, "/// The LogCategories, in declaration order.");
     let _ = writeln!(w, "pub const LOG_CATEGORIES: &[&str] = &{cats:?};");
-    for (slot, modname) in [(0, "real"), (1, "integer"), (2, "boolean")] {
+    for (slot, modname) in [
+        (0, "real"),
+        (1, "integer"),
+        (2, "boolean"),
+        (3, "string"),
+        (ARRAY_SLOT, "array"),
+    ] {
         let _ = writeln!(
             w,
-            "/// FMI 2.0 value references of the {modname} variables."
+            "/// {} of the {modname} variables.",
+            if slot == ARRAY_SLOT {
+                "Offsets in the flat array store (FMI 3.0 only; no FMI 2.0 value reference)"
+            } else {
+                "FMI 2.0 value references"
+            }
         );
         let _ = writeln!(w, "pub mod {modname} {{");
         for v in d.variables.iter().filter(|v| v.slot() == slot) {
@@ -157,6 +181,8 @@ pub fn rust(d: &Description, guid: &str, fmi2_file: &str, fmi3_file: &str) -> St
         (0, "REAL_INDEX"),
         (1, "INTEGER_INDEX"),
         (2, "BOOLEAN_INDEX"),
+        (3, "STRING_INDEX"),
+        (ARRAY_SLOT, "ARRAY_INDEX"),
     ] {
         let idx: Vec<usize> = d
             .variables
@@ -192,18 +218,21 @@ pub fn rust(d: &Description, guid: &str, fmi2_file: &str, fmi3_file: &str) -> St
         };
         let _ = writeln!(
             w,
-            "    Variable {{ name: {:?}, vr: {}, kind: Kind::{}, causality: Causality::{}, variability: Variability::{}, start: {}, min: {}, max: {}, unit: {:?}, description: {:?}, items: &[{}], alias_of: {alias_of} }},",
+            "    Variable {{ name: {:?}, vr: {}, kind: Kind::{}, causality: Causality::{}, variability: Variability::{}, start: {}, start_str: {:?}, min: {}, max: {}, unit: {:?}, description: {:?}, items: &[{}], alias_of: {alias_of}, dimensions: &{:?}, fmi3_only: {} }},",
             v.name,
             v.vr,
             v.kind.as_str(),
             capital(v.causality.as_str()),
             capital(v.variability.as_str()),
-            f64_literal(v.start, "f64::NAN"),
-            f64_literal(v.min, "f64::NEG_INFINITY"),
-            f64_literal(v.max, "f64::INFINITY"),
+            f64_literal(v.start.as_ref(), "f64::NAN"),
+            v.start.as_ref().and_then(Scalar::as_str).unwrap_or(""),
+            f64_literal(v.min.as_ref(), "f64::NEG_INFINITY"),
+            f64_literal(v.max.as_ref(), "f64::INFINITY"),
             v.unit.as_deref().unwrap_or(""),
             v.full_description(),
-            items.join(", ")
+            items.join(", "),
+            v.dimensions,
+            v.fmi3_only
         );
     }
     let _ = writeln!(w, "];");
@@ -215,10 +244,11 @@ fn py_str(s: &str) -> String {
     format!("{s:?}")
 }
 
-fn py_scalar(x: Option<Scalar>) -> String {
+fn py_scalar(x: Option<&Scalar>) -> String {
     match x {
         None => "None".into(),
-        Some(Scalar::Real(f)) => {
+        Some(Scalar::String(s)) => py_str(s),
+        Some(&Scalar::Real(f)) => {
             if f.is_finite() {
                 format!("{f:?}")
             } else {
@@ -226,7 +256,7 @@ fn py_scalar(x: Option<Scalar>) -> String {
             }
         }
         Some(Scalar::Integer(i)) => i.to_string(),
-        Some(Scalar::Boolean(b)) => if b { "True" } else { "False" }.into(),
+        Some(&Scalar::Boolean(b)) => if b { "True" } else { "False" }.into(),
     }
 }
 
@@ -264,7 +294,7 @@ pub fn python(d: &Description) -> String {
     }
     let _ = writeln!(
         w,
-        "\n#: name -> (type, causality, variability, start, min, max, unit, FMI 2.0 value reference, FMI 3.0 value reference)"
+        "\n#: name -> (type, causality, variability, start, min, max, unit, FMI 2.0 value reference (None: FMI 3.0 only), FMI 3.0 value reference)"
     );
     let _ = writeln!(w, "VARIABLES = {{");
     for (i, v) in d.variables.iter().enumerate() {
@@ -275,12 +305,26 @@ pub fn python(d: &Description) -> String {
             py_str(v.kind.as_str()),
             py_str(v.causality.as_str()),
             py_str(v.variability.as_str()),
-            py_scalar(v.start),
-            py_scalar(v.min),
-            py_scalar(v.max),
+            py_scalar(v.start.as_ref()),
+            py_scalar(v.min.as_ref()),
+            py_scalar(v.max.as_ref()),
             v.unit.as_deref().map_or("None".into(), py_str),
-            v.vr
+            if v.fmi3_only {
+                "None".to_string()
+            } else {
+                v.vr.to_string()
+            }
         );
+    }
+    let _ = writeln!(w, "}}\n");
+    let _ = writeln!(
+        w,
+        "#: The dimensions of every array variable (FMI 3.0 only; row-major, FMI 3.0 \u{a7}2.2.6.3)."
+    );
+    let _ = writeln!(w, "DIMENSIONS = {{");
+    for v in d.variables.iter().filter(|v| !v.dimensions.is_empty()) {
+        let dims: Vec<String> = v.dimensions.iter().map(u64::to_string).collect();
+        let _ = writeln!(w, "    {}: ({},),", py_str(&v.name), dims.join(", "));
     }
     let _ = writeln!(w, "}}\n");
     let _ = writeln!(

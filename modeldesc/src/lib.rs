@@ -23,13 +23,15 @@ pub mod xml;
 pub use model::*;
 pub use source::{alias, load};
 
-/// The GUID: the first 128 bits of the SHA-256 of the FMI 2.0 description written with
-/// neither GUID nor date, so it changes exactly when the interface changes
-/// (`{8-4-4-4-12}` hex digits).
+/// The GUID: the first 128 bits of the SHA-256 of the FMI 2.0 and FMI 3.0 descriptions
+/// written with neither GUID nor date (both: an FMI 3.0-only variable is in the second
+/// alone), so it changes exactly when the interface changes (`{8-4-4-4-12}` hex digits).
 pub fn guid(d: &Description, version: &str) -> String {
     use sha2::{Digest, Sha256};
-    let body = fmi2::write(d, "", "", version);
-    let h = Sha256::digest(body.as_bytes());
+    let mut h = Sha256::new();
+    h.update(fmi2::write(d, "", "", version).as_bytes());
+    h.update(fmi3::write(d, "", "", version).as_bytes());
+    let h = h.finalize();
     let hex: String = h[..16].iter().map(|b| format!("{b:02x}")).collect();
     format!(
         "{{{}-{}-{}-{}-{}}}",
@@ -84,14 +86,18 @@ mod tests {
         let d = description();
         let xml = fmi2::write(&d, "{guid}", "2026-01-01T00:00:00Z", "0.1.0");
         let back = fmi2::parse(&xml).unwrap();
-        assert_eq!(back.description, d);
+        // FMI 2.0 has no arrays: the FMI 3.0-only variables are not in it.
+        let mut d2 = d.clone();
+        d2.variables.retain(|v| !v.fmi3_only);
+        assert!(d2.variables.len() < d.variables.len());
+        assert_eq!(back.description, d2);
         assert_eq!(back.guid, "{guid}");
         assert_eq!(
             fmi2::write(&back.description, "{guid}", "2026-01-01T00:00:00Z", "0.1.0"),
             xml
         );
-        let outputs: Vec<usize> = (1..=d.variables.len())
-            .filter(|&i| d.variables[i - 1].causality == Causality::Output)
+        let outputs: Vec<usize> = (1..=d2.variables.len())
+            .filter(|&i| d2.variables[i - 1].causality == Causality::Output)
             .collect();
         assert_eq!(back.outputs, outputs);
     }
@@ -105,7 +111,10 @@ mod tests {
         let r3 = xml::parse(&x3, "fmi3").unwrap();
         let v2 = &r2.child("ModelVariables").unwrap().children;
         let v3 = &r3.child("ModelVariables").unwrap().children;
-        assert_eq!(v2.len(), d.variables.len());
+        assert_eq!(v2.len(), d.fmi2_variables().count());
+        for (v, e) in d.fmi2_variables().zip(v2) {
+            assert_eq!(e.attr("name"), Some(v.name.as_str()));
+        }
         assert_eq!(
             v3.len(),
             d.variables.len() + 1,
@@ -128,6 +137,81 @@ mod tests {
         vrs.sort();
         vrs.dedup();
         assert_eq!(vrs.len(), v3.len());
+    }
+
+    #[test]
+    fn a_string_parameter_is_written_in_the_syntax_of_each_standard() {
+        let d = description();
+        let v = d.variable("mpc.preview.file").unwrap();
+        assert_eq!(v.kind, Kind::String);
+        assert_eq!(v.start, Some(Scalar::String(String::new())));
+        let r2 = xml::parse(&fmi2::write(&d, "{g}", "", "0"), "fmi2").unwrap();
+        let sv = r2
+            .child("ModelVariables")
+            .unwrap()
+            .children
+            .iter()
+            .find(|e| e.attr("name") == Some("mpc.preview.file"))
+            .unwrap();
+        let t = &sv.children[0];
+        assert_eq!(t.name, "String");
+        assert_eq!(t.attr("start"), Some(""));
+        assert_eq!(sv.attr("valueReference"), Some("0"), "the first String");
+        let r3 = xml::parse(&fmi3::write(&d, "{g}", "", "0"), "fmi3").unwrap();
+        let e = r3
+            .child("ModelVariables")
+            .unwrap()
+            .children
+            .iter()
+            .find(|e| e.attr("name") == Some("mpc.preview.file"))
+            .unwrap();
+        assert_eq!(e.name, "String");
+        assert_eq!(e.attr("start"), None, "FMI 3.0: a <Start> child");
+        assert_eq!(e.child("Start").and_then(|s| s.attr("value")), Some(""));
+        // A String's text is kept as written, spaces included.
+        assert_eq!(
+            Scalar::parse(Kind::String, " a b "),
+            Ok(Scalar::String(" a b ".into()))
+        );
+    }
+
+    #[test]
+    fn the_preview_array_is_in_the_fmi3_description_only_with_its_dimensions() {
+        let d = description();
+        let v = d.variable("mpc.preview.vehicle").unwrap();
+        assert!(v.fmi3_only);
+        assert_eq!(v.dimensions, [51, 8]);
+        assert_eq!(v.slot(), ARRAY_SLOT);
+        let x2 = fmi2::write(&d, "{g}", "", "0");
+        assert!(!x2.contains("name=\"mpc.preview.vehicle\""));
+        let r3 = xml::parse(&fmi3::write(&d, "{g}", "", "0"), "fmi3").unwrap();
+        let e = r3
+            .child("ModelVariables")
+            .unwrap()
+            .children
+            .iter()
+            .find(|e| e.attr("name") == Some("mpc.preview.vehicle"))
+            .unwrap();
+        assert_eq!(e.name, "Float64");
+        assert_eq!(e.attr("causality"), Some("input"));
+        let dims: Vec<_> = e
+            .children
+            .iter()
+            .filter(|c| c.name == "Dimension")
+            .map(|c| c.attr("start").unwrap())
+            .collect();
+        assert_eq!(dims, ["51", "8"]);
+        let starts: Vec<f64> = e
+            .attr("start")
+            .unwrap()
+            .split_whitespace()
+            .map(|x| x.parse().unwrap())
+            .collect();
+        assert_eq!(starts, vec![0.0; 51 * 8], "one start per element");
+        assert_eq!(
+            e.attr("valueReference"),
+            Some(d.fmi3_vr(v).to_string().as_str())
+        );
     }
 
     #[test]
@@ -187,6 +271,36 @@ mod tests {
             e.0.contains("algorithmCopy: type Nope is not defined"),
             "{e}"
         );
+        for (body, want) in [
+            (
+                r#"<Real name="a" causality="input" start="0" description="d"><Dimension start="2"/></Real>"#,
+                "a: an array variable exists in FMI 3.0 only",
+            ),
+            (
+                r#"<Real name="a" causality="input" fmi3Only="true" start="0" description="d"><Dimension start="0"/></Real>"#,
+                "a: <Dimension start=\"0\"> is not a whole number >= 1",
+            ),
+            (
+                r#"<Real name="a" causality="input" fmi3Only="true" unit="m" start="0" description="d"/>"#,
+                "a: fmi3Only is supported for array variables only",
+            ),
+            (
+                r#"<String name="s" causality="parameter" variability="fixed" description="d"/>"#,
+                "s: needs a start value",
+            ),
+            (
+                r#"<String name="s" causality="parameter" variability="fixed" unit="m" start="" description="d"/>"#,
+                "s: a String has no min, max or unit",
+            ),
+        ] {
+            std::fs::write(
+                dir.join("variables/00-bad.xml"),
+                format!("<Variables>{body}</Variables>"),
+            )
+            .unwrap();
+            let e = load(&dir).unwrap_err();
+            assert!(e.0.contains(want), "{want}: {e}");
+        }
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

@@ -62,7 +62,7 @@ spelled!(
 );
 spelled!(
     /// The base type of a variable, by its FMI 2.0 element name.
-    Kind { Real = "Real", Integer = "Integer", Boolean = "Boolean", Enumeration = "Enumeration" }
+    Kind { Real = "Real", Integer = "Integer", Boolean = "Boolean", Enumeration = "Enumeration", String = "String" }
 );
 spelled!(
     /// The SI base units of a `<BaseUnit>` (FMI 2.0 §2.2.2, FMI 3.0 §2.4.3).
@@ -77,16 +77,19 @@ impl Kind {
             Kind::Integer => "Int32",
             Kind::Boolean => "Boolean",
             Kind::Enumeration => "Enumeration",
+            Kind::String => "String",
         }
     }
 }
 
 /// A start, min or max value, typed by the variable's base type.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Scalar {
     Real(f64),
     Integer(i64),
     Boolean(bool),
+    /// The start of a String variable: any UTF-8 text, taken as written (not trimmed).
+    String(String),
 }
 
 impl Scalar {
@@ -107,14 +110,23 @@ impl Scalar {
                 "false" | "0" => Ok(Scalar::Boolean(false)),
                 _ => bad(),
             },
+            Kind::String => Ok(Scalar::String(text.to_string())),
         }
     }
-    /// The value as f64 (a Boolean is 0 or 1).
-    pub fn as_f64(self) -> f64 {
+    /// The value as f64 (a Boolean is 0 or 1; a String, which has no number, NaN).
+    pub fn as_f64(&self) -> f64 {
         match self {
-            Scalar::Real(x) => x,
-            Scalar::Integer(i) => i as f64,
-            Scalar::Boolean(b) => f64::from(u8::from(b)),
+            Scalar::Real(x) => *x,
+            Scalar::Integer(i) => *i as f64,
+            Scalar::Boolean(b) => f64::from(u8::from(*b)),
+            Scalar::String(_) => f64::NAN,
+        }
+    }
+    /// The text of a String value, `None` for the other types.
+    pub fn as_str(&self) -> Option<&str> {
+        match self {
+            Scalar::String(s) => Some(s),
+            _ => None,
         }
     }
 }
@@ -126,6 +138,7 @@ impl fmt::Display for Scalar {
             Scalar::Real(x) => write!(f, "{x}"),
             Scalar::Integer(i) => write!(f, "{i}"),
             Scalar::Boolean(b) => write!(f, "{b}"),
+            Scalar::String(s) => f.write_str(s),
         }
     }
 }
@@ -236,6 +249,14 @@ pub struct Variable {
     pub vr: u32,
     /// For the generated Integer alias `<name>Code` of an Enumeration: that Enumeration's name.
     pub alias_of: Option<String>,
+    /// The sizes of an array variable's dimensions (FMI 3.0 `<Dimension start="..."/>`, in
+    /// order, row-major); empty for a scalar.
+    pub dimensions: Vec<u64>,
+    /// Declared in the FMI 3.0 description only (`fmi3Only="true"`): every array variable,
+    /// since FMI 2.0 has none. Such a variable has no FMI 2.0 value reference; `vr` numbers it
+    /// among the FMI 3.0-only variables of its slot (for arrays: the offset of its first
+    /// element in the flat store of array elements).
+    pub fmi3_only: bool,
 }
 
 impl Variable {
@@ -246,13 +267,21 @@ impl Variable {
             None => self.description.clone(),
         }
     }
-    /// The index of the FMI 2.0 value-reference space (0 Real, 1 Integer/Enumeration, 2 Boolean).
+    /// The index of the value-reference space: the FMI 2.0 ones (0 Real, 1
+    /// Integer/Enumeration, 2 Boolean, 3 String), and 4 for the elements of the FMI 3.0-only
+    /// Float64 arrays.
     pub fn slot(&self) -> usize {
         match self.kind {
+            _ if !self.dimensions.is_empty() => ARRAY_SLOT,
             Kind::Real => 0,
             Kind::Integer | Kind::Enumeration => 1,
             Kind::Boolean => 2,
+            Kind::String => 3,
         }
+    }
+    /// The number of values: the product of the dimensions (1 for a scalar).
+    pub fn elements(&self) -> u64 {
+        self.dimensions.iter().product()
     }
     /// The display unit of the unit, if it has one (the first).
     pub fn display_unit<'m>(&self, model: &'m Model) -> Option<&'m str> {
@@ -260,6 +289,10 @@ impl Variable {
         u.display.first().map(|d| d.name.as_str())
     }
 }
+
+/// The value-reference space of the elements of the FMI 3.0-only Float64 arrays
+/// ([`Variable::slot`]); the FMI 2.0 spaces are 0 to 3.
+pub const ARRAY_SLOT: usize = 4;
 
 /// The whole interface: model.xml and the variables, in declaration order.
 #[derive(Clone, Debug, PartialEq)]
@@ -271,6 +304,10 @@ pub struct Description {
 impl Description {
     pub fn variable(&self, name: &str) -> Option<&Variable> {
         self.variables.iter().find(|v| v.name == name)
+    }
+    /// The variables of the FMI 2.0 description (all but the FMI 3.0-only ones), in order.
+    pub fn fmi2_variables(&self) -> impl Iterator<Item = &Variable> {
+        self.variables.iter().filter(|v| !v.fmi3_only)
     }
     /// The items of an Enumeration, or of the Enumeration an Integer alias stands for.
     pub fn items(&self, v: &Variable) -> &[Item] {

@@ -193,6 +193,28 @@ fn variable_from(el: &Element, file: &str) -> Result<Variable> {
             .map(|s| Scalar::parse(kind, s).map_err(|e| ctx(&format!("{key}: {}", e.0))))
             .transpose()
     };
+    let mut dimensions = Vec::new();
+    for c in &el.children {
+        if c.name != "Dimension" {
+            return Err(ctx(&format!("unknown child element <{}>", c.name)));
+        }
+        let n = c
+            .attr("start")
+            .ok_or_else(|| ctx("a <Dimension> needs start"))?;
+        match n.trim().parse::<u64>() {
+            Ok(n) if n >= 1 => dimensions.push(n),
+            _ => {
+                return Err(ctx(&format!(
+                    "<Dimension start={n:?}> is not a whole number >= 1"
+                )));
+            }
+        }
+    }
+    let fmi3_only = match el.attr("fmi3Only") {
+        None | Some("false") => false,
+        Some("true") => true,
+        Some(v) => return Err(ctx(&format!("fmi3Only={v:?} is not true or false"))),
+    };
     Ok(Variable {
         kind,
         causality,
@@ -211,6 +233,8 @@ fn variable_from(el: &Element, file: &str) -> Result<Variable> {
         file: file.to_string(),
         vr: 0,
         alias_of: None,
+        dimensions,
+        fmi3_only,
         name,
     })
 }
@@ -245,6 +269,8 @@ pub fn alias(e: &Variable, items: &[Item]) -> Variable {
         file: e.file.clone(),
         vr: 0,
         alias_of: Some(e.name.clone()),
+        dimensions: Vec::new(),
+        fmi3_only: false,
     }
 }
 
@@ -261,16 +287,41 @@ fn check(model: &Model, v: &Variable, seen: &[Variable]) -> Result<()> {
             "declared twice"
         }));
     }
-    match (v.causality, v.start) {
+    match (v.causality, &v.start) {
         (Causality::Parameter | Causality::Input, None) => return Err(ctx("needs a start value")),
         (Causality::Output, Some(_)) => {
             return Err(ctx("a calculated output must not have a start value"));
         }
         _ => {}
     }
-    if let Some(s) = v.start.filter(|_| v.kind != Kind::Boolean) {
+    if !v.dimensions.is_empty() && !v.fmi3_only {
+        return Err(ctx(
+            "an array variable exists in FMI 3.0 only: declare it with fmi3Only=\"true\"",
+        ));
+    }
+    if v.fmi3_only && v.dimensions.is_empty() {
+        return Err(ctx("fmi3Only is supported for array variables only"));
+    }
+    if !v.dimensions.is_empty() && v.kind != Kind::Real {
+        return Err(ctx("only Real (Float64) arrays are supported"));
+    }
+    if v.kind == Kind::String {
+        if v.min.is_some() || v.max.is_some() || v.unit.is_some() {
+            return Err(ctx("a String has no min, max or unit"));
+        }
+        if v.causality != Causality::Parameter {
+            return Err(ctx("only String parameters are supported"));
+        }
+    }
+    if let Some(s) = v
+        .start
+        .as_ref()
+        .filter(|_| !matches!(v.kind, Kind::Boolean | Kind::String))
+    {
         let s = s.as_f64();
-        if v.min.is_some_and(|m| s < m.as_f64()) || v.max.is_some_and(|m| s > m.as_f64()) {
+        if v.min.as_ref().is_some_and(|m| s < m.as_f64())
+            || v.max.as_ref().is_some_and(|m| s > m.as_f64())
+        {
             return Err(ctx("start outside [min, max]"));
         }
         if !s.is_finite() {
@@ -284,7 +335,7 @@ fn check(model: &Model, v: &Variable, seen: &[Variable]) -> Result<()> {
             "unit {u} is not in model.xml UnitDefinitions"
         )));
     }
-    if v.kind == Kind::Real && v.unit.is_none() {
+    if v.kind == Kind::Real && v.unit.is_none() && v.dimensions.is_empty() {
         return Err(ctx("a Real needs a unit (use \"1\" for dimensionless)"));
     }
     if v.kind == Kind::Enumeration {
@@ -316,12 +367,14 @@ fn check(model: &Model, v: &Variable, seen: &[Variable]) -> Result<()> {
     Ok(())
 }
 
-/// Assigns the FMI 2.0 value references: per base type, in declaration order.
+/// Assigns the FMI 2.0 value references: per base type, in declaration order; the
+/// elements of the FMI 3.0-only arrays are numbered in one more space (the `vr` of an array
+/// is the offset of its first element).
 pub(crate) fn assign_value_references(vars: &mut [Variable]) {
-    let mut next = [0u32; 3];
+    let mut next = [0u32; ARRAY_SLOT + 1];
     for v in vars {
         v.vr = next[v.slot()];
-        next[v.slot()] += 1;
+        next[v.slot()] += v.elements() as u32;
     }
 }
 

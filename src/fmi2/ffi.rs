@@ -95,6 +95,15 @@ unsafe fn string<'a>(p: *const c_char) -> Option<&'a str> {
     unsafe { CStr::from_ptr(p) }.to_str().ok()
 }
 
+/// The bytes of a C string without its NUL, or `None` if NULL (UTF-8 is checked by the core).
+unsafe fn bytes<'a>(p: *const c_char) -> Option<&'a [u8]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: a non-NULL fmi2String is NUL-terminated (FMI 2.0 §2.1.2).
+    Some(unsafe { CStr::from_ptr(p) }.to_bytes())
+}
+
 fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
         .map(|s| s.to_string())
@@ -251,17 +260,21 @@ pub unsafe extern "C" fn fmi2_instantiate(
         let Some(mut inst) = Instance::new(name, fmu_type == 1, guid, logging_on != 0, log) else {
             return std::ptr::null_mut();
         };
-        // This FMU reads no resources; an unusable location is reported, not refused.
+        // Only a relative mpc.preview.file is read from the resources: an unusable location
+        // is reported, not refused (such a path is refused at initialisation).
         match resources.as_deref().map(crate::instance::resource_path) {
-            Some(Some(p)) => inst.log(
-                Status::Ok,
-                "logEvents",
-                &format!("resources at {}", p.display()),
-            ),
+            Some(Some(p)) => {
+                inst.log(
+                    Status::Ok,
+                    "logEvents",
+                    &format!("resources at {}", p.display()),
+                );
+                inst.set_resources(Some(p));
+            }
             Some(None) => inst.log(
                 Status::Ok,
                 "logEvents",
-                "fmuResourceLocation is not a local file URI; no resources are needed",
+                "fmuResourceLocation is not a local file URI; a relative mpc.preview.file cannot be read",
             ),
             None => {}
         }
@@ -411,10 +424,21 @@ pub unsafe extern "C" fn fmi2_get_string(
 ) -> Fmi2Status {
     unsafe {
         with(c, "fmi2GetString", |inst| {
-            let (Some(vr), Some(_)) = (slice(vr, n), slice_mut(value, n)) else {
+            log_call!(inst, "fmi2GetString(nvr={n})");
+            let (Some(vr), Some(out)) = (slice(vr, n), slice_mut(value, n)) else {
                 return null_error(inst, "fmi2GetString", "vr or value");
             };
-            inst.get_string(vr)
+            // The strings live in the instance until its next fmi2GetString (FMI 2.0
+            // §2.1.7: valid until the next call of the FMU's functions).
+            match inst.get_string(vr) {
+                Ok(strings) => {
+                    for (o, s) in out.iter_mut().zip(strings) {
+                        *o = s.as_ptr();
+                    }
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
         })
     }
 }
@@ -428,10 +452,14 @@ pub unsafe extern "C" fn fmi2_set_string(
 ) -> Fmi2Status {
     unsafe {
         with(c, "fmi2SetString", |inst| {
-            let (Some(vr), Some(_)) = (slice(vr, n), slice(value, n)) else {
+            log_call!(inst, "fmi2SetString(nvr={n})");
+            let (Some(vr), Some(ptrs)) = (slice(vr, n), slice(value, n)) else {
                 return null_error(inst, "fmi2SetString", "vr or value");
             };
-            inst.set_string(vr)
+            // Each non-NULL fmi2String is NUL-terminated (FMI 2.0 §2.1.2); NULL ones are
+            // refused by the core, naming the variable.
+            let values: Vec<Option<&[u8]>> = ptrs.iter().map(|&p| bytes(p)).collect();
+            inst.set_string(vr, &values)
         })
     }
 }

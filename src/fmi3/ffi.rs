@@ -58,6 +58,8 @@ const IN_CONFIGURATION: &[&str] = &[
     "fmi3SetInt32",
     "fmi3SetInt64",
     "fmi3SetBoolean",
+    "fmi3GetString",
+    "fmi3SetString",
     "fmi3Reset",
 ];
 
@@ -93,6 +95,15 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
         // SAFETY: as for `slice`, and the importer owns the array exclusively for the call.
         Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
     }
+}
+
+/// The bytes of a C string without its NUL, or `None` if NULL (UTF-8 is checked by the core).
+unsafe fn bytes<'a>(p: *const c_char) -> Option<&'a [u8]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: a non-NULL fmi3String is NUL-terminated.
+    Some(unsafe { CStr::from_ptr(p) }.to_bytes())
 }
 
 unsafe fn string<'a>(p: *const c_char) -> Option<&'a str> {
@@ -245,9 +256,11 @@ pub unsafe extern "C" fn fmi3_instantiate_co_simulation(
         let Some(mut inst) = Instance::new(name, true, token, logging_on != 0, log) else {
             return std::ptr::null_mut();
         };
-        // This FMU reads no resources (FMI 3.0 passes a path, not a URI).
+        inst.set_fmi3();
+        // FMI 3.0 passes a path, not a URI: a relative mpc.preview.file is read from it.
         if let Some(p) = resources {
             inst.log(Status::Ok, "logEvents", &format!("resources at {p}"));
+            inst.set_resources(Some(std::path::PathBuf::from(p)));
         }
         Box::into_raw(Box::new(Handle {
             magic: MAGIC,
@@ -445,19 +458,58 @@ fn translate(
     Ok(())
 }
 
-/// The checks every array function makes: `nValues == nValueReferences` (every variable of
-/// this FMU is a scalar) and no NULL array with a count.
+/// The check the functions of the scalar-only types make: `nValues == nValueReferences`
+/// (only Float64 has an array variable, `mpc.preview.vehicle`; see [`float64_counts`]).
 fn counts(inst: &mut Instance, fname: &str, nvr: usize, nvalues: usize) -> Result<(), Status> {
     if nvr != nvalues {
         return Err(error(
             inst,
             fname,
             &format!(
-                "nValues = {nvalues} but nValueReferences = {nvr}: every variable of this FMU is a scalar"
+                "nValues = {nvalues} but nValueReferences = {nvr}: every variable of this type is a scalar"
             ),
         ));
     }
     Ok(())
+}
+
+/// The array variable of an FMI 3.0 value reference, if it is one.
+fn array_variable(vr: u32) -> Option<&'static crate::variables::Variable> {
+    crate::variables::VARIABLES
+        .get(vr as usize)
+        .filter(|v| !v.dimensions.is_empty())
+}
+
+/// FMI 3.0 §2.2.6.3: `nValues` counts every element of an array variable (row-major), one
+/// for a scalar. Whether one of `vrs` is an array, or the error.
+fn float64_counts(
+    h: &mut Handle,
+    fname: &str,
+    vrs: &[u32],
+    nvalues: usize,
+) -> Result<bool, Status> {
+    let mut arrays = false;
+    let mut n = 0usize;
+    for &vr in vrs {
+        match array_variable(vr) {
+            Some(v) => {
+                arrays = true;
+                n += v.elements();
+            }
+            None => n += 1,
+        }
+    }
+    if n != nvalues {
+        return Err(error(
+            &mut h.inst,
+            fname,
+            &format!(
+                "nValues = {nvalues} but the {} value references have {n} values (an array counts each of its elements, FMI 3.0 \u{a7}2.2.6.3)",
+                vrs.len()
+            ),
+        ));
+    }
+    Ok(arrays)
 }
 
 /// Gets values chunk by chunk: `core` reads FMI 2.0 value references into `C`, `conv` turns
@@ -595,12 +647,19 @@ pub unsafe extern "C" fn fmi3_get_float64(
     const F: &str = "fmi3GetFloat64";
     unsafe {
         with(c, F, |h| {
-            if let Err(s) = counts(&mut h.inst, F, nvr, nvalues) {
-                return s;
-            }
-            let (Some(vr), Some(out)) = (slice(vr, nvr), slice_mut(values, nvalues)) else {
-                return null_error(&mut h.inst, F, "valueReferences or values");
+            let Some(vr) = slice(vr, nvr) else {
+                return null_error(&mut h.inst, F, "valueReferences");
             };
+            let arrays = match float64_counts(h, F, vr, nvalues) {
+                Ok(a) => a,
+                Err(s) => return s,
+            };
+            let Some(out) = slice_mut(values, nvalues) else {
+                return null_error(&mut h.inst, F, "values");
+            };
+            if arrays {
+                return get_float64_each(h, vr, out);
+            }
             if !vr.contains(&FMI3_TIME_VR) {
                 return get_chunked::<f64, f64>(
                     h,
@@ -638,6 +697,173 @@ pub unsafe extern "C" fn fmi3_get_float64(
     }
 }
 
+/// `fmi3GetFloat64` one value reference at a time, arrays and the time among them.
+fn get_float64_each(h: &mut Handle, vrs: &[u32], out: &mut [f64]) -> Status {
+    const F: &str = "fmi3GetFloat64";
+    // The state check is the core's.
+    let mut status = h.inst.get_real(&[], &mut []);
+    let mut at = 0;
+    for &v in vrs {
+        if status >= Status::Error {
+            break;
+        }
+        let s = if v == FMI3_TIME_VR {
+            out[at] = h.inst.last_successful_time();
+            at += 1;
+            Status::Ok
+        } else if let Some(var) = array_variable(v) {
+            let n = var.elements();
+            let s = h.inst.get_array(var, &mut out[at..at + n]);
+            at += n;
+            s
+        } else {
+            at += 1;
+            get_chunked::<f64, f64>(
+                h,
+                F,
+                Fmi3Type::Float64,
+                std::slice::from_ref(&v),
+                &mut out[at - 1..at],
+                Instance::get_real,
+                |x| x,
+            )
+        };
+        status = status.max(s);
+    }
+    status
+}
+
+/// `fmi3SetFloat64` one value reference at a time, with arrays among them.
+fn set_float64_each(h: &mut Handle, vrs: &[u32], values: &[f64]) -> Status {
+    const F: &str = "fmi3SetFloat64";
+    let mut status = Status::Ok;
+    let mut at = 0;
+    for &v in vrs {
+        let s = if let Some(var) = array_variable(v) {
+            let n = var.elements();
+            let s = h.inst.set_array(var, &values[at..at + n]);
+            at += n;
+            s
+        } else {
+            at += 1;
+            set_chunked::<f64, f64>(
+                h,
+                F,
+                Fmi3Type::Float64,
+                std::slice::from_ref(&v),
+                &values[at - 1..at],
+                Instance::set_real,
+                Some,
+            )
+        };
+        if s >= Status::Error {
+            return s;
+        }
+        status = status.max(s);
+    }
+    status
+}
+
+/// `fmi3SetFloat64`: the Float64 variables of the core and the array input
+/// `mpc.preview.vehicle` (FMI 3.0 only, every element in `values`, row-major).
+#[unsafe(export_name = "fmi3SetFloat64")]
+pub unsafe extern "C" fn fmi3_set_float64(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *const f64,
+    nvalues: usize,
+) -> Fmi3Status {
+    const F: &str = "fmi3SetFloat64";
+    unsafe {
+        with(c, F, |h| {
+            let Some(vr) = slice(vr, nvr) else {
+                return null_error(&mut h.inst, F, "valueReferences");
+            };
+            let arrays = match float64_counts(h, F, vr, nvalues) {
+                Ok(a) => a,
+                Err(s) => return s,
+            };
+            let Some(v) = slice(values, nvalues) else {
+                return null_error(&mut h.inst, F, "values");
+            };
+            if arrays {
+                return set_float64_each(h, vr, v);
+            }
+            set_chunked::<f64, f64>(h, F, Fmi3Type::Float64, vr, v, Instance::set_real, Some)
+        })
+    }
+}
+
+/// `fmi3GetString`: the strings stay valid until the next `fmi3GetString` of the instance.
+#[unsafe(export_name = "fmi3GetString")]
+pub unsafe extern "C" fn fmi3_get_string(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *mut *const c_char,
+    nvalues: usize,
+) -> Fmi3Status {
+    const F: &str = "fmi3GetString";
+    unsafe {
+        with(c, F, |h| {
+            if let Err(s) = counts(&mut h.inst, F, nvr, nvalues) {
+                return s;
+            }
+            let (Some(vr), Some(out)) = (slice(vr, nvr), slice_mut(values, nvalues)) else {
+                return null_error(&mut h.inst, F, "valueReferences or values");
+            };
+            let mut vr2 = Vec::with_capacity(vr.len());
+            for &v in vr {
+                match variable(Fmi3Type::String, v) {
+                    Ok(var) => vr2.push(var.vr),
+                    Err(why) => return error(&mut h.inst, F, &why),
+                }
+            }
+            match h.inst.get_string(&vr2) {
+                Ok(strings) => {
+                    for (o, s) in out.iter_mut().zip(strings) {
+                        *o = s.as_ptr();
+                    }
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+/// `fmi3SetString`: NULL, non-UTF-8 and overlong values are refused by the core.
+#[unsafe(export_name = "fmi3SetString")]
+pub unsafe extern "C" fn fmi3_set_string(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *const *const c_char,
+    nvalues: usize,
+) -> Fmi3Status {
+    const F: &str = "fmi3SetString";
+    unsafe {
+        with(c, F, |h| {
+            if let Err(s) = counts(&mut h.inst, F, nvr, nvalues) {
+                return s;
+            }
+            let (Some(vr), Some(ptrs)) = (slice(vr, nvr), slice(values, nvalues)) else {
+                return null_error(&mut h.inst, F, "valueReferences or values");
+            };
+            let mut vr2 = Vec::with_capacity(vr.len());
+            for &v in vr {
+                match variable(Fmi3Type::String, v) {
+                    Ok(var) => vr2.push(var.vr),
+                    Err(why) => return error(&mut h.inst, F, &why),
+                }
+            }
+            let values: Vec<Option<&[u8]>> = ptrs.iter().map(|&p| bytes(p)).collect();
+            h.inst.set_string(&vr2, &values)
+        })
+    }
+}
+
 getter!(
     "fmi3GetInt32",
     fmi3_get_int32,
@@ -664,15 +890,6 @@ getter!(
     i32,
     Instance::get_boolean,
     |x| u8::from(x != 0)
-);
-setter!(
-    "fmi3SetFloat64",
-    fmi3_set_float64,
-    f64,
-    Fmi3Type::Float64,
-    f64,
-    Instance::set_real,
-    Some
 );
 setter!(
     "fmi3SetInt32",
@@ -746,7 +963,6 @@ no_variables! {
     "fmi3GetUInt16" fmi3_get_uint16 *mut u16, "UInt16";
     "fmi3GetUInt32" fmi3_get_uint32 *mut u32, "UInt32";
     "fmi3GetUInt64" fmi3_get_uint64 *mut u64, "UInt64";
-    "fmi3GetString" fmi3_get_string *mut *const c_char, "String";
     "fmi3SetFloat32" fmi3_set_float32 *const f32, "Float32";
     "fmi3SetInt8" fmi3_set_int8 *const i8, "Int8";
     "fmi3SetUInt8" fmi3_set_uint8 *const u8, "UInt8";
@@ -754,7 +970,6 @@ no_variables! {
     "fmi3SetUInt16" fmi3_set_uint16 *const u16, "UInt16";
     "fmi3SetUInt32" fmi3_set_uint32 *const u32, "UInt32";
     "fmi3SetUInt64" fmi3_set_uint64 *const u64, "UInt64";
-    "fmi3SetString" fmi3_set_string *const *const c_char, "String";
 }
 
 #[unsafe(export_name = "fmi3GetBinary")]

@@ -13,6 +13,8 @@ const RENAMES: &[(&str, &str)] = &[
     ("fmi2SetReal", "fmi3SetFloat64"),
     ("fmi2GetInteger", "fmi3GetInt32/fmi3GetInt64"),
     ("fmi2SetInteger", "fmi3SetInt32/fmi3SetInt64"),
+    ("fmi2GetString", "fmi3GetString"),
+    ("fmi2SetString", "fmi3SetString"),
     ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
     ("FMUstate", "FMUState"),
     ("fmi2", "fmi3"),
@@ -41,7 +43,8 @@ pub enum Fmi3Type {
     Int32,
     Int64,
     Boolean,
-    /// Float32, (U)Int8/16, UInt32/64, String, Binary, Clock: this FMU has none.
+    String,
+    /// Float32, (U)Int8/16, UInt32/64, Binary, Clock: this FMU has none.
     Other(&'static str),
 }
 
@@ -52,6 +55,7 @@ impl Fmi3Type {
             Fmi3Type::Int32 => "Int32",
             Fmi3Type::Int64 => "Int64 (Enumeration)",
             Fmi3Type::Boolean => "Boolean",
+            Fmi3Type::String => "String",
             Fmi3Type::Other(n) => n,
         }
     }
@@ -62,6 +66,7 @@ impl Fmi3Type {
                 | (Fmi3Type::Int32, Kind::Integer)
                 | (Fmi3Type::Int64, Kind::Enumeration)
                 | (Fmi3Type::Boolean, Kind::Boolean)
+                | (Fmi3Type::String, Kind::String)
         )
     }
 }

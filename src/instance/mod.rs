@@ -9,6 +9,7 @@
 //! which applies the one escalation rule: a call that returns `Error` puts the instance in
 //! the error state, `Fatal` in the fatal state.
 
+pub mod preview_file;
 pub mod snapshot;
 pub mod state;
 pub mod values;
@@ -19,7 +20,10 @@ use nalgebra::Vector3;
 use snapshot::SavedState;
 use state::{Call, ModelState, allowed};
 use std::collections::BTreeMap;
-pub use values::Values;
+use std::ffi::CString;
+use std::path::PathBuf;
+use std::sync::Arc;
+pub use values::{MAX_STRING_BYTES, Values};
 
 /// `fmi2Status`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -79,6 +83,17 @@ pub struct Instance {
     /// leaves them (and the pipeline their computation) until `fmi2GetReal` asks for one, a
     /// state is captured or the values are copied for a retune.
     perception_pending: bool,
+    /// The local folder of the FMU's resources, if the importer gave a usable one
+    /// (relative `mpc.preview.file` paths are read from it).
+    resources: Option<PathBuf>,
+    /// Whether the FMI 3.0 skin drives this instance (the array input exists only there).
+    fmi3: bool,
+    /// The preview read from `mpc.preview.file` at initialisation, in force in the pipeline
+    /// (kept for FMU states: a serialised state carries it, so it restores without the file).
+    preview: Option<Arc<preview_file::Table>>,
+    /// The String values of the last `fmi2GetString`, NUL-terminated: valid for the
+    /// importer until the next call (FMI 2.0 §2.1.7, FMI 3.0 §2.2.6.1).
+    strings_out: Vec<CString>,
 }
 
 /// The value references of the `perception.*` outputs: one contiguous range (a test
@@ -155,7 +170,23 @@ impl Instance {
             time: 0.0,
             applied: None,
             states: BTreeMap::new(),
+            resources: None,
+            fmi3: false,
+            preview: None,
+            strings_out: Vec::new(),
         })
+    }
+
+    /// The FMU's resources folder (from `fmuResourceLocation` / `resourcePath`), for
+    /// relative `mpc.preview.file` paths.
+    pub fn set_resources(&mut self, folder: Option<PathBuf>) {
+        self.resources = folder;
+    }
+
+    /// Marks the instance as driven by the FMI 3.0 skin (which has the array input
+    /// `mpc.preview.vehicle`).
+    pub fn set_fmi3(&mut self) {
+        self.fmi3 = true;
     }
 
     /// The instance name given to `fmi2Instantiate`.
@@ -285,19 +316,87 @@ impl Instance {
         match Pipeline::new(&self.values) {
             Ok(mut p) => {
                 p.initialise(&self.inputs());
+                let warning = match self.load_preview(&mut p) {
+                    Ok(w) => w,
+                    Err(e) => {
+                        let msg = format!("fmi2ExitInitializationMode: {e}");
+                        return self.fail(&msg);
+                    }
+                };
                 self.pipeline = Some(p);
                 self.publish();
                 self.applied = None;
                 self.state = ModelState::StepComplete;
                 let msg = format!("initialised: {}", self.enumerations_in_effect().join(", "));
                 self.log(Status::Ok, "logEvents", &msg);
-                Status::Ok
+                match warning {
+                    Some(w) => {
+                        let msg = format!("fmi2ExitInitializationMode: {w}");
+                        self.log(Status::Warning, "logStatusWarning", &msg);
+                        Status::Warning
+                    }
+                    None => Status::Ok,
+                }
             }
             Err(e) => {
                 let msg = format!("fmi2ExitInitializationMode: {e}");
                 self.fail(&msg)
             }
         }
+    }
+
+    /// The preview parameters at initialisation (docs/interface.md#preview): reads
+    /// `mpc.preview.file` into the pipeline, or checks that `mpc.preview.useArray` can be
+    /// honoured. `Ok(Some(warning))` when they are set but the algorithm does not use them;
+    /// `Err` names the parameter and why.
+    fn load_preview(&mut self, p: &mut Pipeline) -> Result<Option<String>, String> {
+        use crate::params::ParamSource;
+        use vars::names::{MPC_PREVIEW_FILE as FILE, MPC_PREVIEW_USE_ARRAY as USE_ARRAY};
+        self.preview = None;
+        let file = self.values.string[vars::string::MPC_PREVIEW_FILE as usize].clone();
+        let use_array = self.values.boolean[vars::boolean::MPC_PREVIEW_USE_ARRAY as usize];
+        if use_array && !self.fmi3 {
+            return Err(format!(
+                "{USE_ARRAY} = true refused: the array input mpc.preview.vehicle exists in FMI 3.0 only (in FMI 2.0, give the preview as {FILE})"
+            ));
+        }
+        if use_array && !file.is_empty() {
+            return Err(format!(
+                "{USE_ARRAY} = true and {FILE} = {file:?} refused: give the preview one way, the array input or the file"
+            ));
+        }
+        if self.values.integer(vars::names::ALGORITHM) != vars::enums::algorithm::MPC {
+            return Ok(if use_array {
+                Some(format!(
+                    "{USE_ARRAY} is only used by algorithm = mpc; it is ignored"
+                ))
+            } else if !file.is_empty() {
+                Some(format!(
+                    "{FILE} is only used by algorithm = mpc; the file {file:?} is not read"
+                ))
+            } else {
+                None
+            });
+        }
+        if file.is_empty() {
+            return Ok(None);
+        }
+        let at = |e: String| format!("{FILE} = {file:?}: {e}");
+        let path = preview_file::resolve(&file, self.resources.as_deref()).map_err(at)?;
+        let table = preview_file::read(&path).map_err(at)?;
+        p.set_preview(&table.rows())
+            .map_err(|e| at(e.to_string()))?;
+        let msg = format!(
+            "preview: {} rows of {} inputs from {}, t = {} .. {} s",
+            table.time.len(),
+            table.columns.len(),
+            path.display(),
+            table.time[0],
+            table.time[table.time.len() - 1]
+        );
+        self.log(Status::Ok, "logEvents", &msg);
+        self.preview = Some(Arc::new(table));
+        Ok(None)
     }
 
     /// Each Enumeration parameter as it takes effect, `name = item (value)`, with the alias
@@ -339,6 +438,7 @@ impl Instance {
         }
         self.values = Values::defaults();
         self.pipeline = None;
+        self.preview = None;
         self.perception_pending = false;
         self.start_time = 0.0;
         self.stop_time = None;
@@ -393,20 +493,18 @@ impl Instance {
         })
     }
 
-    /// `fmi2GetString`: this FMU has no String variables, so any value reference is unknown.
-    pub fn get_string(&mut self, vrs: &[u32]) -> Status {
-        if let Err(s) = self.begin(Call::Get, "fmi2GetString") {
-            return s;
+    /// `fmi2GetString`: the values as NUL-terminated strings, which stay valid until the
+    /// next `get_string` (the skins hand out their addresses).
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Status> {
+        self.begin(Call::Get, "fmi2GetString")?;
+        self.strings_out.clear();
+        for &vr in vrs {
+            self.check_vr("fmi2GetString", Slot::String, vr)?;
+            // Set values never hold a NUL (they come from C strings), nor do start values.
+            let c = CString::new(self.values.string[vr as usize].as_str()).unwrap_or_default();
+            self.strings_out.push(c);
         }
-        match vrs.first() {
-            None => Status::Ok,
-            Some(vr) => {
-                let msg = format!(
-                    "fmi2GetString: unknown value reference {vr}: this FMU has no String variables"
-                );
-                self.fail(&msg)
-            }
-        }
+        Ok(&self.strings_out)
     }
 
     fn get<T: Copy>(
@@ -568,18 +666,99 @@ impl Instance {
         Status::Ok
     }
 
-    /// `fmi2SetString`: no String variables.
-    pub fn set_string(&mut self, vrs: &[u32]) -> Status {
-        if let Err(s) = self.begin(Call::Set, "fmi2SetString") {
+    /// `fmi2SetString`. Each value is the bytes of a C string without its NUL, or `None`
+    /// for a NULL pointer; NULL, text that is not UTF-8 or longer than [`MAX_STRING_BYTES`]
+    /// is refused (`fmi2Error`, naming the variable). Values before the refused one are set.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&[u8]>]) -> Status {
+        const F: &str = "fmi2SetString";
+        if let Err(s) = self.begin(Call::Set, F) {
             return s;
         }
-        match vrs.first() {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = match self.check_vr(F, Slot::String, vr) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(why) = self.settable(var) {
+                let msg = format!("{F}: {} cannot be set now: {why}", var.name);
+                return self.fail(&msg);
+            }
+            let text = match x.map(std::str::from_utf8) {
+                None => Err("the value is NULL".to_string()),
+                Some(Err(e)) => Err(format!(
+                    "the value is not UTF-8 (byte {} is not)",
+                    e.valid_up_to()
+                )),
+                Some(Ok(t)) if t.len() > MAX_STRING_BYTES => Err(format!(
+                    "the value has {} bytes, more than the {MAX_STRING_BYTES} a String may have",
+                    t.len()
+                )),
+                Some(Ok(t)) => Ok(t),
+            };
+            match text {
+                Ok(t) => {
+                    self.note_parameter_change(var);
+                    let v = &mut self.values.string[vr as usize];
+                    v.clear();
+                    v.push_str(t);
+                }
+                Err(why) => {
+                    let msg = format!("{F}: {} refused: {why}", var.name);
+                    return self.fail(&msg);
+                }
+            }
+        }
+        Status::Ok
+    }
+
+    /// The FMI 3.0 array `var` (an FMI 3.0-only variable) read into `out`, one value per
+    /// element, row-major (FMI 3.0 §2.2.6.3).
+    pub fn get_array(&mut self, var: &vars::Variable, out: &mut [f64]) -> Status {
+        if let Err(s) = self.begin(Call::Get, "fmi3GetFloat64") {
+            return s;
+        }
+        let at = var.vr as usize;
+        out.copy_from_slice(&self.values.array[at..at + out.len()]);
+        Status::Ok
+    }
+
+    /// Sets the FMI 3.0 array `var` from `values` (every element, row-major). A non-finite
+    /// element is refused as a scalar input is: it keeps its last good value, and the call
+    /// returns a warning naming the element (`name[row,column]`, 1-based).
+    pub fn set_array(&mut self, var: &vars::Variable, values: &[f64]) -> Status {
+        const F: &str = "fmi3SetFloat64";
+        if let Err(s) = self.begin(Call::Set, F) {
+            return s;
+        }
+        if let Err(why) = self.settable(var) {
+            let msg = format!("{F}: {} cannot be set now: {why}", var.name);
+            return self.fail(&msg);
+        }
+        let at = var.vr as usize;
+        let cols = var.dimensions.last().copied().unwrap_or(1).max(1);
+        let mut refused = None;
+        for (k, (slot, &x)) in self.values.array[at..at + values.len()]
+            .iter_mut()
+            .zip(values)
+            .enumerate()
+        {
+            if x.is_finite() && x >= var.min && x <= var.max {
+                *slot = x;
+            } else if refused.is_none() {
+                refused = Some((k, x));
+            }
+        }
+        match refused {
             None => Status::Ok,
-            Some(vr) => {
+            Some((k, x)) => {
                 let msg = format!(
-                    "fmi2SetString: unknown value reference {vr}: this FMU has no String variables"
+                    "{F}: {}[{},{}] = {x} refused: every element must be finite; the refused elements keep their last good values",
+                    var.name,
+                    k / cols + 1,
+                    k % cols + 1
                 );
-                self.fail(&msg)
+                self.log(Status::Warning, "logStatusWarning", &msg);
+                Status::Warning
             }
         }
     }
@@ -639,7 +818,10 @@ impl Instance {
             let msg = format!("fmi2DoStep: retuning failed: {e}");
             return self.fail(&msg);
         }
-        pipeline.advance(&inputs, h);
+        // mpc.preview.useArray is fixed: as set at initialisation (refused there in FMI 2.0).
+        let array = self.values.boolean[vars::boolean::MPC_PREVIEW_USE_ARRAY as usize]
+            .then_some(&self.values.array[..]);
+        pipeline.advance_at(&inputs, h, t, array);
         self.publish_motion();
         self.time = t + h;
         Status::Ok
@@ -647,47 +829,12 @@ impl Instance {
 
     /// The vehicle inputs as they stand in the values.
     fn inputs(&self) -> Inputs {
-        let r = &self.values.real;
-        let g = |vr: u32| r[vr as usize];
-        use vars::real as R;
-        Inputs {
-            acceleration: Vector3::new(
-                g(R::VEHICLE_ACCELERATION_X),
-                g(R::VEHICLE_ACCELERATION_Y),
-                g(R::VEHICLE_ACCELERATION_Z),
-            ),
-            angular_velocity: Vector3::new(
-                g(R::VEHICLE_ANGULAR_VELOCITY_X),
-                g(R::VEHICLE_ANGULAR_VELOCITY_Y),
-                g(R::VEHICLE_ANGULAR_VELOCITY_Z),
-            ),
-            roll: g(R::VEHICLE_ATTITUDE_ROLL),
-            pitch: g(R::VEHICLE_ATTITUDE_PITCH),
-            vehicle: crate::vehicle::OtherInputs {
-                velocity: Vector3::new(
-                    g(R::VEHICLE_VELOCITY_X),
-                    g(R::VEHICLE_VELOCITY_Y),
-                    g(R::VEHICLE_VELOCITY_Z),
-                ),
-                yaw: g(R::VEHICLE_ATTITUDE_YAW),
-                quaternion: [
-                    g(R::VEHICLE_ATTITUDE_QUATERNION_W),
-                    g(R::VEHICLE_ATTITUDE_QUATERNION_X),
-                    g(R::VEHICLE_ATTITUDE_QUATERNION_Y),
-                    g(R::VEHICLE_ATTITUDE_QUATERNION_Z),
-                ],
-                euler_rates: Vector3::new(
-                    g(R::VEHICLE_EULER_RATE_ROLL),
-                    g(R::VEHICLE_EULER_RATE_PITCH),
-                    g(R::VEHICLE_EULER_RATE_YAW),
-                ),
-                angular_acceleration: Vector3::new(
-                    g(R::VEHICLE_ANGULAR_ACCELERATION_X),
-                    g(R::VEHICLE_ANGULAR_ACCELERATION_Y),
-                    g(R::VEHICLE_ANGULAR_ACCELERATION_Z),
-                ),
-            },
-        }
+        inputs_of(&self.values)
+    }
+
+    /// The preview in force (read from `mpc.preview.file`), if any.
+    pub fn preview(&self) -> Option<&preview_file::Table> {
+        self.preview.as_deref()
     }
 
     /// Writes the pipeline's outputs, converted to the user's frame, into the values.
@@ -842,6 +989,7 @@ impl Instance {
             start_time: self.start_time,
             stop_time: self.stop_time,
             time: self.time,
+            preview: self.preview.clone().filter(|_| stepping),
         }
     }
 
@@ -906,6 +1054,7 @@ impl Instance {
         self.start_time = saved.start_time;
         self.stop_time = saved.stop_time;
         self.time = saved.time;
+        self.preview.clone_from(&saved.preview);
         self.log(Status::Ok, "logEvents", "FMU state restored");
         Status::Ok
     }
@@ -1013,6 +1162,51 @@ impl Instance {
         }
         let msg = format!("{fname}: not supported: {why}");
         self.fail(&msg)
+    }
+}
+
+/// The vehicle inputs as they stand in `values`.
+pub(crate) fn inputs_of(values: &Values) -> Inputs {
+    let r = &values.real;
+    let g = |vr: u32| r[vr as usize];
+    use vars::real as R;
+    Inputs {
+        acceleration: Vector3::new(
+            g(R::VEHICLE_ACCELERATION_X),
+            g(R::VEHICLE_ACCELERATION_Y),
+            g(R::VEHICLE_ACCELERATION_Z),
+        ),
+        angular_velocity: Vector3::new(
+            g(R::VEHICLE_ANGULAR_VELOCITY_X),
+            g(R::VEHICLE_ANGULAR_VELOCITY_Y),
+            g(R::VEHICLE_ANGULAR_VELOCITY_Z),
+        ),
+        roll: g(R::VEHICLE_ATTITUDE_ROLL),
+        pitch: g(R::VEHICLE_ATTITUDE_PITCH),
+        vehicle: crate::vehicle::OtherInputs {
+            velocity: Vector3::new(
+                g(R::VEHICLE_VELOCITY_X),
+                g(R::VEHICLE_VELOCITY_Y),
+                g(R::VEHICLE_VELOCITY_Z),
+            ),
+            yaw: g(R::VEHICLE_ATTITUDE_YAW),
+            quaternion: [
+                g(R::VEHICLE_ATTITUDE_QUATERNION_W),
+                g(R::VEHICLE_ATTITUDE_QUATERNION_X),
+                g(R::VEHICLE_ATTITUDE_QUATERNION_Y),
+                g(R::VEHICLE_ATTITUDE_QUATERNION_Z),
+            ],
+            euler_rates: Vector3::new(
+                g(R::VEHICLE_EULER_RATE_ROLL),
+                g(R::VEHICLE_EULER_RATE_PITCH),
+                g(R::VEHICLE_EULER_RATE_YAW),
+            ),
+            angular_acceleration: Vector3::new(
+                g(R::VEHICLE_ANGULAR_ACCELERATION_X),
+                g(R::VEHICLE_ANGULAR_ACCELERATION_Y),
+                g(R::VEHICLE_ANGULAR_ACCELERATION_Z),
+            ),
+        },
     }
 }
 

@@ -6,9 +6,10 @@
 //! state in which it is used again). Logging settings and the instance name are the
 //! importer's, not the simulation's, and are not part of it.
 //!
-//! # Serialised format, version 2
+//! # Serialised format, version 3
 //!
-//! (Version 1 had an FNV-1a hash of the GUID where version 2 has the GUID's first 64 bits.)
+//! (Version 1 had an FNV-1a hash of the GUID where version 2 has the GUID's first 64 bits;
+//! version 3 adds the String values, the FMI 3.0 array elements and the preview.)
 //!
 //! Explicit and little-endian throughout:
 //!
@@ -21,33 +22,42 @@
 //! | 28 | n | payload |
 //! | 28 + n | 4 | CRC-32 (IEEE 802.3, as zlib) of bytes 0 .. 28 + n |
 //!
-//! The payload: the numbers of Real, Integer and Boolean variables (3 × `u32`); the model
-//! state (`u8`: 1 instantiated, 2 initializationMode, 3 stepComplete, 4 stepFailed,
-//! 5 stepCanceled, 6 terminated, 7 error); flags (`u8`: 1 stopTime defined, 2 retune
-//! pending, 4 pipeline follows); startTime, stopTime (0 if undefined) and time (3 × `f64`);
-//! the values (`f64` per Real, `i32` per Integer, `u8` 0/1 per Boolean); with a pending
-//! retune, the parameter values in effect before it (the same layout again); with the
-//! pipeline, its dynamic state as [`crate::snapshot`] visits it (`f64`, `u8` 0/1 for a bool,
-//! `u32`).
+//! The payload: the numbers of Real, Integer, Boolean and String variables and of array
+//! elements (5 × `u32`); the model state (`u8`: 1 instantiated, 2 initializationMode,
+//! 3 stepComplete, 4 stepFailed, 5 stepCanceled, 6 terminated, 7 error); flags (`u8`:
+//! 1 stopTime defined, 2 retune pending, 4 pipeline follows, 8 preview follows); startTime,
+//! stopTime (0 if undefined) and time (3 × `f64`); the values (`f64` per Real, `i32` per
+//! Integer, `u8` 0/1 per Boolean, per String its length in bytes `u32` and its UTF-8 bytes,
+//! `f64` per array element); with a pending retune, the parameter values in effect before it
+//! (the same layout again); with the preview (read from `mpc.preview.file` at
+//! initialisation; carried here so that a state restores without the file), its number of
+//! columns `u32`, their FMI 2.0 value references (`u32` each), its number of rows `u64`, the
+//! times and the values row by row (`f64`); with the pipeline, its dynamic state as
+//! [`crate::snapshot`] visits it (`f64`, `u8` 0/1 for a bool, `u32`).
 //!
 //! Deserialising checks, in order: the size, magic, version, GUID hash, length and checksum;
 //! then the payload as `fmi2Set*` would check the values (finite and within [min, max] for
 //! inputs and parameters), and the combination of state and flags; every state has exactly
 //! one encoding (an undefined stopTime is +0, a Boolean 0 or 1), so `encode(decode(b)) == b`. The pipeline is rebuilt
 //! from the parameter values in effect (`Pipeline::new`), then its dynamic state is
-//! overwritten from the payload, which must be consumed exactly. Any failure is a message
+//! overwritten from the payload, which must be consumed exactly; a preview is checked as the
+//! file was and given to the rebuilt pipeline (`Pipeline::set_preview`) before that. Any failure is a message
 //! for the log and `fmi2Error`; nothing is ever read outside the given bytes.
 
+use super::preview_file::Table;
 use super::state::ModelState;
-use super::values::Values;
+use super::values::{MAX_STRING_BYTES, Values};
 use crate::pipeline::Pipeline;
 use crate::snapshot::{StateVisitor, VisitState};
-use crate::variables::{self as vars, Causality, Kind, N_BOOLEAN, N_INTEGER, N_REAL, Slot};
+use crate::variables::{
+    self as vars, Causality, Kind, N_ARRAY_ELEMENTS, N_BOOLEAN, N_INTEGER, N_REAL, N_STRING, Slot,
+};
+use std::sync::Arc;
 
 /// `MCueFMUs`.
 pub const MAGIC: [u8; 8] = *b"MCueFMUs";
 /// The format version this build writes and reads.
-pub const VERSION: u32 = 2;
+pub const VERSION: u32 = 3;
 /// Magic, version, GUID hash, length.
 pub const HEADER: usize = 28;
 /// The CRC-32.
@@ -56,6 +66,7 @@ pub const TRAILER: usize = 4;
 const STOP_DEFINED: u8 = 1;
 const RETUNE_PENDING: u8 = 2;
 const HAS_PIPELINE: u8 = 4;
+const HAS_PREVIEW: u8 = 8;
 
 /// A copy of the dynamic state of an instance (an `fmi2FMUstate`).
 #[derive(Clone, Debug)]
@@ -69,6 +80,8 @@ pub struct SavedState {
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub time: f64,
+    /// The preview in force (only with the pipeline).
+    pub preview: Option<Arc<Table>>,
 }
 
 /// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320), as zlib's `crc32` (crc32fast).
@@ -133,6 +146,25 @@ impl Writer {
         for &x in &v.boolean {
             self.0.push(u8::from(x));
         }
+        for x in &v.string {
+            self.0.extend_from_slice(&(x.len() as u32).to_le_bytes());
+            self.0.extend_from_slice(x.as_bytes());
+        }
+        for x in &v.array {
+            self.0.extend_from_slice(&x.to_le_bytes());
+        }
+    }
+    fn preview(&mut self, t: &Table) {
+        self.0
+            .extend_from_slice(&(t.columns.len() as u32).to_le_bytes());
+        for vr in &t.columns {
+            self.0.extend_from_slice(&vr.to_le_bytes());
+        }
+        self.0
+            .extend_from_slice(&(t.time.len() as u64).to_le_bytes());
+        for x in t.time.iter().chain(&t.data) {
+            self.0.extend_from_slice(&x.to_le_bytes());
+        }
     }
 }
 
@@ -156,7 +188,7 @@ pub fn encode(s: &mut SavedState) -> Vec<u8> {
     w.0.extend_from_slice(&VERSION.to_le_bytes());
     w.0.extend_from_slice(&guid_hash().to_le_bytes());
     w.0.extend_from_slice(&0u64.to_le_bytes()); // length, patched below
-    for n in [N_REAL, N_INTEGER, N_BOOLEAN] {
+    for n in [N_REAL, N_INTEGER, N_BOOLEAN, N_STRING, N_ARRAY_ELEMENTS] {
         w.0.extend_from_slice(&(n as u32).to_le_bytes());
     }
     w.0.push(state_code(s.model_state));
@@ -170,6 +202,9 @@ pub fn encode(s: &mut SavedState) -> Vec<u8> {
     if s.pipeline.is_some() {
         flags |= HAS_PIPELINE;
     }
+    if s.preview.is_some() {
+        flags |= HAS_PREVIEW;
+    }
     w.0.push(flags);
     for t in [s.start_time, s.stop_time.unwrap_or(0.0), s.time] {
         w.0.extend_from_slice(&t.to_le_bytes());
@@ -177,6 +212,9 @@ pub fn encode(s: &mut SavedState) -> Vec<u8> {
     w.values(&s.values);
     if let Some(a) = &s.applied {
         w.values(a);
+    }
+    if let Some(t) = &s.preview {
+        w.preview(t);
     }
     if let Some(p) = s.pipeline.as_mut() {
         p.visit_state(&mut w);
@@ -226,6 +264,53 @@ impl<'a> Reader<'a> {
     fn f64(&mut self) -> Option<f64> {
         self.array().map(f64::from_le_bytes)
     }
+    fn u64(&mut self) -> Option<u64> {
+        self.array().map(u64::from_le_bytes)
+    }
+    fn left(&self) -> usize {
+        self.data.len().saturating_sub(self.pos)
+    }
+    /// A preview table, checked as the file was.
+    fn preview(&mut self) -> Option<Table> {
+        let n = self.u32()? as usize;
+        if n.saturating_mul(4) > self.left() {
+            self.fail(format!(
+                "the preview announces {n} columns, more than the payload holds"
+            ));
+            return None;
+        }
+        let mut columns = Vec::with_capacity(n);
+        for _ in 0..n {
+            columns.push(self.u32()?);
+        }
+        let rows = self.u64()?;
+        let values = rows.saturating_mul(n as u64 + 1);
+        if values.saturating_mul(8) > self.left() as u64 {
+            self.fail(format!(
+                "the preview announces {rows} rows, more than the payload holds"
+            ));
+            return None;
+        }
+        let rows = rows as usize;
+        let mut time = Vec::with_capacity(rows);
+        for _ in 0..rows {
+            time.push(self.f64()?);
+        }
+        let mut data = Vec::with_capacity(rows * n);
+        for _ in 0..rows * n {
+            data.push(self.f64()?);
+        }
+        let t = Table {
+            columns,
+            time,
+            data,
+        };
+        if let Err(e) = t.check() {
+            self.fail(e);
+            return None;
+        }
+        Some(t)
+    }
     fn fail(&mut self, msg: String) {
         if self.error.is_none() {
             self.error = Some(msg);
@@ -253,6 +338,29 @@ impl<'a> Reader<'a> {
         }
         for x in v.boolean.iter_mut() {
             *x = self.flag(what)?;
+        }
+        for x in v.string.iter_mut() {
+            let n = self.u32()? as usize;
+            if n > MAX_STRING_BYTES {
+                self.fail(format!(
+                    "{what}: a String of {n} bytes, more than {MAX_STRING_BYTES}"
+                ));
+                return None;
+            }
+            match std::str::from_utf8(self.take(n)?) {
+                Ok(t) if !t.contains('\0') => *x = t.to_string(),
+                _ => {
+                    self.fail(format!("{what}: a String is not UTF-8 without NUL"));
+                    return None;
+                }
+            }
+        }
+        for x in v.array.iter_mut() {
+            *x = self.f64()?;
+            if !x.is_finite() {
+                self.fail(format!("{what}: an array element is {x}, not finite"));
+                return None;
+            }
         }
         for var in vars::VARIABLES.iter() {
             if var.causality == Causality::Output {
@@ -355,11 +463,11 @@ pub fn decode(bytes: &[u8]) -> Result<SavedState, String> {
 }
 
 fn payload(r: &mut Reader) -> Option<SavedState> {
-    let counts = [r.u32()?, r.u32()?, r.u32()?];
-    if counts != [N_REAL as u32, N_INTEGER as u32, N_BOOLEAN as u32] {
+    let counts = [r.u32()?, r.u32()?, r.u32()?, r.u32()?, r.u32()?];
+    let ours = [N_REAL, N_INTEGER, N_BOOLEAN, N_STRING, N_ARRAY_ELEMENTS].map(|n| n as u32);
+    if counts != ours {
         r.fail(format!(
-            "the state has {counts:?} Real, Integer and Boolean variables; this FMU has {:?}",
-            [N_REAL, N_INTEGER, N_BOOLEAN]
+            "the state has {counts:?} Real, Integer, Boolean and String variables and array elements; this FMU has {ours:?}"
         ));
         return None;
     }
@@ -369,13 +477,13 @@ fn payload(r: &mut Reader) -> Option<SavedState> {
         return None;
     };
     let flags = r.u8()?;
-    if flags & !(STOP_DEFINED | RETUNE_PENDING | HAS_PIPELINE) != 0 {
+    if flags & !(STOP_DEFINED | RETUNE_PENDING | HAS_PIPELINE | HAS_PREVIEW) != 0 {
         r.fail(format!("unknown flags {flags:#04x}"));
         return None;
     }
     let has_pipeline = flags & HAS_PIPELINE != 0;
     if has_pipeline != (model_state == ModelState::StepComplete)
-        || (flags & RETUNE_PENDING != 0 && !has_pipeline)
+        || (flags & (RETUNE_PENDING | HAS_PREVIEW) != 0 && !has_pipeline)
     {
         r.fail(format!(
             "flags {flags:#04x} do not fit the model state {model_state:?}"
@@ -404,9 +512,20 @@ fn payload(r: &mut Reader) -> Option<SavedState> {
     } else {
         None
     };
+    let preview = if flags & HAS_PREVIEW != 0 {
+        Some(Arc::new(r.preview()?))
+    } else {
+        None
+    };
     let pipeline = if has_pipeline {
         match Pipeline::new(applied.as_ref().unwrap_or(&values)) {
             Ok(mut p) => {
+                if let Some(t) = &preview
+                    && let Err(e) = p.set_preview(&t.rows())
+                {
+                    r.fail(format!("the preview of the state is refused: {e}"));
+                    return None;
+                }
                 p.visit_state(r);
                 Some(p)
             }
@@ -426,6 +545,7 @@ fn payload(r: &mut Reader) -> Option<SavedState> {
         start_time,
         stop_time,
         time,
+        preview,
     })
 }
 
@@ -687,12 +807,12 @@ mod tests {
         drive(&mut i, 0, 10, 0.01);
         let b = blob(&mut i);
         let p = HEADER; // payload start
-        let state = p + 12;
+        let state = p + 20;
         let flags = state + 1;
         let values = flags + 1 + 24;
         type Corrupt<'a> = Box<dyn Fn(&mut Vec<u8>) + 'a>;
         let cases: Vec<(&str, Corrupt)> = vec![
-            ("Real, Integer and Boolean", Box::new(|c| c[p] ^= 1)),
+            ("Real, Integer, Boolean and String", Box::new(|c| c[p] ^= 1)),
             ("model state", Box::new(|c| c[state] = 0)),
             ("model state", Box::new(|c| c[state] = 8)),
             ("do not fit", Box::new(|c| c[state] = 6)),

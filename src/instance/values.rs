@@ -2,14 +2,24 @@
 //! (FMI 2.0, per-type) value reference; and the parameter source the pipeline is built from.
 
 use crate::params::ParamSource;
-use crate::variables::{self as vars, N_BOOLEAN, N_INTEGER, N_REAL, Slot};
+use crate::variables::{
+    self as vars, N_ARRAY_ELEMENTS, N_BOOLEAN, N_INTEGER, N_REAL, N_STRING, Slot,
+};
 
-/// The values of every variable, one array per base type, indexed by value reference.
+/// The longest String value accepted (bytes of UTF-8): a path, with room to spare
+/// (PATH_MAX is 4096 on Linux).
+pub const MAX_STRING_BYTES: usize = 4096;
+
+/// The values of every variable, one array per base type, indexed by value reference; the
+/// elements of the FMI 3.0-only arrays in one flat store (an array's `vr` is the offset of
+/// its first element).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Values {
     pub real: [f64; N_REAL],
     pub integer: [i32; N_INTEGER],
     pub boolean: [bool; N_BOOLEAN],
+    pub string: [String; N_STRING],
+    pub array: [f64; N_ARRAY_ELEMENTS],
 }
 
 impl Values {
@@ -19,6 +29,8 @@ impl Values {
             real: [0.0; N_REAL],
             integer: [0; N_INTEGER],
             boolean: [false; N_BOOLEAN],
+            string: std::array::from_fn(|_| String::new()),
+            array: [0.0; N_ARRAY_ELEMENTS],
         };
         for var in vars::VARIABLES.iter() {
             let start = if var.start.is_nan() { 0.0 } else { var.start };
@@ -26,6 +38,11 @@ impl Values {
                 Slot::Real => v.real[var.vr as usize] = start,
                 Slot::Integer => v.integer[var.vr as usize] = start as i32,
                 Slot::Boolean => v.boolean[var.vr as usize] = start != 0.0,
+                Slot::String => v.string[var.vr as usize] = var.start_str.to_string(),
+                Slot::Array => {
+                    let at = var.vr as usize;
+                    v.array[at..at + var.elements()].fill(start);
+                }
             }
         }
         v

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{8d29d83c-69e2-1c53-43c8-8a7cb27f8c7a}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{35956cea-fe2f-ca88-d824-f650c63e57cb}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -1351,6 +1351,14 @@
     <!-- 303 (70-mpc.xml) -->
     <ScalarVariable name="mpc.solver.tolerance" valueReference="275" description="Relative-and-absolute tolerance of the solver&apos;s primal and dual residuals (OSQP criterion) [source: our choice]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.001" min="0.00000000000001" max="1"/>
+    </ScalarVariable>
+    <!-- 304 (70-mpc.xml) -->
+    <ScalarVariable name="mpc.preview.file" valueReference="0" description="Preview of the vehicle&apos;s future motion for algorithm = mpc: a CSV file with a time column (s, simulation time, strictly increasing) and columns named like the vehicle.* inputs (missing ones take their start values); a relative path is relative to the FMU&apos;s resources folder; empty: no preview (docs/interface.md#preview) [source: issue 13; our choice: empty, no preview]" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 305 (70-mpc.xml) -->
+    <ScalarVariable name="mpc.preview.useArray" valueReference="8" description="FMI 3.0 only: take the preview from the array input mpc.preview.vehicle at every step instead of a file (true with a non-empty mpc.preview.file, or in FMI 2.0, is refused) [source: our choice: off]" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

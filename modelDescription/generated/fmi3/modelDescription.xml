@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MotionCueing" instantiationToken="{8d29d83c-69e2-1c53-43c8-8a7cb27f8c7a}" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" version="0.1.0" copyright="MotionCueing developers" license="MIT" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="MotionCueing" instantiationToken="{35956cea-fe2f-ca88-d824-f650c63e57cb}" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" version="0.1.0" copyright="MotionCueing developers" license="MIT" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -732,8 +732,19 @@
     <Float64 name="mpc.solver.rho" valueReference="301" description="ADMM step of the QP solver, for the normalised problem (unit mean cost curvature, constraints in units of their limits) [source: our choice (measured, docs/performance.md)]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.1" min="0.000001" max="1000000"/>
     <!-- 303 (70-mpc.xml) -->
     <Float64 name="mpc.solver.tolerance" valueReference="302" description="Relative-and-absolute tolerance of the solver&apos;s primal and dual residuals (OSQP criterion) [source: our choice]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.001" min="0.00000000000001" max="1"/>
+    <!-- 304 (70-mpc.xml) -->
+    <String name="mpc.preview.file" valueReference="303" description="Preview of the vehicle&apos;s future motion for algorithm = mpc: a CSV file with a time column (s, simulation time, strictly increasing) and columns named like the vehicle.* inputs (missing ones take their start values); a relative path is relative to the FMU&apos;s resources folder; empty: no preview (docs/interface.md#preview) [source: issue 13; our choice: empty, no preview]" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <!-- 305 (70-mpc.xml) -->
+    <Boolean name="mpc.preview.useArray" valueReference="304" description="FMI 3.0 only: take the preview from the array input mpc.preview.vehicle at every step instead of a file (true with a non-empty mpc.preview.file, or in FMI 2.0, is refused) [source: our choice: off]" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <!-- 306 (70-mpc.xml), FMI 3.0 only -->
+    <Float64 name="mpc.preview.vehicle" valueReference="305" description="FMI 3.0 only, with mpc.preview.useArray: the vehicle&apos;s future motion over the horizon, 51 rows (row k at the communication point + k mpc.horizon/50) of 8 columns vehicle.acceleration.x, .y, .z (m/s2), vehicle.angularVelocity.x, .y, .z (rad/s), vehicle.attitude.roll, .pitch (rad), row-major, in the user&apos;s frame (docs/interface.md#preview)" causality="input" variability="continuous" start="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0">
+      <Dimension start="51"/>
+      <Dimension start="8"/>
+    </Float64>
     <!-- the independent variable (FMI 3.0 only) -->
-    <Float64 name="time" valueReference="303" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="306" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="18" dependencies=""/>
