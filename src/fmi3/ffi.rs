@@ -1462,6 +1462,68 @@ pub(crate) mod tests {
     }
 
     #[test]
+    fn the_preview_array_counts_every_element_and_strings_round_trip() {
+        let c = instantiate(c"fmi3-array", GUID);
+        unsafe {
+            let a = vr3(vars::names::MPC_PREVIEW_VEHICLE);
+            let ax = vr3(vars::names::VEHICLE_ACCELERATION_X);
+            let n = vars::N_ARRAY_ELEMENTS;
+            let x: Vec<f64> = (0..n).map(|k| k as f64 - 100.0).collect();
+            // nValues = the 408 elements of the array and 1 for the scalar, in order.
+            let mut v = vec![3.0];
+            v.extend(&x);
+            assert_eq!(
+                fmi3_set_float64(c, [ax, a].as_ptr(), 2, v.as_ptr(), n + 1),
+                0
+            );
+            assert_eq!(
+                fmi3_set_float64(c, &a, 1, x.as_ptr(), n - 1),
+                3,
+                "one short"
+            );
+            let m = messages("nValues");
+            assert!(
+                m.iter().any(|m| m.contains("nValues = 407 but the 1 value references have 408 values")),
+                "{m:?}"
+            );
+            fmi3_reset(c);
+            assert_eq!(
+                fmi3_set_float64(c, [ax, a].as_ptr(), 2, v.as_ptr(), n + 1),
+                0
+            );
+            assert_eq!(fmi3_enter_initialization_mode(c, 0, 0.0, 0.0, 0, 0.0), 0);
+            let mut out = vec![0.0; n + 2];
+            assert_eq!(
+                fmi3_get_float64(
+                    c,
+                    [a, FMI3_TIME_VR, ax].as_ptr(),
+                    3,
+                    out.as_mut_ptr(),
+                    n + 2
+                ),
+                0
+            );
+            assert_eq!(&out[..n], &x[..]);
+            assert_eq!((out[n], out[n + 1]), (0.0, 3.0));
+            // The String parameter through fmi3GetString / fmi3SetString.
+            let s = vr3(vars::names::MPC_PREVIEW_FILE);
+            let text = c"/tmp/x.csv";
+            assert_eq!(fmi3_set_string(c, &s, 1, &text.as_ptr(), 1), 0);
+            let mut p: *const c_char = std::ptr::null();
+            assert_eq!(fmi3_get_string(c, &s, 1, &mut p, 1), 0);
+            assert_eq!(CStr::from_ptr(p), text);
+            let null: *const c_char = std::ptr::null();
+            assert_eq!(fmi3_set_string(c, &s, 1, &null, 1), 3);
+            assert!(
+                messages("mpc.preview.file refused: the value is NULL")
+                    .iter()
+                    .any(|m| m.starts_with("fmi3SetString:")),
+            );
+            fmi3_free_instance(c);
+        }
+    }
+
+    #[test]
     fn a_non_finite_input_is_refused_with_a_warning_naming_the_fmi3_function() {
         let c = instantiate(c"fmi3-nan", GUID);
         unsafe {

@@ -1581,6 +1581,250 @@ mod tests {
         assert!(peak.iter().all(|&p| p > 1e-3), "every axis moved: {peak:?}");
     }
 
+    /// A temporary folder of this test process, removed when dropped.
+    struct TempDir(PathBuf);
+    impl TempDir {
+        fn new(tag: &str) -> Self {
+            let d = std::env::temp_dir().join(format!("mc-preview-{tag}-{}", std::process::id()));
+            std::fs::create_dir_all(&d).unwrap();
+            TempDir(d)
+        }
+    }
+    impl Drop for TempDir {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+
+    const PREVIEW: &str =
+        "time,vehicle.acceleration.x,vehicle.attitude.pitch\n0,0,0\n1,2,0.05\n2,2,0.05\n";
+
+    /// An instance with `algorithm` and the preview parameters set, in initialisation mode.
+    fn with_preview(
+        algorithm: i32,
+        file: &str,
+        use_array: bool,
+        fmi3: bool,
+        resources: Option<PathBuf>,
+    ) -> (Instance, std::rc::Rc<std::cell::RefCell<Vec<String>>>) {
+        let (log, f) = logged();
+        let mut i = Instance::new("p", true, vars::GUID, false, f).unwrap();
+        if fmi3 {
+            i.set_fmi3();
+        }
+        i.set_resources(resources);
+        assert_eq!(
+            i.set_integer(&[vars::integer::ALGORITHM], &[algorithm]),
+            Status::Ok
+        );
+        let sv = vars::string::MPC_PREVIEW_FILE;
+        assert_eq!(i.set_string(&[sv], &[Some(file.as_bytes())]), Status::Ok);
+        let ua = vars::boolean::MPC_PREVIEW_USE_ARRAY;
+        assert_eq!(i.set_boolean(&[ua], &[i32::from(use_array)]), Status::Ok);
+        i.setup_experiment(None, 0.0, None);
+        i.enter_initialization_mode();
+        (i, log)
+    }
+
+    #[test]
+    fn strings_round_trip_and_bad_ones_are_refused_naming_the_variable() {
+        let (log, f) = logged();
+        let mut i = Instance::new("s", true, vars::GUID, false, f).unwrap();
+        let vr = vars::string::MPC_PREVIEW_FILE;
+        i.enter_initialization_mode();
+        assert_eq!(
+            i.get_string(&[vr]).unwrap()[0].to_str(),
+            Ok(""),
+            "the start"
+        );
+        assert_eq!(
+            i.set_string(&[vr], &[Some("/a b/é.csv".as_bytes())]),
+            Status::Ok
+        );
+        assert_eq!(
+            i.get_string(&[vr, vr]).unwrap()[1].to_str(),
+            Ok("/a b/é.csv")
+        );
+        let long = vec![b'a'; MAX_STRING_BYTES + 1];
+        for (value, want) in [
+            (None, "the value is NULL"),
+            (Some(&b"ab\xff"[..]), "not UTF-8 (byte 2"),
+            (Some(&long[..]), "4097 bytes, more than the 4096"),
+        ] {
+            assert_eq!(i.set_string(&[vr], &[value]), Status::Error, "{want}");
+            let last = log.borrow().last().unwrap().clone();
+            assert!(
+                last.contains("fmi2SetString: mpc.preview.file refused") && last.contains(want),
+                "{last}"
+            );
+            assert_eq!(i.reset(), Status::Ok);
+            i.enter_initialization_mode();
+        }
+        // The refused values left the start in place.
+        assert_eq!(i.get_string(&[vr]).unwrap()[0].to_str(), Ok(""));
+        assert_eq!(i.set_string(&[99], &[Some(&b"x"[..])]), Status::Error);
+        assert!(
+            log.borrow()
+                .last()
+                .unwrap()
+                .contains("unknown value reference 99 (String)")
+        );
+        i.reset();
+        i.enter_initialization_mode();
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        assert_eq!(i.set_string(&[vr], &[Some(&b"x.csv"[..])]), Status::Error);
+        assert!(log.borrow().last().unwrap().contains("fixed parameter"));
+    }
+
+    #[test]
+    fn the_preview_file_is_read_at_initialisation_absolute_or_in_the_resources() {
+        let dir = TempDir::new("read");
+        std::fs::write(dir.0.join("p.csv"), PREVIEW).unwrap();
+        let abs = dir.0.join("p.csv").to_string_lossy().into_owned();
+        let mpc = vars::enums::algorithm::MPC;
+        for (file, resources) in [(abs.as_str(), None), ("p.csv", Some(dir.0.clone()))] {
+            let (mut i, log) = with_preview(mpc, file, false, false, resources);
+            assert_eq!(
+                i.exit_initialization_mode(),
+                Status::Ok,
+                "{:?}",
+                log.borrow()
+            );
+            let t = i.preview().unwrap();
+            assert_eq!(t.time, [0.0, 1.0, 2.0]);
+            assert_eq!(t.rows().inputs[1].pitch, 0.05);
+            assert_eq!(i.do_step(0.0, 0.01), Status::Ok);
+        }
+        // Missing: an error naming the parameter and the file.
+        let (mut i, log) = with_preview(mpc, "nope.csv", false, false, Some(dir.0.clone()));
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        let last = log.borrow().last().unwrap().clone();
+        assert!(
+            last.contains(
+                "fmi2ExitInitializationMode: mpc.preview.file = \"nope.csv\": cannot read"
+            ) && last.contains(&dir.0.join("nope.csv").display().to_string()),
+            "{last}"
+        );
+        assert_eq!(i.state(), ModelState::Error);
+        // A relative path without a resources folder.
+        let (mut i, log) = with_preview(mpc, "p.csv", false, false, None);
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        assert!(log.borrow().last().unwrap().contains("absolute path"));
+        // A bad file: the line is named.
+        std::fs::write(
+            dir.0.join("bad.csv"),
+            "time,vehicle.acceleration.x\n0,1\n0,2\n",
+        )
+        .unwrap();
+        let (mut i, log) = with_preview(mpc, "bad.csv", false, false, Some(dir.0.clone()));
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        assert!(
+            log.borrow()
+                .last()
+                .unwrap()
+                .contains("bad.csv: line 3: time 0 does not follow 0")
+        );
+        // Another algorithm: a warning, and the file is not read.
+        let (mut i, log) = with_preview(1, "nope.csv", false, false, Some(dir.0.clone()));
+        assert_eq!(i.exit_initialization_mode(), Status::Warning);
+        assert!(
+            log.borrow()
+                .iter()
+                .any(|m| m.contains("mpc.preview.file is only used by algorithm = mpc"))
+        );
+        assert!(i.preview().is_none());
+        assert_eq!(i.state(), ModelState::StepComplete);
+    }
+
+    #[test]
+    fn use_array_is_refused_in_fmi2_and_with_a_file() {
+        let mpc = vars::enums::algorithm::MPC;
+        let (mut i, log) = with_preview(mpc, "", true, false, None);
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        assert!(log.borrow().last().unwrap().contains(
+            "mpc.preview.useArray = true refused: the array input mpc.preview.vehicle exists in FMI 3.0 only"
+        ));
+        let (mut i, log) = with_preview(mpc, "/x.csv", true, true, None);
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        assert!(
+            log.borrow()
+                .last()
+                .unwrap()
+                .contains("give the preview one way")
+        );
+        let (mut i, _) = with_preview(mpc, "", true, true, None);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        assert_eq!(i.do_step(0.0, 0.01), Status::Ok);
+    }
+
+    #[test]
+    fn the_array_is_set_and_read_whole_and_non_finite_elements_are_refused() {
+        let (log, f) = logged();
+        let mut i = Instance::new("a", true, vars::GUID, false, f).unwrap();
+        let v = vars::lookup(vars::names::MPC_PREVIEW_VEHICLE).unwrap();
+        let n = v.elements();
+        let x: Vec<f64> = (0..n).map(|k| k as f64 * 0.01).collect();
+        assert_eq!(i.set_array(v, &x), Status::Ok);
+        i.enter_initialization_mode();
+        let mut out = vec![0.0; n];
+        assert_eq!(i.get_array(v, &mut out), Status::Ok);
+        assert_eq!(out, x);
+        let mut bad = x.clone();
+        bad[8 + 2] = f64::NAN; // row 2, column 3
+        bad[n - 1] = f64::INFINITY;
+        bad[0] = 7.0;
+        assert_eq!(i.set_array(v, &bad), Status::Warning);
+        let last = log.borrow().last().unwrap().clone();
+        assert!(
+            last.contains("mpc.preview.vehicle[2,3] = NaN refused"),
+            "{last}"
+        );
+        i.get_array(v, &mut out);
+        assert_eq!((out[0], out[10], out[n - 1]), (7.0, x[10], x[n - 1]));
+    }
+
+    #[test]
+    fn a_serialised_state_keeps_the_preview_without_the_file() {
+        let dir = TempDir::new("state");
+        std::fs::write(dir.0.join("p.csv"), PREVIEW).unwrap();
+        let mpc = vars::enums::algorithm::MPC;
+        let (mut i, _) = with_preview(mpc, "p.csv", false, false, Some(dir.0.clone()));
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        let vrs = [vars::real::VEHICLE_ACCELERATION_X];
+        let run = |i: &mut Instance, k0: usize| -> Vec<u64> {
+            let mut out = Vec::new();
+            for k in k0..k0 + 20 {
+                i.set_real(&vrs, &[math::sin(k as f64 * 0.1)]);
+                assert_eq!(i.do_step(k as f64 * 0.01, 0.01), Status::Ok);
+                let mut p = [0.0];
+                i.get_real(&[vars::real::PLATFORM_SURGE], &mut p);
+                out.push(p[0].to_bits());
+            }
+            out
+        };
+        run(&mut i, 0);
+        let id = i.get_fmu_state(0).unwrap();
+        let size = i.serialized_fmu_state_size(id).unwrap();
+        let mut bytes = vec![0u8; size];
+        assert_eq!(i.serialize_fmu_state(id, &mut bytes), Status::Ok);
+        let want = run(&mut i, 20);
+        drop(dir); // the file is gone
+        let (_, f) = logged();
+        let mut fresh = Instance::new("f", true, vars::GUID, false, f).unwrap();
+        let id = fresh.deserialize_fmu_state(0, &bytes).unwrap();
+        assert_eq!(fresh.set_fmu_state(id), Status::Ok);
+        assert_eq!(fresh.preview(), i.preview());
+        assert!(fresh.preview().is_some());
+        assert_eq!(run(&mut fresh, 20), want);
+        // In memory too, and the string value with it.
+        let again = i.get_fmu_state(0).unwrap();
+        assert_eq!(i.set_fmu_state(again), Status::Ok);
+        assert_eq!(
+            i.get_string(&[vars::string::MPC_PREVIEW_FILE]).unwrap()[0].to_str(),
+            Ok("p.csv")
+        );
+    }
+
     #[test]
     fn do_step_checks_time_and_step() {
         let (_, f) = logged();
