@@ -14,6 +14,8 @@
  *     real VR VALUE       a Real parameter, set in initialisation mode (%.17g)
  *     int VR VALUE        an Integer or Enumeration parameter
  *     bool VR 0|1         a Boolean parameter
+ *     string VR TEXT      a String parameter: TEXT is the rest of the line after one space
+ *                         (may be empty; no newline), set with fmi2SetString
  *     inputs VR...        the Real inputs, in the column order of the input file
  *     outreal VR...       the Real outputs recorded
  *     outbool VR...       the Boolean outputs recorded (as 0.0 / 1.0)
@@ -65,6 +67,8 @@ typedef fmi2Status (*SetInteger_t)(fmi2Component, const fmi2ValueReference[], si
                                    const fmi2Integer[]);
 typedef fmi2Status (*SetBoolean_t)(fmi2Component, const fmi2ValueReference[], size_t,
                                    const fmi2Boolean[]);
+typedef fmi2Status (*SetString_t)(fmi2Component, const fmi2ValueReference[], size_t,
+                                  const fmi2String[]);
 typedef fmi2Status (*GetBoolean_t)(fmi2Component, const fmi2ValueReference[], size_t,
                                    fmi2Boolean[]);
 typedef fmi2Status (*DoStep_t)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
@@ -93,6 +97,7 @@ static void die(const char *what, const char *detail) {
 }
 
 #define MAXV 256
+#define MAXS 16
 
 typedef struct {
     size_t n;
@@ -118,6 +123,9 @@ int main(int argc, char **argv) {
     VrList preal = {0}, pint = {0}, pbool = {0};
     double real_v[MAXV];
     int int_v[MAXV], bool_v[MAXV];
+    VrList pstr = {0};
+    static char str_buf[MAXS][4097];
+    fmi2String str_v[MAXS];
     char line[16384];
     while (fgets(line, sizeof line, cf)) {
         char key[32];
@@ -135,6 +143,17 @@ int main(int argc, char **argv) {
         else if (!strcmp(key, "inputs")) parse_vrs(rest, &inputs);
         else if (!strcmp(key, "outreal")) parse_vrs(rest, &outreal);
         else if (!strcmp(key, "outbool")) parse_vrs(rest, &outbool);
+        else if (!strcmp(key, "string")) {
+            char *end = NULL;
+            unsigned long vr = strtoul(rest, &end, 10);
+            if (end == rest) die("bad string parameter line", line);
+            if (*end == ' ') end++;
+            if (pstr.n == MAXS) die("too many String parameters", NULL);
+            if (strlen(end) >= sizeof str_buf[0]) die("a String parameter is too long", NULL);
+            snprintf(str_buf[pstr.n], sizeof str_buf[0], "%s", end);
+            str_v[pstr.n] = str_buf[pstr.n];
+            pstr.vr[pstr.n++] = (fmi2ValueReference)vr;
+        }
         else if (!strcmp(key, "real") || !strcmp(key, "int") || !strcmp(key, "bool")) {
             unsigned vr;
             double v;
@@ -173,6 +192,7 @@ int main(int argc, char **argv) {
     SYM(GetReal_t, GetReal)
     SYM(SetInteger_t, SetInteger)
     SYM(SetBoolean_t, SetBoolean)
+    SYM(SetString_t, SetString)
     SYM(GetBoolean_t, GetBoolean)
     SYM(DoStep_t, DoStep)
 #undef SYM
@@ -207,6 +227,7 @@ int main(int argc, char **argv) {
     if (pint.n) CHECK(SetInteger(c, pint.vr, pint.n, int_v), "fmi2SetInteger (parameters)");
     if (pbool.n) CHECK(SetBoolean(c, pbool.vr, pbool.n, bool_v), "fmi2SetBoolean (parameters)");
     if (preal.n) CHECK(SetReal(c, preal.vr, preal.n, real_v), "fmi2SetReal (parameters)");
+    if (pstr.n) CHECK(SetString(c, pstr.vr, pstr.n, str_v), "fmi2SetString (parameters)");
     if (ni) CHECK(SetReal(c, inputs.vr, ni, in), "fmi2SetReal (inputs)");
     CHECK(ExitInitializationMode(c), "fmi2ExitInitializationMode");
     for (k = 0;; k++) {

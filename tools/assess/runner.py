@@ -10,7 +10,9 @@ a binary file and writes every recorded output to another. Cases run in parallel
     out = fmu.run(Case(inputs={...}, dt=0.001, params={"algorithm": "classical"}))
 
 Parameters are given by name with their value in SI units; an Enumeration takes its item
-name or its integer value, a Boolean a bool. Inputs are arrays sampled at t_k = k dt,
+name or its integer value, a Boolean a bool, a String a str (one line; for `mpc.preview.file`
+an absolute path, e.g. a scenario's CSV: `params={"algorithm": "mpc", "mpc.preview.file":
+str(path)}`). Inputs are arrays sampled at t_k = k dt,
 k = 0..N; outputs are arrays of the same length (row 0 after initialisation).
 """
 
@@ -99,6 +101,8 @@ class Fmu:
             return float(v.start)
         if v.type == "Boolean":
             return v.start in (True, "true", "1", 1)
+        if v.type == "String":
+            return v.start or ""
         return int(v.start)
 
     def outputs(self):
@@ -127,6 +131,11 @@ class Fmu:
             return f"real {v.valueReference} {float(value):.17g}"
         if v.type == "Boolean":
             return f"bool {v.valueReference} {1 if value else 0}"
+        if v.type == "String":
+            text = str(value)
+            if "\n" in text or "\r" in text or len(text.encode()) > 4096:
+                raise ValueError(f"{name!r}: a String parameter is one line of at most 4096 bytes")
+            return f"string {v.valueReference} {text}"
         if v.type == "Enumeration" and isinstance(value, str):
             items = self.enumeration(name)
             if value not in items:
