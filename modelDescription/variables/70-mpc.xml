@@ -73,4 +73,15 @@
   <Real name="mpc.preview.samplePeriod" causality="parameter" variability="fixed" unit="s" start="0.05" min="0.001" max="10"
         description="FMI 3.0 array preview mpc.preview.vehicle: time between two of its rows (row i is the vehicle's motion at the step's start + i times this); 51 rows at 0.05 s cover 2.5 s, the default horizon"
         source="our choice: 51 rows x 0.05 s = the default mpc.horizon (2.5 s); 50 ms resolves the library's fastest onsets (hard brake, 0.2 s)"/>
+  <String name="mpc.preview.file" causality="parameter" variability="fixed" start=""
+          description="Preview of the vehicle's future motion for algorithm = mpc: a CSV file with a time column (s, simulation time, strictly increasing) and columns named like the vehicle.* inputs (missing ones take their start values); a relative path is relative to the FMU's resources folder; empty: no preview (docs/interface.md#preview)"
+          source="issue 13; our choice: empty, no preview"/>
+  <Boolean name="mpc.preview.useArray" causality="parameter" variability="fixed" start="false"
+           description="FMI 3.0 only: take the preview from the array input mpc.preview.vehicle at every step instead of a file (true with a non-empty mpc.preview.file, or in FMI 2.0, is refused)"
+           source="our choice: off"/>
+  <Real name="mpc.preview.vehicle" causality="input" fmi3Only="true" start="0"
+        description="FMI 3.0 only, with mpc.preview.useArray: the vehicle's future motion over the horizon, 51 rows (row k at the communication point + k mpc.preview.samplePeriod) of 8 columns vehicle.acceleration.x, .y, .z (m/s2), vehicle.angularVelocity.x, .y, .z (rad/s), vehicle.attitude.roll, .pitch (rad), row-major, in the user's frame (docs/interface.md#preview)">
+    <Dimension start="51"/>
+    <Dimension start="8"/>
+  </Real>
 </Variables>

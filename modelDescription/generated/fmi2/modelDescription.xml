@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{83c8d9f0-1104-8f03-683a-95394f8d642a}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{48f61d54-5d21-61b2-2cae-360bc7711819}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -1355,6 +1355,14 @@
     <!-- 304 (70-mpc.xml) -->
     <ScalarVariable name="mpc.preview.samplePeriod" valueReference="276" description="FMI 3.0 array preview mpc.preview.vehicle: time between two of its rows (row i is the vehicle&apos;s motion at the step&apos;s start + i times this); 51 rows at 0.05 s cover 2.5 s, the default horizon [source: our choice: 51 rows x 0.05 s = the default mpc.horizon (2.5 s); 50 ms resolves the library&apos;s fastest onsets (hard brake, 0.2 s)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05" min="0.001" max="10"/>
+    </ScalarVariable>
+    <!-- 305 (70-mpc.xml) -->
+    <ScalarVariable name="mpc.preview.file" valueReference="0" description="Preview of the vehicle&apos;s future motion for algorithm = mpc: a CSV file with a time column (s, simulation time, strictly increasing) and columns named like the vehicle.* inputs (missing ones take their start values); a relative path is relative to the FMU&apos;s resources folder; empty: no preview (docs/interface.md#preview) [source: issue 13; our choice: empty, no preview]" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 306 (70-mpc.xml) -->
+    <ScalarVariable name="mpc.preview.useArray" valueReference="8" description="FMI 3.0 only: take the preview from the array input mpc.preview.vehicle at every step instead of a file (true with a non-empty mpc.preview.file, or in FMI 2.0, is refused) [source: our choice: off]" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

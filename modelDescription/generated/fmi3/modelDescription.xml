@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MotionCueing" instantiationToken="{83c8d9f0-1104-8f03-683a-95394f8d642a}" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" version="0.1.0" copyright="MotionCueing developers" license="MIT" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="MotionCueing" instantiationToken="{48f61d54-5d21-61b2-2cae-360bc7711819}" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" version="0.1.0" copyright="MotionCueing developers" license="MIT" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -734,8 +734,19 @@
     <Float64 name="mpc.solver.tolerance" valueReference="302" description="Relative-and-absolute tolerance of the solver&apos;s primal and dual residuals (OSQP criterion) [source: our choice]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.001" min="0.00000000000001" max="1"/>
     <!-- 304 (70-mpc.xml) -->
     <Float64 name="mpc.preview.samplePeriod" valueReference="303" description="FMI 3.0 array preview mpc.preview.vehicle: time between two of its rows (row i is the vehicle&apos;s motion at the step&apos;s start + i times this); 51 rows at 0.05 s cover 2.5 s, the default horizon [source: our choice: 51 rows x 0.05 s = the default mpc.horizon (2.5 s); 50 ms resolves the library&apos;s fastest onsets (hard brake, 0.2 s)]" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.05" min="0.001" max="10"/>
+    <!-- 305 (70-mpc.xml) -->
+    <String name="mpc.preview.file" valueReference="304" description="Preview of the vehicle&apos;s future motion for algorithm = mpc: a CSV file with a time column (s, simulation time, strictly increasing) and columns named like the vehicle.* inputs (missing ones take their start values); a relative path is relative to the FMU&apos;s resources folder; empty: no preview (docs/interface.md#preview) [source: issue 13; our choice: empty, no preview]" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <!-- 306 (70-mpc.xml) -->
+    <Boolean name="mpc.preview.useArray" valueReference="305" description="FMI 3.0 only: take the preview from the array input mpc.preview.vehicle at every step instead of a file (true with a non-empty mpc.preview.file, or in FMI 2.0, is refused) [source: our choice: off]" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <!-- 307 (70-mpc.xml), FMI 3.0 only -->
+    <Float64 name="mpc.preview.vehicle" valueReference="306" description="FMI 3.0 only, with mpc.preview.useArray: the vehicle&apos;s future motion over the horizon, 51 rows (row k at the communication point + k mpc.preview.samplePeriod) of 8 columns vehicle.acceleration.x, .y, .z (m/s2), vehicle.angularVelocity.x, .y, .z (rad/s), vehicle.attitude.roll, .pitch (rad), row-major, in the user&apos;s frame (docs/interface.md#preview)" causality="input" variability="continuous" start="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0">
+      <Dimension start="51"/>
+      <Dimension start="8"/>
+    </Float64>
     <!-- the independent variable (FMI 3.0 only) -->
-    <Float64 name="time" valueReference="304" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="307" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="18" dependencies=""/>
