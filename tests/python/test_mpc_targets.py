@@ -1,11 +1,13 @@
-"""The false-cue targets of issue 13 for algorithm = mpc (no preview) on every scenario of the
-library, through the packed FMU.
+"""The targets of issue 13 for algorithm = mpc on every scenario of the library, through the
+packed FMU, without and with preview.
 
 With its default parameters and only `algorithm = mpc` set (and `fd301.enabled = true` for the
 FD301), the FMU must give on every scenario of scenarios/: no wrong-way cue above 0.5 m/s², no
-spurious cue above 1.5 m/s², no angular false cue above 3 °/s (the metrics of
-tools/assess/metrics.py, docs/metrics.md) and an output stage that shapes at most 1 % of the
-steps (the MPC keeps to the limits itself) — on the default 6-DOF envelope and on the FD301.
+spurious cue above 1.5 m/s² (1.0 with preview: `mpc.preview.file` = the scenario's own CSV), no
+angular false cue above 3 °/s (the metrics of tools/assess/metrics.py, docs/metrics.md) and an
+output stage that shapes at most 1 % of the steps (the MPC keeps to the limits itself) — on the
+default 6-DOF envelope and on the FD301. With preview its mean perceived specific-force error
+over the library is the lowest of all algorithms (each with its defaults), on both envelopes.
 """
 
 import math
@@ -26,6 +28,17 @@ DT = 1e-3
 SCENARIOS = list(generate.SCENARIOS)
 ENVELOPES = {"6dof": {}, "fd301": {"fd301.enabled": True}}
 TARGETS = {"wrongWay": 0.5, "spurious": 1.5, "angularFalse": math.radians(3.0), "limitedShare": 0.01}
+PREVIEW_TARGETS = {**TARGETS, "spurious": 1.0}
+#: The assessed columns: the algorithms with their defaults, and mpc with preview.
+COLUMNS = ["classical", "adaptive", "optimal", "cnsBased", "mpc", "mpc+preview"]
+
+
+def column_params(fmu, column, name):
+    """`algorithm` (and for mpc+preview, `mpc.preview.file` = the scenario's CSV, absolute)."""
+    if column == "mpc+preview":
+        return {"algorithm": fmu.enumeration("algorithm")["mpc"],
+                "mpc.preview.file": str((ROOT / "scenarios" / f"{name}.csv").resolve())}
+    return {"algorithm": fmu.enumeration("algorithm")[column]}
 
 
 @pytest.fixture(scope="module")
@@ -39,14 +52,16 @@ def fmu(tmp_path_factory):
 def assessed(fmu):
     keys, cases = [], []
     for env, base in ENVELOPES.items():
-        params = {**base, "algorithm": fmu.enumeration("algorithm")["mpc"]}
-        for name in SCENARIOS:
-            table = generate.read_csv(ROOT / "scenarios" / f"{name}.csv")
-            cases.append(runner.Case(inputs=runner.resample(table, DT), dt=DT, params=params, label=f"mpc/{name}/{env}"))
-            keys.append((name, env, base))
+        for column in COLUMNS:
+            for name in SCENARIOS:
+                table = generate.read_csv(ROOT / "scenarios" / f"{name}.csv")
+                params = {**base, **column_params(fmu, column, name)}
+                cases.append(runner.Case(inputs=runner.resample(table, DT), dt=DT, params=params,
+                                         label=f"{column}/{name}/{env}"))
+                keys.append((column, name, env, base))
     results = fmu.run_many(cases, workers=2)
-    return {(name, env): metrics.assess_run(case.inputs, r, DT, metrics.envelope(base, fmu.start))
-            for (name, env, base), case, r in zip(keys, cases, results)}
+    return {(column, name, env): metrics.assess_run(case.inputs, r, DT, metrics.envelope(base, fmu.start))
+            for (column, name, env, base), case, r in zip(keys, cases, results)}
 
 
 def summary(m):
@@ -54,12 +69,32 @@ def summary(m):
             f"angularFalse {np.degrees(m['angularFalse']):.2f} °/s, limited {100 * m['limitedShare']:.2f} %")
 
 
+@pytest.mark.parametrize("column", ["mpc", "mpc+preview"])
 @pytest.mark.parametrize("env", ENVELOPES)
 @pytest.mark.parametrize("name", SCENARIOS)
-def test_mpc_meets_the_false_cue_targets(assessed, name, env):
-    m = assessed[(name, env)]
-    failed = [k for k, limit in TARGETS.items() if not m[k] <= limit]
-    assert not failed, f"mpc, {name} on {env}: {', '.join(failed)} above target: {summary(m)}"
+def test_mpc_meets_the_false_cue_targets(assessed, column, name, env):
+    m = assessed[(column, name, env)]
+    targets = PREVIEW_TARGETS if column == "mpc+preview" else TARGETS
+    failed = [k for k, limit in targets.items() if not m[k] <= limit]
+    assert not failed, f"{column}, {name} on {env}: {', '.join(failed)} above target: {summary(m)}"
+
+
+@pytest.mark.parametrize("env", ENVELOPES)
+def test_with_preview_mpc_has_the_lowest_perception_error_of_all(assessed, env):
+    mean = {c: float(np.mean([assessed[(c, n, env)]["perceivedForceRms"] for n in SCENARIOS])) for c in COLUMNS}
+    best_other = min((c for c in COLUMNS if c != "mpc+preview"), key=mean.get)
+    assert mean["mpc+preview"] < mean[best_other], (
+        f"{env}: mean perceived specific-force error (m/s²): "
+        + ", ".join(f"{c} {v:.3f}" for c, v in sorted(mean.items(), key=lambda kv: kv[1])))
+
+
+@pytest.mark.parametrize("env", ENVELOPES)
+def test_preview_anticipates(assessed, env):
+    """The preview is used: with the future known the plan moves before the vehicle does, so
+    the cue's delay on the sustained manoeuvres is shorter than without preview."""
+    for name, axis in (("launch", "x"), ("stepSteer", "y")):
+        with_p, without = assessed[("mpc+preview", name, env)], assessed[("mpc", name, env)]
+        assert with_p[f"forceDelay.{axis}"] < without[f"forceDelay.{axis}"], (name, env, with_p[f"forceDelay.{axis}"], without[f"forceDelay.{axis}"])
 
 
 @pytest.mark.parametrize("env", ENVELOPES)
@@ -67,22 +102,22 @@ def test_mpc_cues_something(assessed, env):
     """The targets are not met by doing nothing: the cue follows the vehicle (the physical
     specific-force difference is smaller than the vehicle's own force) on the sustained manoeuvres."""
     for name in ("launch", "corner", "stepSteer"):
-        m = assessed[(name, env)]
+        m = assessed[("mpc", name, env)]
         axis = "x" if name == "launch" else "y"
         assert m[f"forceCorrelation.{axis}"] > 0.5, (name, env, m[f"forceCorrelation.{axis}"])
 
 
 def main():
-    """`target/venv/bin/python tests/python/test_mpc_targets.py [ALGORITHM]`: the table of the
-    metrics above per scenario and envelope (the numbers of docs/algorithms.md §12)."""
+    """`target/venv/bin/python tests/python/test_mpc_targets.py [COLUMN]`: the table of the
+    metrics above per scenario and envelope (the numbers of docs/algorithms.md §12); COLUMN is
+    an algorithm or `mpc+preview` (default mpc)."""
     import tempfile
 
     alg = sys.argv[1] if len(sys.argv) > 1 else "mpc"
     f = runner.Fmu(FMU, workdir=tempfile.mkdtemp(prefix="mpc-targets-"))
     for env, base in ENVELOPES.items():
-        params = {**base, "algorithm": f.enumeration("algorithm")[alg]}
         cases = [runner.Case(inputs=runner.resample(generate.read_csv(ROOT / "scenarios" / f"{n}.csv"), DT), dt=DT,
-                             params=params, label=n) for n in SCENARIOS]
+                             params={**base, **column_params(f, alg, n)}, label=n) for n in SCENARIOS]
         ms = [metrics.assess_run(c.inputs, r, DT, metrics.envelope(base, f.start))
               for c, r in zip(cases, f.run_many(cases, workers=2))]
         print(f"{alg} on {env}")

@@ -47,6 +47,38 @@ from runner import Case, Fmu, RunError, resample  # noqa: E402
 DT = 0.001
 DEFAULT_USER_ENVELOPE = "scale=0.5"
 
+#: The column of `mpc` given the vehicle's future motion (issue 13): `algorithm = mpc` with
+#: `mpc.preview.file` naming the run's own input table (the scenario's CSV; for the OMCT, its
+#: sine written to a CSV) — the future is known exactly, as for a scripted scenario.
+PREVIEW = "mpc+preview"
+
+
+def configurations(fmu):
+    """The assessed columns: every item of the `algorithm` enumeration, then `mpc+preview`
+    when the FMU has `mpc.preview.file`."""
+    columns = list(fmu.enumeration("algorithm"))
+    if "mpc" in columns and "mpc.preview.file" in fmu.variables:
+        columns.append(PREVIEW)
+    return columns
+
+
+def column_params(column, preview_csv):
+    """The parameters that select a column; `preview_csv` is the absolute path of the run's
+    input table, used by the preview column."""
+    if column == PREVIEW:
+        return {"algorithm": "mpc", "mpc.preview.file": str(pathlib.Path(preview_csv).resolve())}
+    return {"algorithm": column}
+
+
+def write_preview_csv(path, inputs, dt):
+    """An input table on the grid t_k = k·dt as a CSV in the scenario format (a `time` column
+    and one column per FMU input), for `mpc.preview.file`."""
+    names = list(inputs)
+    n = len(inputs[names[0]])
+    data = np.column_stack([np.arange(n) * dt] + [np.asarray(inputs[k], dtype=float) for k in names])
+    np.savetxt(path, data, delimiter=",", header=",".join(["time"] + names), comments="", fmt="%.17g")
+    return path
+
 #: The outputs a library run records.
 LIBRARY_OUTPUTS = (
     [f"platform.{a}" for a in metrics.PLATFORM_AXES]
@@ -163,7 +195,8 @@ def run_library(fmu, algorithms, envs, scen, workers, base=None, traces=True, qu
         for alg in algorithms:
             for name, inputs in scen.items():
                 keys.append((env, alg, name))
-                cases.append(Case(inputs=inputs, dt=DT, params={**(base or {}), **params, "algorithm": alg},
+                cases.append(Case(inputs=inputs, dt=DT,
+                                  params={**(base or {}), **params, **column_params(alg, ROOT / "scenarios" / f"{name}.csv")},
                                   outputs=LIBRARY_OUTPUTS, label=f"{env}/{alg}/{name}"))
     results, trace = {}, {}
     progress = Progress(len(cases), "library")
@@ -193,15 +226,24 @@ def run_library(fmu, algorithms, envs, scen, workers, base=None, traces=True, qu
     return results, trace
 
 
-def run_omct(fmu, algorithms, envs, workers, base=None):
-    """{(env, algorithm): {test: [(ω, gain, phase, linearity)]}}, and the largest limited share."""
+def run_omct(fmu, algorithms, envs, workers, base=None, workdir=None):
+    """{(env, algorithm): {test: [(ω, gain, phase, linearity)]}}, and the largest limited share.
+    The preview column reads each sine from a CSV written into `workdir`."""
     specs = omct.cases(DT)
+    previews = {}
+    if PREVIEW in algorithms:
+        d = pathlib.Path(workdir or fmu.workdir) / "omct-preview"
+        d.mkdir(parents=True, exist_ok=True)
+        previews = {(ch, float(w)): write_preview_csv(d / f"{ch}_{w:.4f}.csv", inputs, DT)
+                    for ch, w, inputs, _, _, _ in specs}
     keys, cases = [], []
     for env, params in envs.items():
         for alg in algorithms:
             for ch, w, inputs, t, u, settle in specs:
                 keys.append((env, alg, ch, float(w), t, u, settle))
-                cases.append(Case(inputs=inputs, dt=DT, params={**(base or {}), **params, **omct.SETTINGS, "algorithm": alg},
+                cases.append(Case(inputs=inputs, dt=DT,
+                                  params={**(base or {}), **params, **omct.SETTINGS,
+                                          **column_params(alg, previews.get((ch, float(w)), ""))},
                                   outputs=OMCT_OUTPUTS, label=f"omct {env}/{alg}/{ch}/{w:.3f}"))
     outs = {}
     limited = {}
@@ -372,7 +414,10 @@ def report(results, traces, omct_results, omct_limited, algorithms, envs, user_s
         + (" (every `platform.limit.*` halved)" if user_spec == DEFAULT_USER_ENVELOPE else "") + ".",
         "",
         "Parameters: the FMU's start values" + (f", then the preset `{preset}`" if preset else "")
-        + ", then the envelope, with `algorithm` set per column.",
+        + ", then the envelope, with `algorithm` set per column"
+        + ("; the column `mpc+preview` is `algorithm = mpc` with `mpc.preview.file` set to the run's own "
+           "input table (the scenario's CSV, or the OMCT's sine written to a CSV): the vehicle's future "
+           "motion known exactly, as for a scripted scenario or a recorded lap." if PREVIEW in algorithms else "."),
         "",
         "Targets (issue 12): wrong-way ≤ 0.5 m/s², spurious ≤ 1.5 m/s², angular false cue ≤ 3 °/s, "
         "limited ≤ 10 % of steps. **Bold**: the target is missed.",
@@ -485,7 +530,7 @@ def main(argv=None):
     fig_dir = out / "figures"
     fig_dir.mkdir(parents=True, exist_ok=True)
     fmu = Fmu(args.fmu, out / "work")
-    algorithms = list(fmu.enumeration("algorithm"))
+    algorithms = configurations(fmu)
     envs = envelopes(fmu, args.envelope)
     base = ssp.read(args.preset) if args.preset else {}
     print(f"assess: {len(algorithms)} algorithms ({', '.join(algorithms)}) × {len(envs)} envelopes, "
@@ -497,7 +542,7 @@ def main(argv=None):
         if not args.preset:  # what was traded: [P]'s values on the 6-DOF envelope
             paper = ssp.read(ROOT / "presets" / "paper.ssv")
             paper_results, _ = run_library(fmu, algorithms, {"6-DOF": {}}, scen, args.workers, paper, traces=False)
-        omct_results, omct_limited = ({}, {}) if args.no_omct else run_omct(fmu, algorithms, envs, args.workers, base)
+        omct_results, omct_limited = ({}, {}) if args.no_omct else run_omct(fmu, algorithms, envs, args.workers, base, out / "work")
     except RunError as e:
         raise SystemExit(f"assess: the FMU refused a run: {e}")
     elapsed = time.time() - t0
