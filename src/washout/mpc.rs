@@ -157,13 +157,19 @@ struct DofLimits {
     /// Roll and pitch: the largest rate of the platform beyond the vehicle's own angular
     /// velocity (the tilt's rate, kept below the canal threshold), rad/s.
     tilt_rate: Option<f64>,
+    /// The output stage's planned braking bound as a linear row at every block end,
+    /// |q + c_s·q̇| ≤ `stop_position` (module documentation, "Planned stop"): c_s, s.
+    stop: f64,
+    /// ℓ·L of the envelope in force (without the tilt's angle bound), m or rad.
+    stop_position: f64,
 }
 
 /// The constraint rows of a group as a linear map of the normalised inputs x (the input
 /// of block k, degree of freedom d is `x[k·nd + d]·input_scale[d]`). Rows per degree of
 /// freedom, in this order: the N inputs, the N positions, the N velocities at the block
-/// ends, the terminal combination; each divided by its scale (the planned limit at
-/// initialisation, or 1 for a locked axis) so that the bounds are of order 1.
+/// ends, the N planned-stop combinations q_k + c_s·q̇_k, the terminal combination; each
+/// divided by its scale (the planned limit at initialisation, or 1 for a locked axis) so
+/// that the bounds are of order 1.
 #[derive(Clone, Debug)]
 struct ConstraintMap {
     nd: usize,
@@ -173,6 +179,8 @@ struct ConstraintMap {
     velocity_scale: [f64; 2],
     /// c of the terminal row q_N + c·q̇_N, s.
     terminal: [f64; 2],
+    /// c_s of the planned-stop rows q_k + c_s·q̇_k, s.
+    stop: [f64; 2],
 }
 
 impl ConstraintMap {
@@ -180,7 +188,7 @@ impl ConstraintMap {
         self.tau.len()
     }
     fn rows_per_dof(&self) -> usize {
-        3 * self.blocks() + 1
+        4 * self.blocks() + 1
     }
 }
 
@@ -205,8 +213,9 @@ impl LinearMap for ConstraintMap {
                 o[k] = xn;
                 o[n + k] = q / self.position_scale[d];
                 o[2 * n + k] = v / self.velocity_scale[d];
+                o[3 * n + k] = (q + self.stop[d] * v) / self.position_scale[d];
             }
-            o[3 * n] = (q + self.terminal[d] * v) / self.position_scale[d];
+            o[4 * n] = (q + self.terminal[d] * v) / self.position_scale[d];
         }
     }
     /// Backward: the adjoint recursion of [`ConstraintMap::apply`].
@@ -214,12 +223,13 @@ impl LinearMap for ConstraintMap {
         let n = self.blocks();
         for d in 0..self.nd {
             let yd = &y[d * self.rows_per_dof()..(d + 1) * self.rows_per_dof()];
-            let mut pq = yd[3 * n] / self.position_scale[d];
-            let mut pv = yd[3 * n] * self.terminal[d] / self.position_scale[d];
+            let mut pq = yd[4 * n] / self.position_scale[d];
+            let mut pv = yd[4 * n] * self.terminal[d] / self.position_scale[d];
             for k in (0..n).rev() {
                 let t = self.tau[k];
-                pq += yd[n + k] / self.position_scale[d];
-                pv += yd[2 * n + k] / self.velocity_scale[d];
+                pq += (yd[n + k] + yd[3 * n + k]) / self.position_scale[d];
+                pv += yd[2 * n + k] / self.velocity_scale[d]
+                    + yd[3 * n + k] * self.stop[d] / self.position_scale[d];
                 out[k * self.nd + d] = yd[k] + self.input_scale[d] * (pq * 0.5 * t * t + pv * t);
                 pv += pq * t;
             }
@@ -395,7 +405,9 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         let mut position_scale = [1.0; 2];
         let mut velocity_scale = [1.0; 2];
         let mut terminal = [0.0; 2];
+        let mut stop = [0.0; 2];
         for d in 0..nd {
+            stop[d] = limits[d].stop;
             input_scale[d] = scale(limits[d].acceleration);
             position_scale[d] = scale(limits[d].position);
             // the tilt's rows in units of the tilt rate (its bound is the tight one)
@@ -429,6 +441,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             position_scale,
             velocity_scale,
             terminal,
+            stop,
         };
         let admm = Admm::new(&p, &map, settings)
             .map_err(|_| "the condensed cost is not positive definite")?;
@@ -561,10 +574,22 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 }
                 self.lo[o + 2 * nb + k] = (vlo - v0) / vs;
                 self.hi[o + 2 * nb + k] = (vhi - v0) / vs;
+                // Planned stop |q + c_s·q̇| ≤ ℓL, widened to what braking at ℓA from the
+                // state now gives (never infeasible by itself, e.g. after a rebase).
+                let c = self.map.stop[d];
+                let free = qf + c * v0;
+                let (qb, vb) = braking(q0, v0, lim.acceleration, t_end);
+                let brake = qb + c * vb;
+                let (slo, shi) = (
+                    (-lim.stop_position).min(brake),
+                    lim.stop_position.max(brake),
+                );
+                self.lo[o + 3 * nb + k] = (slo - free) / ps;
+                self.hi[o + 3 * nb + k] = (shi - free) / ps;
             }
             let qt = q0 + v0 * self.horizon + self.map.terminal[d] * v0;
-            self.lo[o + 3 * nb] = (-lim.position - qt) / ps;
-            self.hi[o + 3 * nb] = (lim.position - qt) / ps;
+            self.lo[o + 4 * nb] = (-lim.position - qt) / ps;
+            self.hi[o + 4 * nb] = (lim.position - qt) / ps;
         }
         // Warm start: the accepted plan shifted by its age (braking past its end is not
         // known here: 0).
@@ -643,6 +668,21 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
     fn rebase_dof(&mut self, d: usize, position: f64, rate: f64) {
         self.z[2 * d] = position;
         self.z[2 * d + 1] = rate;
+    }
+}
+
+/// Position and velocity after `t` seconds of braking at `a` (≥ 0) from (q0, v0) to rest,
+/// then at rest.
+fn braking(q0: f64, v0: f64, a: f64, t: f64) -> (f64, f64) {
+    if a <= 0.0 {
+        return (q0 + v0 * t, v0);
+    }
+    let t_stop = v0.abs() / a;
+    if t >= t_stop {
+        (q0 + 0.5 * v0 * t_stop, 0.0)
+    } else {
+        let u = -v0.signum() * a;
+        (q0 + v0 * t + 0.5 * u * t * t, v0 + u * t)
     }
 }
 
@@ -923,6 +963,10 @@ fn planned_limits(
             velocity: fraction * env.velocity[i],
             acceleration: fraction * env.acceleration[i],
             tilt_rate: None,
+            // The stage's planned bound |q̇| ≤ √(2 A_p (L − |q|)) (crate::limits) holds on
+            // [0, ℓL] if it holds at both ends of the row's line: c_s = ℓ √(L / (2 A_p)).
+            stop: fraction * (env.position[i] / (2.0 * env.planning_acceleration[i / 3])).sqrt(),
+            stop_position: fraction * env.position[i],
         };
         if i == 3 || i == 4 {
             o.tilt_rate = Some(tilt_rate.min(o.velocity));
