@@ -336,6 +336,13 @@ impl Pipeline {
         self.preview.as_ref()
     }
 
+    /// Replaces the preview table, e.g. with the one of the pipeline a restored FMU state
+    /// replaces (the table is configuration, not state: a pipeline rebuilt from the
+    /// parameters has none until it is given one; it depends only on fixed parameters).
+    pub fn set_preview_table(&mut self, table: Option<Table>) {
+        self.preview = table;
+    }
+
     /// Advances one communication step of `h` seconds (h > 0, finite) with the inputs held.
     pub fn step(&mut self, u: &Inputs, h: f64) -> Outputs {
         self.advance(u, h);
@@ -899,8 +906,9 @@ mod preview_tests {
 /// of both signals; vehicle cue when |f| > 0.17 m/s²; wrong-way = |platform| when of the
 /// other sign, spurious = |platform − vehicle| when the vehicle gives none), with the
 /// platform's felt force linearised at the motion reference point (f_x = ẍ + g·sin θ,
-/// f_y = ÿ − g·sin φ, aerospace axes). Run with
-/// `cargo test --release --lib measure_scenarios_with_preview -- --ignored --nocapture`.
+/// f_y = ÿ − g·sin φ, aerospace axes), and the time per step. Run with
+/// `cargo test --release --lib measure_scenarios_with_preview -- --ignored --nocapture`
+/// (`PREVIEW_WHEN=1`: also when each new worst wrong-way cue happens).
 #[cfg(test)]
 mod preview_measure {
     use super::*;
@@ -937,8 +945,9 @@ mod preview_measure {
         out
     }
 
-    /// (wrong-way, spurious, RMS of the physical error, RMS of the perceived error).
-    fn run(rows: &Rows, preview: bool) -> [f64; 4] {
+    /// (wrong-way, spurious, RMS of the physical error, RMS of the perceived error, µs per
+    /// step of `advance`/`advance_at`).
+    fn run(rows: &Rows, preview: bool) -> [f64; 5] {
         let mut p = Pipeline::new(&Defaults::new().with("algorithm", 5.0)).unwrap();
         p.initialise(&rows.inputs[0]);
         if preview {
@@ -946,17 +955,20 @@ mod preview_measure {
         }
         let (mut veh, mut plat) = ([Vec::new(), Vec::new()], [Vec::new(), Vec::new()]);
         let mut perceived = 0.0;
+        let mut elapsed = std::time::Duration::ZERO;
         let n = rows.time.len();
         for i in 0..n - 1 {
             let (t, h) = (rows.time[i], rows.time[i + 1] - rows.time[i]);
             let u = &rows.inputs[i];
             let converted = p.vehicle;
             let v = p.vehicle_motion(&converted.clone().convert(u, h));
+            let start = std::time::Instant::now();
             if preview {
                 p.advance_at(u, h, t, None);
             } else {
                 p.advance(u, h);
             }
+            elapsed += start.elapsed();
             let m = p.outputs.platform;
             veh[0].push(v.specific_force.x);
             veh[1].push(v.specific_force.y);
@@ -967,9 +979,15 @@ mod preview_measure {
         let (mut wrong, mut spurious, mut physical) = (0.0f64, 0.0f64, 0.0);
         for a in 0..2 {
             let (v, q) = (smooth(&veh[a], 10), smooth(&plat[a], 10));
-            for (v, q) in v.iter().zip(&q) {
+            for (i, (v, q)) in v.iter().zip(&q).enumerate() {
                 if v.abs() > 0.17 {
                     if v * q < 0.0 {
+                        if q.abs() > wrong && std::env::var("PREVIEW_WHEN").is_ok() {
+                            println!(
+                                "  wrong-way axis {a} at {:.2} s: vehicle {v:.2}, platform {q:.2}",
+                                rows.time[i]
+                            );
+                        }
                         wrong = wrong.max(q.abs());
                     }
                 } else {
@@ -983,11 +1001,21 @@ mod preview_measure {
                 .sum::<f64>();
         }
         let k = (n - 1) as f64;
+        if let Algorithm::Mpc(a) = &p.algorithm {
+            let st = a.stats();
+            println!(
+                "  preview {preview}: {} solves, {:.1} % at the iteration cap, {:.2} % fallbacks",
+                st.solves,
+                100.0 * st.capped as f64 / st.solves as f64,
+                100.0 * st.fallbacks as f64 / st.solves as f64
+            );
+        }
         [
             wrong,
             spurious,
             (physical / k).sqrt(),
             (perceived / k).sqrt(),
+            elapsed.as_secs_f64() * 1e6 / k,
         ]
     }
 
@@ -1002,21 +1030,22 @@ mod preview_measure {
             .collect();
         files.sort();
         println!(
-            "| scenario | preview | wrong-way m/s² | spurious m/s² | physical f error RMS m/s² | perceived f error RMS m/s² |"
+            "| scenario | preview | wrong-way m/s² | spurious m/s² | physical f error RMS m/s² | perceived f error RMS m/s² | µs per 10 ms step |"
         );
-        println!("|---|---|---|---|---|---|");
+        println!("|---|---|---|---|---|---|---|");
         for f in files {
             let rows = read(&f);
             let name = f.file_stem().unwrap().to_string_lossy().to_string();
             for preview in [false, true] {
                 let m = run(&rows, preview);
                 println!(
-                    "| {name} | {} | {:.2} | {:.2} | {:.3} | {:.3} |",
+                    "| {name} | {} | {:.2} | {:.2} | {:.3} | {:.3} | {:.0} |",
                     if preview { "yes" } else { "no" },
                     m[0],
                     m[1],
                     m[2],
-                    m[3]
+                    m[3],
+                    m[4]
                 );
             }
         }
