@@ -908,7 +908,8 @@ mod preview_tests {
 /// platform's felt force linearised at the motion reference point (f_x = ẍ + g·sin θ,
 /// f_y = ÿ − g·sin φ, aerospace axes), and the time per step. Run with
 /// `cargo test --release --lib measure_scenarios_with_preview -- --ignored --nocapture`
-/// (`PREVIEW_WHEN=1`: also when each new worst wrong-way cue happens).
+/// (`PREVIEW_WHEN=1`: also when each new worst wrong-way cue happens; `PREVIEW_MPC=key=value,…`
+/// overrides `mpc.*` parameters of the runs with preview).
 #[cfg(test)]
 mod preview_measure {
     use super::*;
@@ -948,7 +949,15 @@ mod preview_measure {
     /// (wrong-way, spurious, RMS of the physical error, RMS of the perceived error, µs per
     /// step of `advance`/`advance_at`).
     fn run(rows: &Rows, preview: bool) -> [f64; 5] {
-        let mut p = Pipeline::new(&Defaults::new().with("algorithm", 5.0)).unwrap();
+        let mut src = Defaults::new().with("algorithm", 5.0);
+        if preview {
+            let spec = std::env::var("PREVIEW_MPC").unwrap_or_default();
+            for kv in spec.split(',').filter(|s| !s.is_empty()) {
+                let (k, v) = kv.split_once('=').unwrap();
+                src = src.with(&format!("mpc.{k}"), v.parse().unwrap());
+            }
+        }
+        let mut p = Pipeline::new(&src).unwrap();
         p.initialise(&rows.inputs[0]);
         if preview {
             p.set_preview(rows).unwrap();
