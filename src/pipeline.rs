@@ -22,6 +22,12 @@
 //! A communication step of h seconds is split into n = ⌈h / solver.maxStep⌉ equal internal
 //! steps with the inputs held (the FMI co-simulation convention), so results do not depend
 //! on the communication step beyond that split.
+//!
+//! **Preview** (`algorithm = mpc`, crate::preview): the vehicle's future inputs, from a file
+//! converted once by [`Pipeline::set_preview`] (the same conversion as the live inputs) or
+//! from the FMI 3.0 array converted at every step by [`Pipeline::advance_at`], which also
+//! gives the simulation time the mpc looks the preview up at. [`Pipeline::advance`] plans
+//! without preview.
 
 use crate::fd301;
 use crate::frames::{Frame, specific_force_at_rest};
