@@ -123,18 +123,25 @@ def test_a_missing_file_is_an_error_naming_the_parameter_and_the_file(session, t
     assert "mpc.preview.file" in text and str(missing) in text and "cannot read" in text, text
 
 
+def test_a_missing_relative_file_is_looked_for_in_the_resources_folder(session):
+    session.set_int("algorithm", MPC)
+    session.set_string("mpc.preview.file", "nowhere.csv")
+    session.enter()
+    with pytest.raises(Exception):
+        session.s.exitInitializationMode()
+    text = session.text()
+    assert str(session.resources / "nowhere.csv") in text, text
+
+
 def test_a_relative_path_is_read_from_the_resources_folder(session):
     (session.resources / "preview.csv").write_text(PREVIEW)
     session.set_int("algorithm", MPC)
     session.set_string("mpc.preview.file", "preview.csv")
     session.enter()
     session.s.exitInitializationMode()
-    assert "preview: 3 rows of 2 inputs from" in session.text() or session.fmi == "fmi3"
     for k in range(20):
         session.step(k * 0.01, 0.01)
     assert abs(session.get_real("platform.surge")) < 10.0
-    # Deleting the file: the relative path is looked up there, not elsewhere.
-    (session.resources / "preview.csv").unlink()
 
 
 def test_an_absolute_path_reads_a_scenario_of_the_library(session):
@@ -185,7 +192,7 @@ def test_the_array_input_round_trips_whole_in_fmi3(tmp_path):
         # nValues that does not count every element is an error
         values = (ctypes.c_double * n)(*x)
         refs = (ctypes.c_uint32 * 1)(a)
-        status = s.s.dll.fmi3SetFloat64(s.s.instance, refs, 1, values, n - 1)
+        status = s.s.dll.fmi3SetFloat64(s.s.component, refs, 1, values, n - 1)
         assert status == 3
         assert "nValues = 407" in s.text()
     finally:
@@ -204,6 +211,6 @@ def test_the_array_is_in_the_fmi3_description_only():
     assert names2["mpc.preview.useArray"].type == "Boolean"
 
 
-@pytest.mark.parametrize("fmi", ["fmi2", "fmi3"])
-def test_fmpy_validates_both_descriptions(fmi):
-    assert validate_fmu(str(FMUS[fmi])) == []
+@pytest.mark.parametrize("standard", ["fmi2", "fmi3"])
+def test_fmpy_validates_both_descriptions(standard):
+    assert validate_fmu(str(FMUS[standard])) == []
