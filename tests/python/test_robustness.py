@@ -397,29 +397,47 @@ def test_b9_get_and_set_arguments(lib, model_description):
         assert getattr(r, f)(None, 0, None) == OK, f
     assert r.GetReal(None, 1, None) == ERROR and "NULL" in r.log.text()
     r.free()
-    n = {"Real": 0, "Integer": 0, "Boolean": 0}
+    n = {"Real": 0, "Integer": 0, "Boolean": 0, "String": 0}
     for v in md.modelVariables:
         n["Integer" if v.type == "Enumeration" else v.type] += 1
     unknown = [("GetReal", n["Real"], c_double), ("GetInteger", n["Integer"], c_int),
-               ("GetBoolean", n["Boolean"], c_int), ("GetString", 0, c_char_p),
+               ("GetBoolean", n["Boolean"], c_int), ("GetString", n["String"], c_char_p),
                ("SetReal", n["Real"] + 7, c_double), ("SetInteger", 1 << 30, c_int),
-               ("SetBoolean", 4294967295, c_int), ("SetString", 0, c_char_p)]
+               ("SetBoolean", 4294967295, c_int), ("SetString", n["String"], c_char_p)]
     for f, ref, ty in unknown:
         r = Raw(lib, md.guid).init()
         assert getattr(r, f)(uints([ref]), 1, (ty * 1)()) == ERROR, f
         assert "unknown value reference" in r.log.text(), f
         r.free()
-    # no constants and no independent variable to refuse; no String variable whose buffer
-    # would have to outlive fmi2GetString, or whose input fmi2SetString would have to copy
+    # no constants and no independent variable to refuse
     assert {v.variability for v in md.modelVariables} <= {"fixed", "tunable", "discrete", "continuous"}
     assert all(v.causality != "independent" for v in md.modelVariables)
-    assert all(v.type != "String" for v in md.modelVariables)
+    # the String parameter: fmi2SetString copies the input (the caller's buffer is reused at
+    # once), fmi2GetString's buffer outlives the call
+    strings = [v for v in md.modelVariables if v.type == "String"]
+    assert [v.name for v in strings] == ["mpc.preview.file"]
+    r = Raw(lib, md.guid)
+    assert r.SetupExperiment(0, 0.0, 0.0, 0, 0.0) == OK and r.EnterInitializationMode() == OK
+    sv = uints([strings[0].valueReference])
+    buf = ctypes.create_string_buffer(b"/first/path.csv")
+    assert r.SetString(sv, 1, (c_char_p * 1)(ctypes.addressof(buf))) == OK
+    buf.value = b"/overwritten"
+    out = (c_char_p * 1)()
+    assert r.GetString(sv, 1, out) == OK
+    assert r.GetReal(uints([0]), 1, doubles([0.0])) == OK  # another call between
+    assert out[0] == b"/first/path.csv"
+    assert r.SetString(sv, 1, (c_char_p * 1)()) == ERROR and "mpc.preview.file refused: the value is NULL" in r.log.text()
+    r.free()
+    r = Raw(lib, md.guid)
+    assert r.SetString(sv, 1, (c_char_p * 1)(b"\xff\xfe")) == ERROR and "not UTF-8" in r.log.text()
+    r.free()
     # fixed parameters: settable before initialisation ends, not after
     fixed = [v for v in md.modelVariables if v.causality == "parameter" and v.variability == "fixed"]
     for v in fixed:
         r = Raw(lib, md.guid).init()
-        setter = {"Real": r.SetReal, "Boolean": r.SetBoolean}.get(v.type, r.SetInteger)
-        arr = doubles([float(v.start)]) if v.type == "Real" else ints([0])
+        setter = {"Real": r.SetReal, "Boolean": r.SetBoolean, "String": r.SetString}.get(v.type, r.SetInteger)
+        arr = {"Real": lambda: doubles([float(v.start)]),
+               "String": lambda: (c_char_p * 1)(b"x.csv")}.get(v.type, lambda: ints([0]))()
         assert setter(uints([v.valueReference]), 1, arr) == ERROR, v.name
         assert "fixed parameter" in r.log.text(), v.name
         r.free()
