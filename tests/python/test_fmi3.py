@@ -72,7 +72,10 @@ def test_description_is_fmi3_with_unique_value_references_and_the_same_token(fmi
     assert types["vehicle.acceleration.x"] == "Float64" and types["algorithm"] == "Enumeration"
     assert types["algorithmCode"] == "Int32" and types["status.limited"] == "Boolean"
     *declared, time = md3.modelVariables
-    assert [v.name for v in declared] == [v.name for v in md2.modelVariables]
+    # FMI 3.0 has every variable of FMI 2.0, in order, and the FMI 3.0-only array input
+    fmi3_only = [v.name for v in declared if interface.VARIABLES[v.name][7] is None]
+    assert fmi3_only == ["mpc.preview.vehicle"]
+    assert [v.name for v in declared if v.name not in fmi3_only] == [v.name for v in md2.modelVariables]
     assert (time.name, time.causality, time.valueReference) == ("time", "independent", interface.FMI3_TIME_VR)
     # The generated Python module is the interface of both.
     assert list(interface.VARIABLES) == [v.name for v in declared]

@@ -73,4 +73,8 @@ def test_tunable_and_fixed(model_description):
         assert v[name].variability == "fixed", name
     assert all(x.variability == "fixed" for x in model_description.modelVariables if x.name.startswith("optimal."))
     # the mpc's condensed problem is built once, at initialisation
-    assert all(x.variability == "fixed" for x in model_description.modelVariables if x.name.startswith("mpc."))
+    # (every mpc.* parameter; the FMI 3.0 array input mpc.preview.vehicle is continuous)
+    assert all(x.variability == "fixed" for x in model_description.modelVariables
+               if x.name.startswith("mpc.") and x.causality == "parameter")
+    assert all(x.causality in ("parameter", "input") for x in model_description.modelVariables
+               if x.name.startswith("mpc."))
