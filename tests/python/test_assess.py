@@ -63,3 +63,23 @@ def test_a_short_tuning_run_writes_a_preset_in_bounds(fmu_path, tmp_path):
     assert 0.2 <= values["classical.scaling.specificForce.x.gain"] <= 1.0
     text = out.read_text(encoding="utf-8")
     assert "--envelope scale=0.5" in text and "evaluations" in text
+
+
+def test_the_runner_sets_a_string_parameter_such_as_the_preview_file(fmu, tmp_path):
+    """runner.c's `string VR TEXT` reaches fmi2SetString: a scenario CSV given as
+    mpc.preview.file runs; a missing one stops the run with the FMU's error naming it."""
+    from runner import Case, RunError
+
+    n = 50
+    inputs = {"vehicle.acceleration.x": [0.0] * (n + 1)}
+    scenario = ROOT / "scenarios" / "hardBrake.csv"
+    params = {"algorithm": "mpc", "mpc.preview.file": str(scenario)}
+    out = fmu.run(Case(inputs=inputs, dt=0.01, params=params, outputs=("platform.surge",)))
+    assert len(out["platform.surge"]) == n + 1
+    missing = tmp_path / "no such file.csv"
+    with pytest.raises(RunError, match="fmi2ExitInitializationMode") as e:
+        fmu.run(Case(inputs=inputs, dt=0.01, params={"algorithm": "mpc", "mpc.preview.file": str(missing)},
+                     outputs=("platform.surge",)))
+    assert "mpc.preview.file" in str(e.value) and str(missing) in str(e.value)
+    with pytest.raises(ValueError, match="one line"):
+        fmu._param_line("mpc.preview.file", "a\nb")
