@@ -214,3 +214,27 @@ def test_the_array_is_in_the_fmi3_description_only():
 @pytest.mark.parametrize("standard", ["fmi2", "fmi3"])
 def test_fmpy_validates_both_descriptions(standard):
     assert validate_fmu(str(FMUS[standard])) == []
+
+
+def test_a_serialised_state_carries_the_preview_rows(tmp_path):
+    """The serialised state grows by exactly the preview table (src/instance/snapshot.rs:
+    columns u32 + their value references u32 each + rows u64 + time and values f64) and the
+    path's bytes: the number of docs/fmi/fmu-state.md."""
+    scenario = ROOT / "scenarios" / "composite.csv"
+    rows = len(scenario.read_text().strip().splitlines()) - 1
+    sizes = {}
+    for file in ["", str(scenario)]:
+        s = Session("fmi2", tmp_path / f"fmu{len(sizes)}")
+        s.set_int("algorithm", MPC)
+        s.set_string("mpc.preview.file", file)
+        s.enter()
+        s.s.exitInitializationMode()
+        state = s.s.getFMUstate()
+        sizes[file] = len(s.s.serializeFMUstate(state))
+        s.s.freeFMUstate(state)
+        s.free()
+    assert rows == 15001
+    table = 4 + 8 * 4 + 8 + rows * (1 + 8) * 8
+    # (with the placeholder Pipeline::set_preview of this branch, which adds no pipeline
+    # state; a preview-dependent pipeline state would add its own bytes)
+    assert sizes[str(scenario)] - sizes[""] == table + len(str(scenario).encode())
