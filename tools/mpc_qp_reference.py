@@ -3,7 +3,7 @@
 
 Reads the problem that the Rust side writes (src/washout/mpc.rs, test `mpc_qp_matches_clarabel`)
 to tests/data/mpc_qp_problem.txt — the condensed surge+pitch QP of one solve of scenario step4 at
-t = 1.5 s, with active position, tilt-rate and terminal constraints:
+t = 1.5 s, with active position, tilt-rate, planned-stop and terminal constraints:
 
     minimise 1/2 x'P x + q'x   subject to   l <= A x <= u
 
@@ -57,9 +57,9 @@ def solve(blocks):
     b = np.concatenate([hi, -lo])
     settings = clarabel.DefaultSettings()
     settings.verbose = False
-    settings.tol_gap_abs = 1e-12
-    settings.tol_gap_rel = 1e-12
-    settings.tol_feas = 1e-12
+    settings.tol_gap_abs = 1e-10
+    settings.tol_gap_rel = 1e-10
+    settings.tol_feas = 1e-10
     settings.tol_ktratio = 1e-10
     settings.max_iter = 500
     solver = clarabel.DefaultSolver(
