@@ -64,9 +64,14 @@
 //!
 //! `mpc.horizon` is divided into `mpc.blocks` intervals of whole multiples of
 //! `mpc.samplePeriod`, growing geometrically from one sample period (the first block is the
-//! one played out until the next solve). The problem is re-solved every sample period;
-//! between solves the plan is played out at the internal step (exact double integration of
-//! the planned accelerations, so the output stage's pass-through reproduces it exactly).
+//! one played out until the next solve). Each group's problem is re-solved every sample
+//! period; between solves the plan is played out at the internal step (exact double
+//! integration of the planned accelerations, so the output stage's pass-through reproduces
+//! it exactly). The groups are **staggered**: all four solve at the first step, then each
+//! at its own phase of the period ([`SOLVE_PHASE`]: surge+pitch at 0, heave at ¼, sway+roll
+//! at ½, yaw at ¾, rounded to whole internal steps), so that one internal step holds at
+//! most one solve and the worst step costs one group's solve, not four. A plan is timed by
+//! its own age, so a group's plan is played out from whenever that group solved.
 //!
 //! # Reference (no preview)
 //!
@@ -733,7 +738,15 @@ pub struct Stats {
     pub capped: u64,
     /// Largest iteration count of one group solve.
     pub max_iterations: u32,
+    /// Largest iteration count of one internal step after the first (summed over the groups
+    /// that solved in it; with the staggering one group).
+    pub max_step_iterations: u32,
 }
+
+/// The phase of each group's solve within the sample period (surge+pitch, sway+roll, heave,
+/// yaw), as a fraction of it, rounded to whole internal steps: the two large groups (2·blocks
+/// variables) half a period apart, the small ones between them.
+pub const SOLVE_PHASE: [f64; 4] = [0.0, 0.5, 0.25, 0.75];
 
 /// The model-predictive washout (module documentation).
 #[derive(Clone, Debug)]
@@ -747,7 +760,8 @@ pub struct Mpc {
     fraction: f64,
     fd301: bool,
     // Dynamic state.
-    since_solve: f64,
+    /// Per group (surge+pitch, sway+roll, heave, yaw): time since its last solve, s.
+    since_solve: [f64; 4],
     started: bool,
     stats: Stats,
     demand: PlatformDemand,
@@ -939,7 +953,7 @@ impl Mpc {
             max_iterations: max_iterations as u32,
             fraction,
             fd301,
-            since_solve: 0.0,
+            since_solve: [0.0; 4],
             started: false,
             stats: Stats::default(),
             demand: PlatformDemand::default(),
@@ -957,9 +971,10 @@ impl Mpc {
         Ok(())
     }
 
-    /// One internal step of `dt` s with the input held: re-plans when a sample period has
-    /// passed since the last plan, plays the plan out, returns the demand at the end of the
-    /// step. Allocates nothing.
+    /// One internal step of `dt` s with the input held: re-plans each group whose sample
+    /// period has passed since its last plan (all of them at the first step, then each at its
+    /// phase [`SOLVE_PHASE`]), plays the plans out, returns the demand at the end of the step.
+    /// Allocates nothing.
     pub fn step(&mut self, input: &VehicleMotion, dt: f64) -> PlatformDemand {
         if !(dt > 0.0 && dt.is_finite()) {
             return self.demand;
@@ -972,28 +987,59 @@ impl Mpc {
         let ry = [ok(f.y), ok(w.x)];
         let rz = [ok(f.z + GRAVITY)];
         let rr = [ok(w.z)];
-        if !self.started || self.since_solve >= self.sample_period * (1.0 - 1e-9) {
-            self.started = true;
-            self.since_solve = 0.0;
-            let it = self.max_iterations;
-            let outcomes = [
-                self.surge_pitch.solve(&rx, it),
-                self.sway_roll.solve(&ry, it),
-                self.heave.solve(&rz, it),
-                self.yaw.solve(&rr, it),
-            ];
-            for (o, taken) in outcomes {
-                self.stats.solves += 1;
-                self.stats.fallbacks += u64::from(!taken);
-                self.stats.capped += u64::from(!o.converged);
-                self.stats.max_iterations = self.stats.max_iterations.max(o.iterations);
-            }
+        // Staggered re-planning: every group solves at the first step (so that there is a
+        // plan), then once per sample period at its own phase (SOLVE_PHASE), so that a step
+        // holds at most one group's solve.
+        let first = !self.started;
+        let ts = self.sample_period;
+        let due = |s: f64| first || s >= ts * (1.0 - 1e-9);
+        let it = self.max_iterations;
+        let mut outcomes: [Option<(Outcome, bool)>; 4] = [None; 4];
+        if due(self.since_solve[0]) {
+            outcomes[0] = Some(self.surge_pitch.solve(&rx, it));
+        }
+        if due(self.since_solve[1]) {
+            outcomes[1] = Some(self.sway_roll.solve(&ry, it));
+        }
+        if due(self.since_solve[2]) {
+            outcomes[2] = Some(self.heave.solve(&rz, it));
+        }
+        if due(self.since_solve[3]) {
+            outcomes[3] = Some(self.yaw.solve(&rr, it));
+        }
+        let mut step_iterations = 0;
+        for (g, outcome) in outcomes.iter().enumerate() {
+            let Some((o, taken)) = *outcome else {
+                continue;
+            };
+            self.since_solve[g] = if first {
+                // the phase in whole internal steps, as time already elapsed of the period
+                let offset = (SOLVE_PHASE[g] * ts / dt).round() * dt;
+                if offset > 0.0 && offset < ts * (1.0 - 1e-9) {
+                    ts - offset
+                } else {
+                    0.0
+                }
+            } else {
+                0.0
+            };
+            self.stats.solves += 1;
+            self.stats.fallbacks += u64::from(!taken);
+            self.stats.capped += u64::from(!o.converged);
+            self.stats.max_iterations = self.stats.max_iterations.max(o.iterations);
+            step_iterations += o.iterations;
+        }
+        self.started = true;
+        if !first {
+            self.stats.max_step_iterations = self.stats.max_step_iterations.max(step_iterations);
         }
         self.surge_pitch.advance(&rx, dt);
         self.sway_roll.advance(&ry, dt);
         self.heave.advance(&rz, dt);
         self.yaw.advance(&rr, dt);
-        self.since_solve += dt;
+        for s in &mut self.since_solve {
+            *s += dt;
+        }
         let (x, vx) = self.surge_pitch.dof(0);
         let (th, vth) = self.surge_pitch.dof(1);
         let (y, vy) = self.sway_roll.dof(0);
@@ -1124,13 +1170,16 @@ mod state_visit {
             sway_roll.visit_state(v);
             heave.visit_state(v);
             yaw.visit_state(v);
-            since_solve.visit_state(v);
+            for s in since_solve.iter_mut() {
+                s.visit_state(v);
+            }
             started.visit_state(v);
             let Stats {
                 solves,
                 fallbacks,
                 capped,
                 max_iterations,
+                max_step_iterations,
             } = stats;
             for c in [solves, fallbacks, capped] {
                 let mut lo = *c as u32;
@@ -1140,6 +1189,7 @@ mod state_visit {
                 *c = u64::from(lo) | (u64::from(hi) << 32);
             }
             v.u32(max_iterations);
+            v.u32(max_step_iterations);
             demand.visit_state(v);
         }
     }
@@ -1343,6 +1393,38 @@ mod tests {
                     assert_eq!((d.position.x, d.position.y, d.attitude.z), (0.0, 0.0, 0.0));
                 }
             }
+        }
+    }
+
+    #[test]
+    fn the_groups_solve_staggered_once_per_sample_period() {
+        let mut m = Mpc::new(&Defaults::new()).unwrap();
+        let u = input([2.0, 1.0, -GRAVITY + 0.5], [0.1, 0.1, 0.2]);
+        m.step(&u, 1e-3);
+        assert_eq!(
+            m.stats().solves,
+            4,
+            "all four groups plan at the first step"
+        );
+        // Then one group at a time, each once per 10 ms: at steps 3 (heave), 5 (sway+roll),
+        // 8 (yaw), 10 (surge+pitch) of every period.
+        let mut solved_at = Vec::new();
+        for k in 1..=40 {
+            let before = m.stats().solves;
+            m.step(&u, 1e-3);
+            let n = m.stats().solves - before;
+            assert!(n <= 1, "step {k}: {n} solves");
+            if n == 1 {
+                solved_at.push(k % 10);
+            }
+        }
+        assert_eq!(solved_at, [3, 5, 8, 0].repeat(4));
+        assert!(m.stats().max_step_iterations <= m.stats().max_iterations);
+        // A sample period of one internal step: no staggering possible, all four every step.
+        let mut m = Mpc::new(&Defaults::new().with(names::SAMPLE_PERIOD, 0.001)).unwrap();
+        for k in 1..=5u64 {
+            m.step(&u, 1e-3);
+            assert_eq!(m.stats().solves, 4 * k);
         }
     }
 
@@ -1795,6 +1877,69 @@ mod explore_speed {
             el / n,
             100.0 * s.capped as f64 / s.solves as f64,
             100.0 * s.fallbacks as f64 / s.solves as f64
+        );
+    }
+}
+
+#[cfg(test)]
+mod explore_repro {
+    use super::*;
+    use crate::params::test_support::Defaults;
+
+    #[test]
+    #[ignore]
+    fn explore_reproduction_step4() {
+        let spec = std::env::var("MPC_W").unwrap_or_default();
+        let mut src = Defaults::new().with("tilt.rateLimit", 100.0);
+        for ax in ["surge", "sway", "heave", "roll", "pitch", "yaw"] {
+            src = src
+                .with(&format!("platform.limit.{ax}"), 100.0)
+                .with(&format!("platform.limit.velocity.{ax}"), 100.0)
+                .with(&format!("platform.limit.acceleration.{ax}"), 1e4);
+        }
+        for kv in spec.split(',').filter(|s| !s.is_empty()) {
+            let (k, v) = kv.split_once('=').unwrap();
+            src = src.with(&format!("mpc.{k}"), v.parse().unwrap());
+        }
+        let mut m = Mpc::new(&src).unwrap();
+        let mut prev_rate = 0.0;
+        let mut prev_acc_sign = 0.0;
+        let (mut flips, mut max_rate, mut max_x, mut max_th) = (0, 0.0f64, 0.0f64, 0.0f64);
+        for k in 0..30_000 {
+            let t = (k as f64 + 0.5) * 1e-3;
+            let fx = if (1.0..21.0).contains(&t) { 4.0 } else { 0.0 };
+            let d = m.step(
+                &VehicleMotion {
+                    specific_force: Vector3::new(fx, 0.0, -GRAVITY),
+                    angular_velocity: Vector3::zeros(),
+                },
+                1e-3,
+            );
+            let r = d.attitude_rate.y;
+            let acc = (r - prev_rate) / 1e-3;
+            if acc.abs() > 1e-6 {
+                let s = acc.signum();
+                if s != prev_acc_sign && prev_acc_sign != 0.0 {
+                    flips += 1;
+                }
+                prev_acc_sign = s;
+            }
+            prev_rate = r;
+            max_rate = max_rate.max(r.abs());
+            max_x = max_x.max(d.position.x.abs());
+            max_th = max_th.max(d.attitude.y.abs());
+            if std::env::var("MPC_TRACE").is_ok() && k % 10 == 0 && k < 3000 {
+                println!(
+                    "{t:.3} x {:.4} th {:.5} thdot {:.5}",
+                    d.position.x, d.attitude.y, r
+                );
+            }
+        }
+        println!(
+            "{spec}: max pitch rate {:.2} deg/s, pitch-acc sign flips {flips}, max surge {max_x:.3} m, max pitch {:.3} deg, {:?}",
+            max_rate * 180.0 / std::f64::consts::PI,
+            max_th * 180.0 / std::f64::consts::PI,
+            m.stats()
         );
     }
 }
