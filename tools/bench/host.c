@@ -411,9 +411,11 @@ static int mode_time(void) {
     printf(" median_ns=%.2f p10_ns=%.2f p90_ns=%.2f min_ns=%.2f max_batch_ns=%.2f",
            quantile(per_batch, n_batch, 0.5), quantile(per_batch, n_batch, 0.1),
            quantile(per_batch, n_batch, 0.9), per_batch[0], per_batch[n_batch - 1]);
-    printf(" single_p50_ns=%.0f single_p99_ns=%.0f single_p999_ns=%.0f single_max_ns=%.0f clock_ns=%.1f",
+    printf(" single_p50_ns=%.0f single_p99_ns=%.0f single_p999_ns=%.0f single_p9999_ns=%.0f"
+           " single_max_ns=%.0f clock_ns=%.1f",
            quantile(single, steps, 0.5), quantile(single, steps, 0.99),
-           quantile(single, steps, 0.999), single[steps - 1], clock_ns);
+           quantile(single, steps, 0.999), quantile(single, steps, 0.9999), single[steps - 1],
+           clock_ns);
     printf(" setreal_ns=%.2f dostep_ns=%.2f getreal_ns=%.2f", part[0], part[1], part[2]);
     printf(" fd_abs_sum=%.17g final=", fd_abs);
     for (size_t i = 0; i < n_out; i++) printf("%s%.17g", i ? "," : "", final_y[i]);

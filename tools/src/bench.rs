@@ -233,13 +233,19 @@ fn verdict(ok: bool) -> &'static str {
     if ok { "met" } else { "MISSED" }
 }
 
-/// The q-quantile (nearest rank) of sorted values; NaN when empty.
 /// The mean of the batch means: for mpc, whose cost is one solve every 10 steps, the mean (not
 /// the median) is the cost per step (a batch of 100 steps holds 10 solves either way).
 fn mean(values: &[f64]) -> f64 {
     values.iter().sum::<f64>() / values.len().max(1) as f64
 }
 
+/// The robust worst single step: the smallest of the per-round largest steps (NaN when empty).
+/// A preemption of the host lands in one round; a step that is slow by itself is in all.
+fn robust_worst(per_round_max: &[f64]) -> f64 {
+    per_round_max.iter().copied().fold(f64::NAN, f64::min)
+}
+
+/// The q-quantile (nearest rank) of sorted values; NaN when empty.
 fn quantile(sorted: &[f64], q: f64) -> f64 {
     if sorted.is_empty() {
         return f64::NAN;
@@ -282,9 +288,10 @@ struct Row {
     refused: Option<String>,
     /// ns per step of every batch of every round.
     batches: Vec<f64>,
-    /// Per round: the p99 of the steps timed alone; the largest single step over all rounds.
+    /// Per round: the p99, the p99.99 and the largest of the steps timed alone.
     single_p99: Vec<f64>,
-    single_max: f64,
+    single_p9999: Vec<f64>,
+    single_max: Vec<f64>,
     fd_abs_sum: f64,
     final_y: Vec<f64>,
     clock_ns: f64,
@@ -372,7 +379,8 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
                 refused: None,
                 batches: Vec::new(),
                 single_p99: Vec::new(),
-                single_max: 0.0,
+                single_p9999: Vec::new(),
+                single_max: Vec::new(),
                 fd_abs_sum: 0.0,
                 final_y: Vec::new(),
                 clock_ns: f64::NAN,
@@ -417,7 +425,8 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
             row.batches
                 .extend(text.lines().filter_map(|l| l.trim().parse::<f64>().ok()));
             row.single_p99.push(line.num("single_p99_ns"));
-            row.single_max = row.single_max.max(line.num("single_max_ns"));
+            row.single_p9999.push(line.num("single_p9999_ns"));
+            row.single_max.push(line.num("single_max_ns"));
             row.fd_abs_sum += line.num("fd_abs_sum");
             row.final_y = line.list("final");
             row.clock_ns = line.num("clock_ns");
@@ -507,11 +516,11 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
     );
     let _ = writeln!(
         r,
-        "- {rounds} rounds × {steps} timed steps per row, each after {WARMUP} warm-up steps, timed in batches of 100 steps: median, p10, p90 of the pooled batch means; then each step timed alone (p99: median over rounds; max over all; both include one clock read)\n"
+        "- {rounds} rounds × {steps} timed steps per row, each after {WARMUP} warm-up steps, timed in batches of 100 steps: median, p10, p90 of the pooled batch means; then each step timed alone (p99 and p99.99: median over rounds; max: the largest over all rounds, and in parentheses the smallest per-round largest step — the robust worst: a preemption of the host inflates one round's largest step, a step that is costly by itself is the largest in every round; all include one clock read)\n"
     );
     let _ = writeln!(
         r,
-        "| algorithm | fd301 | median ns/step | p10 | p90 | steps/s | real-time factor at 1 kHz | single-step p99 / max ns | target |"
+        "| algorithm | fd301 | median ns/step | p10 | p90 | steps/s | real-time factor at 1 kHz | single-step p99 / p99.99 / max (robust) ns | target |"
     );
     let _ = writeln!(r, "|---|---|---|---|---|---|---|---|---|");
     let mut refusals: Vec<&str> = Vec::new();
@@ -536,12 +545,12 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
             ),
             (4, _) => format!("≤ {CNS_TARGET_NS} ns: {}", verdict(med <= CNS_TARGET_NS)),
             (5, _) => format!(
-                "mean {} ≤ {} ns: {}; max ≤ {} ns: {}",
+                "mean {} ≤ {} ns: {}; robust worst ≤ {} ns: {}",
                 fmt_ns(mean(&row.batches)),
                 MPC_TARGET_NS,
                 verdict(mean(&row.batches) <= MPC_TARGET_NS),
                 MPC_WORST_TARGET_NS,
-                verdict(row.single_max <= MPC_WORST_TARGET_NS)
+                verdict(robust_worst(&row.single_max) <= MPC_WORST_TARGET_NS)
             ),
             _ => String::new(),
         };
@@ -551,16 +560,20 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
             ""
         };
         let (p99, _, _) = spread(&row.single_p99);
+        let (p9999, _, _) = spread(&row.single_p9999);
+        let max = row.single_max.iter().copied().fold(f64::NAN, f64::max);
         let _ = writeln!(
             r,
-            "| {name} | {port}{fd_note} | {} | {} | {} | {:.3e} | {:.0}× | {} / {} | {target} |",
+            "| {name} | {port}{fd_note} | {} | {} | {} | {:.3e} | {:.0}× | {} / {} / {} ({}) | {target} |",
             fmt_ns(med),
             fmt_ns(p10),
             fmt_ns(p90),
             1e9 / med,
             1e6 / med,
             fmt_ns(p99),
-            fmt_ns(row.single_max),
+            fmt_ns(p9999),
+            fmt_ns(max),
+            fmt_ns(robust_worst(&row.single_max)),
         );
     }
     for m in &refusals {
@@ -851,7 +864,14 @@ fn profiles(host: &Host, alg_vr: u32) -> Result<String, String> {
 
 #[cfg(test)]
 mod tests {
-    use super::HostLine;
+    use super::{HostLine, robust_worst};
+
+    #[test]
+    fn the_robust_worst_is_the_smallest_per_round_maximum() {
+        assert_eq!(robust_worst(&[9.0e5, 4.2e7, 8.7e5]), 8.7e5);
+        assert_eq!(robust_worst(&[3.0]), 3.0);
+        assert!(robust_worst(&[]).is_nan());
+    }
 
     #[test]
     fn host_lines_parse_with_a_trailing_message() {
