@@ -283,6 +283,13 @@ static double now_ns(void) {
     return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
 }
 
+/* CPU time of this thread: it does not advance while the thread is preempted. */
+static double cpu_ns(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
+}
+
 static int cmp_double(const void *a, const void *b) {
     double x = *(const double *)a, y = *(const double *)b;
     return (x > y) - (x < y);
@@ -330,7 +337,8 @@ static int mode_time(void) {
     long n_batch = steps / batch;
     double *per_batch = malloc(sizeof(double) * (size_t)n_batch);
     double *single = malloc(sizeof(double) * (size_t)steps);
-    if (!per_batch || !single) die("out of memory");
+    double *single_cpu = malloc(sizeof(double) * (size_t)steps);
+    if (!per_batch || !single || !single_cpu) die("out of memory");
     double y[MAX_OUT] = {0};
 
     fmi2Component c = instantiate(0);
@@ -365,6 +373,14 @@ static int mode_time(void) {
         double t0 = now_ns();
         STEP();
         single[i] = now_ns() - t0;
+    }
+    /* Pass 2b: every step timed alone in thread CPU time, which stops while the thread is
+     * preempted: the worst step of the code itself on a shared machine (includes one
+     * clock_gettime(CLOCK_THREAD_CPUTIME_ID), a system call). */
+    for (long i = 0; i < steps; i++) {
+        double t0 = cpu_ns();
+        STEP();
+        single_cpu[i] = cpu_ns() - t0;
     }
     double final_y[MAX_OUT];
     memcpy(final_y, y, sizeof y);
@@ -406,6 +422,7 @@ static int mode_time(void) {
     }
     qsort(per_batch, (size_t)n_batch, sizeof(double), cmp_double);
     qsort(single, (size_t)steps, sizeof(double), cmp_double);
+    qsort(single_cpu, (size_t)steps, sizeof(double), cmp_double);
     printf("available=1 cpu=%d steps=%ld batch=%ld warmup=%ld status=%d outputs=%zu", cpu, steps,
            batch, warmup, worst, n_out);
     printf(" median_ns=%.2f p10_ns=%.2f p90_ns=%.2f min_ns=%.2f max_batch_ns=%.2f",
@@ -416,6 +433,8 @@ static int mode_time(void) {
            quantile(single, steps, 0.5), quantile(single, steps, 0.99),
            quantile(single, steps, 0.999), quantile(single, steps, 0.9999), single[steps - 1],
            clock_ns);
+    printf(" cpu_p99_ns=%.0f cpu_p9999_ns=%.0f cpu_max_ns=%.0f", quantile(single_cpu, steps, 0.99),
+           quantile(single_cpu, steps, 0.9999), single_cpu[steps - 1]);
     printf(" setreal_ns=%.2f dostep_ns=%.2f getreal_ns=%.2f", part[0], part[1], part[2]);
     printf(" fd_abs_sum=%.17g final=", fd_abs);
     for (size_t i = 0; i < n_out; i++) printf("%s%.17g", i ? "," : "", final_y[i]);
@@ -423,6 +442,7 @@ static int mode_time(void) {
     free(u);
     free(per_batch);
     free(single);
+    free(single_cpu);
     return 0;
 }
 

@@ -245,6 +245,11 @@ fn robust_worst(per_round_max: &[f64]) -> f64 {
     per_round_max.iter().copied().fold(f64::NAN, f64::min)
 }
 
+/// The largest value (NaN when empty).
+fn max_of(values: &[f64]) -> f64 {
+    values.iter().copied().fold(f64::NAN, f64::max)
+}
+
 /// The q-quantile (nearest rank) of sorted values; NaN when empty.
 fn quantile(sorted: &[f64], q: f64) -> f64 {
     if sorted.is_empty() {
@@ -292,6 +297,9 @@ struct Row {
     single_p99: Vec<f64>,
     single_p9999: Vec<f64>,
     single_max: Vec<f64>,
+    /// Per round: the p99.99 and the largest step timed alone in thread CPU time.
+    cpu_p9999: Vec<f64>,
+    cpu_max: Vec<f64>,
     fd_abs_sum: f64,
     final_y: Vec<f64>,
     clock_ns: f64,
@@ -381,6 +389,8 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
                 single_p99: Vec::new(),
                 single_p9999: Vec::new(),
                 single_max: Vec::new(),
+                cpu_p9999: Vec::new(),
+                cpu_max: Vec::new(),
                 fd_abs_sum: 0.0,
                 final_y: Vec::new(),
                 clock_ns: f64::NAN,
@@ -427,6 +437,8 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
             row.single_p99.push(line.num("single_p99_ns"));
             row.single_p9999.push(line.num("single_p9999_ns"));
             row.single_max.push(line.num("single_max_ns"));
+            row.cpu_p9999.push(line.num("cpu_p9999_ns"));
+            row.cpu_max.push(line.num("cpu_max_ns"));
             row.fd_abs_sum += line.num("fd_abs_sum");
             row.final_y = line.list("final");
             row.clock_ns = line.num("clock_ns");
@@ -516,13 +528,13 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
     );
     let _ = writeln!(
         r,
-        "- {rounds} rounds × {steps} timed steps per row, each after {WARMUP} warm-up steps, timed in batches of 100 steps: median, p10, p90 of the pooled batch means; then each step timed alone (p99 and p99.99: median over rounds; max: the largest over all rounds, and in parentheses the smallest per-round largest step — the robust worst: a preemption of the host inflates one round's largest step, a step that is costly by itself is the largest in every round; all include one clock read)\n"
+        "- {rounds} rounds × {steps} timed steps per row, each after {WARMUP} warm-up steps, timed in batches of 100 steps: median, p10, p90 of the pooled batch means; then each step timed alone (p99 and p99.99: median over rounds; max: the largest over all rounds, and in parentheses the smallest per-round largest step — the robust worst: a preemption of the host inflates one round's largest step, a step that is costly by itself is the largest in every round; all include one clock read); then each step timed alone in thread CPU time (`CLOCK_THREAD_CPUTIME_ID`, which stops while the host is preempted: the worst step of the code itself; p99.99 median over rounds, max over all rounds; includes one system call)\n"
     );
     let _ = writeln!(
         r,
-        "| algorithm | fd301 | median ns/step | p10 | p90 | steps/s | real-time factor at 1 kHz | single-step p99 / p99.99 / max (robust) ns | target |"
+        "| algorithm | fd301 | median ns/step | p10 | p90 | steps/s | real-time factor at 1 kHz | single-step p99 / p99.99 / max (robust) ns | CPU-time p99.99 / max ns | target |"
     );
-    let _ = writeln!(r, "|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(r, "|---|---|---|---|---|---|---|---|---|---|");
     let mut refusals: Vec<&str> = Vec::new();
     for row in rows {
         let port = if row.fd { "on" } else { "off" };
@@ -530,7 +542,7 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
         if let Some(m) = &row.refused {
             let _ = writeln!(
                 r,
-                "| {name} | {port} | not available (refused by fmi2ExitInitializationMode) | | | | | | |"
+                "| {name} | {port} | not available (refused by fmi2ExitInitializationMode) | | | | | | | |"
             );
             if !refusals.contains(&m.as_str()) {
                 refusals.push(m);
@@ -545,11 +557,12 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
             ),
             (4, _) => format!("≤ {CNS_TARGET_NS} ns: {}", verdict(med <= CNS_TARGET_NS)),
             (5, _) => format!(
-                "mean {} ≤ {} ns: {}; robust worst ≤ {} ns: {}",
+                "mean {} ≤ {} ns: {}; worst ≤ {} ns: {} in CPU time, {} in wall time (robust)",
                 fmt_ns(mean(&row.batches)),
                 MPC_TARGET_NS,
                 verdict(mean(&row.batches) <= MPC_TARGET_NS),
                 MPC_WORST_TARGET_NS,
+                verdict(max_of(&row.cpu_max) <= MPC_WORST_TARGET_NS),
                 verdict(robust_worst(&row.single_max) <= MPC_WORST_TARGET_NS)
             ),
             _ => String::new(),
@@ -561,10 +574,11 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
         };
         let (p99, _, _) = spread(&row.single_p99);
         let (p9999, _, _) = spread(&row.single_p9999);
-        let max = row.single_max.iter().copied().fold(f64::NAN, f64::max);
+        let max = max_of(&row.single_max);
+        let (cpu9999, _, _) = spread(&row.cpu_p9999);
         let _ = writeln!(
             r,
-            "| {name} | {port}{fd_note} | {} | {} | {} | {:.3e} | {:.0}× | {} / {} / {} ({}) | {target} |",
+            "| {name} | {port}{fd_note} | {} | {} | {} | {:.3e} | {:.0}× | {} / {} / {} ({}) | {} / {} | {target} |",
             fmt_ns(med),
             fmt_ns(p10),
             fmt_ns(p90),
@@ -574,6 +588,8 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
             fmt_ns(p9999),
             fmt_ns(max),
             fmt_ns(robust_worst(&row.single_max)),
+            fmt_ns(cpu9999),
+            fmt_ns(max_of(&row.cpu_max)),
         );
     }
     for m in &refusals {
