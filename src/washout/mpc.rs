@@ -128,6 +128,14 @@ pub mod names {
     pub const FD301: &str = "fd301.enabled";
 }
 
+/// The largest ratio of the input scale (normally the planned acceleration limit) to the
+/// acceleration that moves a degree of freedom by its position scale over the horizon
+/// (4L/T_h²) or by its velocity scale (2V/T_h): our choice, round, and large enough to leave
+/// the scales of the default envelopes (6-DOF and FD301) unchanged — their largest ratio is
+/// 0.63, for roll and pitch: 3.93 rad/s² against the 6.28 that the tilt-rate scale gives, so
+/// any value above 125 would.
+pub const SCALE_RATIO: f64 = 200.0;
+
 /// Largest primal residual (in units of the planned limits) of a solution that is played out.
 pub const ACCEPT_RESIDUAL: f64 = 0.02;
 
@@ -146,7 +154,9 @@ struct DofLimits {
 /// of block k, degree of freedom d is `x[k·nd + d]·input_scale[d]`). Rows per degree of
 /// freedom, in this order: the N inputs, the N positions, the N velocities at the block
 /// ends, the terminal combination; each divided by its scale (the planned limit at
-/// initialisation, or 1 for a locked axis) so that the bounds are of order 1.
+/// initialisation, or 1 for a locked axis; the input's at most [`SCALE_RATIO`] times what
+/// moves the position or velocity rows by their scale over the horizon) so that the bounds
+/// and the coefficients are of order 1.
 #[derive(Clone, Debug)]
 struct ConstraintMap {
     nd: usize,
@@ -353,6 +363,16 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         let mut terminal = [0.0; 2];
         for d in 0..nd {
             input_scale[d] = scale(limits[d].acceleration);
+            // At most the acceleration whose effect over the horizon is SCALE_RATIO times the
+            // position or velocity scale: with a far larger one (limits opened, the
+            // reproduction settings) the position rows' coefficients (up to s·T_h²/4 / L)
+            // dwarf the other rows, and the ADMM (one ρ for all rows) no longer converges.
+            let vs = limits[d].tilt_rate.unwrap_or(limits[d].velocity);
+            let reach = (4.0 * SCALE_RATIO * limits[d].position / (horizon * horizon))
+                .min(2.0 * SCALE_RATIO * vs / horizon);
+            if reach > 0.0 {
+                input_scale[d] = input_scale[d].min(reach);
+            }
             position_scale[d] = scale(limits[d].position);
             // the tilt's rows in units of the tilt rate (its bound is the tight one)
             velocity_scale[d] = scale(limits[d].tilt_rate.unwrap_or(limits[d].velocity));
@@ -1426,6 +1446,55 @@ mod tests {
             m.step(&u, 1e-3);
             assert_eq!(m.stats().solves, 4 * k);
         }
+    }
+
+    /// docs/interface.md "Reproduction settings": every platform position and velocity limit
+    /// 100, every acceleration limit 10⁴, `tilt.rateLimit` 100 rad/s.
+    fn reproduction_settings() -> Defaults {
+        let mut src = Defaults::new().with(names::TILT_RATE_LIMIT, 100.0);
+        for ax in ["surge", "sway", "heave", "roll", "pitch", "yaw"] {
+            src = src
+                .with(&format!("platform.limit.{ax}"), 100.0)
+                .with(&format!("platform.limit.velocity.{ax}"), 100.0)
+                .with(&format!("platform.limit.acceleration.{ax}"), 1e4);
+        }
+        src
+    }
+
+    #[test]
+    fn step4_under_the_reproduction_settings_does_not_chatter() {
+        // With the input scale at the opened acceleration limit (7500 rad/s² planned) the
+        // pitch rows were 10⁵ times the others, the ADMM did not converge and the pitch
+        // chattered between ±2° from block to block (427 °/s, 599 sign changes of the pitch
+        // acceleration between 10 ms blocks, 12 % fallbacks; now 22 °/s, 30, none).
+        let mut m = Mpc::new(&reproduction_settings()).unwrap();
+        let run = step4(&mut m, 25.0);
+        let rate: Vec<f64> = run.iter().map(|d| d.attitude_rate.y).collect();
+        let max_rate = rate.iter().fold(0.0f64, |a, r| a.max(r.abs()));
+        // The pitch acceleration of each 10 ms block (the plan holds it over the block).
+        let acc: Vec<f64> = rate
+            .chunks_exact(10)
+            .map(|c| (c[9] - c[0]) / 9e-3)
+            .collect();
+        let significant: Vec<f64> = acc.into_iter().filter(|a| a.abs() > 1e-3).collect();
+        let flips = significant
+            .windows(2)
+            .filter(|w| w[0].signum() != w[1].signum())
+            .count();
+        let st = m.stats();
+        println!(
+            "reproduction step4: max pitch rate {:.2} deg/s, {flips} sign changes of the block pitch acceleration, {st:?}",
+            max_rate / DEG
+        );
+        // The pitch is bounded at asin(F_t/g) = 3.2°: a smooth cue tilts there and back in
+        // about a second each way.
+        assert!(
+            run.iter().any(|d| d.attitude.y > 2.0 * DEG),
+            "the tilt is used"
+        );
+        assert!(max_rate < 0.5, "pitch rate {:.1} deg/s", max_rate / DEG);
+        assert!(flips < 100, "{flips} sign changes");
+        assert!(st.fallbacks * 100 < st.solves, "{st:?}");
     }
 
     #[test]
