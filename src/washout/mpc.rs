@@ -1919,8 +1919,10 @@ mod explore_speed {
         ];
         let mut m = Mpc::new(&src).unwrap();
         let n = 40_000;
+        let mut single = Vec::with_capacity(n as usize);
         let t0 = std::time::Instant::now();
         for k in 0..n {
+            let ts = std::time::Instant::now();
             let ph = 2.0 * std::f64::consts::PI * (k % 8192) as f64 / 8192.0;
             let u: Vec<f64> = (0..6)
                 .map(|j| {
@@ -1938,14 +1940,22 @@ mod explore_speed {
                 angular_velocity: Vector3::new(g * u[3], g * u[4], g * u[5]),
             };
             m.step(&v, 1e-3);
+            single.push(ts.elapsed().as_secs_f64() * 1e6);
         }
         let el = t0.elapsed();
         let s = m.stats();
+        single.sort_by(f64::total_cmp);
+        let q = |p: f64| single[((single.len() - 1) as f64 * p).round() as usize];
         println!(
-            "{spec}: {:?}/step, capped {:.1} %, fallbacks {:.2} %",
+            "{spec}: {:?}/step, single step p99 {:.1} / p99.99 {:.1} / max {:.1} µs (wall time), capped {:.1} %, fallbacks {:.2} %, most iterations of a solve {} and of a step {}",
             el / n,
+            q(0.99),
+            q(0.9999),
+            q(1.0),
             100.0 * s.capped as f64 / s.solves as f64,
-            100.0 * s.fallbacks as f64 / s.solves as f64
+            100.0 * s.fallbacks as f64 / s.solves as f64,
+            s.max_iterations,
+            s.max_step_iterations
         );
     }
 }
