@@ -85,8 +85,9 @@
 //! fixed at initialisation, the linear term and the bounds computed from the current state
 //! each solve) is solved by [`super::qp::Admm`], warm-started by the previous plan shifted
 //! by one sample period, with at most `mpc.solver.maxIterations` iterations. A solution is
-//! taken when its primal residual is below [`ACCEPT_RESIDUAL`] (in units of the limits);
-//! otherwise the last accepted plan goes on being played out (shifted), and past its end the
+//! taken when its primal residual is below [`ACCEPT_RESIDUAL`] (in units of the rows'
+//! scales: the limits, the inputs' capped by [`SCALE_RATIO`]); otherwise the last accepted
+//! plan goes on being played out (shifted), and past its end the
 //! platform brakes at ℓA to rest — feasible by the terminal constraint. The output stage
 //! ([`crate::limits`]) still guarantees the envelope whatever the plan.
 
@@ -136,7 +137,8 @@ pub mod names {
 /// any value above 125 would.
 pub const SCALE_RATIO: f64 = 200.0;
 
-/// Largest primal residual (in units of the planned limits) of a solution that is played out.
+/// Largest primal residual (in units of the rows' scales, normally the planned limits) of a
+/// solution that is played out.
 pub const ACCEPT_RESIDUAL: f64 = 0.02;
 
 /// The planned limits of one degree of freedom (ℓ applied): position, velocity, acceleration.
