@@ -64,9 +64,14 @@
 //!
 //! `mpc.horizon` is divided into `mpc.blocks` intervals of whole multiples of
 //! `mpc.samplePeriod`, growing geometrically from one sample period (the first block is the
-//! one played out until the next solve). The problem is re-solved every sample period;
-//! between solves the plan is played out at the internal step (exact double integration of
-//! the planned accelerations, so the output stage's pass-through reproduces it exactly).
+//! one played out until the next solve). Each group's problem is re-solved every sample
+//! period; between solves the plan is played out at the internal step (exact double
+//! integration of the planned accelerations, so the output stage's pass-through reproduces
+//! it exactly). The groups are **staggered**: all four solve at the first step, then each
+//! at its own phase of the period ([`SOLVE_PHASE`]: surge+pitch at 0, heave at ¼, sway+roll
+//! at ½, yaw at ¾, rounded to whole internal steps), so that one internal step holds at
+//! most one solve and the worst step costs one group's solve, not four. A plan is timed by
+//! its own age, so a group's plan is played out from whenever that group solved.
 //!
 //! # Reference
 //!
@@ -101,8 +106,9 @@
 //! fixed at initialisation, the linear term and the bounds computed from the current state
 //! each solve) is solved by [`super::qp::Admm`], warm-started by the previous plan shifted
 //! by one sample period, with at most `mpc.solver.maxIterations` iterations. A solution is
-//! taken when its primal residual is below [`ACCEPT_RESIDUAL`] (in units of the limits);
-//! otherwise the last accepted plan goes on being played out (shifted), and past its end the
+//! taken when its primal residual is below [`ACCEPT_RESIDUAL`] (in units of the rows'
+//! scales: the limits, the inputs' capped by [`SCALE_RATIO`]); otherwise the last accepted
+//! plan goes on being played out (shifted), and past its end the
 //! platform brakes at ℓA to rest — feasible by the terminal constraint. The output stage
 //! ([`crate::limits`]) still guarantees the envelope whatever the plan.
 
@@ -145,7 +151,16 @@ pub mod names {
     pub const FD301: &str = "fd301.enabled";
 }
 
-/// Largest primal residual (in units of the planned limits) of a solution that is played out.
+/// The largest ratio of the input scale (normally the planned acceleration limit) to the
+/// acceleration that moves a degree of freedom by its position scale over the horizon
+/// (4L/T_h²) or by its velocity scale (2V/T_h): our choice, round, and large enough to leave
+/// the scales of the default envelopes (6-DOF and FD301) unchanged — their largest ratio is
+/// 0.63, for roll and pitch: 3.93 rad/s² against the 6.28 that the tilt-rate scale gives, so
+/// any value above 125 would.
+pub const SCALE_RATIO: f64 = 200.0;
+
+/// Largest primal residual (in units of the rows' scales, normally the planned limits) of a
+/// solution that is played out.
 pub const ACCEPT_RESIDUAL: f64 = 0.02;
 
 /// The planned limits of one degree of freedom (ℓ applied): position, velocity, acceleration.
@@ -168,8 +183,9 @@ struct DofLimits {
 /// of block k, degree of freedom d is `x[k·nd + d]·input_scale[d]`). Rows per degree of
 /// freedom, in this order: the N inputs, the N positions, the N velocities at the block
 /// ends, the N planned-stop combinations q_k + c_s·q̇_k, the terminal combination; each
-/// divided by its scale (the planned limit at initialisation, or 1 for a locked axis) so
-/// that the bounds are of order 1.
+/// divided by its scale (the planned limit at initialisation, or 1 for a locked axis; the
+/// input's at most [`SCALE_RATIO`] times what moves the position or velocity rows by their
+/// scale over the horizon) so that the bounds and the coefficients are of order 1.
 #[derive(Clone, Debug)]
 struct ConstraintMap {
     nd: usize,
@@ -409,6 +425,16 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         for d in 0..nd {
             stop[d] = limits[d].stop;
             input_scale[d] = scale(limits[d].acceleration);
+            // At most the acceleration whose effect over the horizon is SCALE_RATIO times the
+            // position or velocity scale: with a far larger one (limits opened, the
+            // reproduction settings) the position rows' coefficients (up to s·T_h²/4 / L)
+            // dwarf the other rows, and the ADMM (one ρ for all rows) no longer converges.
+            let vs = limits[d].tilt_rate.unwrap_or(limits[d].velocity);
+            let reach = (4.0 * SCALE_RATIO * limits[d].position / (horizon * horizon))
+                .min(2.0 * SCALE_RATIO * vs / horizon);
+            if reach > 0.0 {
+                input_scale[d] = input_scale[d].min(reach);
+            }
             position_scale[d] = scale(limits[d].position);
             // the tilt's rows in units of the tilt rate (its bound is the tight one)
             velocity_scale[d] = scale(limits[d].tilt_rate.unwrap_or(limits[d].velocity));
@@ -911,7 +937,15 @@ pub struct Stats {
     pub capped: u64,
     /// Largest iteration count of one group solve.
     pub max_iterations: u32,
+    /// Largest iteration count of one internal step after the first (summed over the groups
+    /// that solved in it; with the staggering one group).
+    pub max_step_iterations: u32,
 }
+
+/// The phase of each group's solve within the sample period (surge+pitch, sway+roll, heave,
+/// yaw), as a fraction of it, rounded to whole internal steps: the two large groups (2·blocks
+/// variables) half a period apart, the small ones between them.
+pub const SOLVE_PHASE: [f64; 4] = [0.0, 0.5, 0.25, 0.75];
 
 /// The model-predictive washout (module documentation).
 #[derive(Clone, Debug)]
@@ -925,7 +959,8 @@ pub struct Mpc {
     fraction: f64,
     fd301: bool,
     // Dynamic state.
-    since_solve: f64,
+    /// Per group (surge+pitch, sway+roll, heave, yaw): time since its last solve, s.
+    since_solve: [f64; 4],
     started: bool,
     stats: Stats,
     demand: PlatformDemand,
@@ -1132,7 +1167,7 @@ impl Mpc {
             max_iterations: max_iterations as u32,
             fraction,
             fd301,
-            since_solve: 0.0,
+            since_solve: [0.0; 4],
             started: false,
             stats: Stats::default(),
             demand: PlatformDemand::default(),
@@ -1151,9 +1186,10 @@ impl Mpc {
         Ok(())
     }
 
-    /// One internal step of `dt` s with the input held: re-plans when a sample period has
-    /// passed since the last plan, plays the plan out, returns the demand at the end of the
-    /// step. Allocates nothing. Without preview: [`Mpc::step_with`] with `None`.
+    /// One internal step of `dt` s with the input held: re-plans each group whose sample
+    /// period has passed since its last plan (all of them at the first step, then each at its
+    /// phase [`SOLVE_PHASE`]), plays the plans out, returns the demand at the end of the step.
+    /// Allocates nothing. Without preview: [`Mpc::step_with`] with `None`.
     pub fn step(&mut self, input: &VehicleMotion, dt: f64) -> PlatformDemand {
         self.step_with(input, dt, 0.0, None)
     }
@@ -1179,35 +1215,67 @@ impl Mpc {
         let ry = [ok(f.y), ok(w.x)];
         let rz = [ok(f.z + GRAVITY)];
         let rr = [ok(w.z)];
-        if !self.started || self.since_solve >= self.sample_period * (1.0 - 1e-9) {
-            self.started = true;
-            self.since_solve = 0.0;
-            let it = self.max_iterations;
-            let ahead = match preview {
-                Some(table) if table.is_valid() && t.is_finite() => {
-                    self.lookahead.fill(table, t);
-                    Some(&self.lookahead)
-                }
-                _ => None,
-            };
-            let outcomes = [
-                self.surge_pitch.solve(&rx, ahead, it),
-                self.sway_roll.solve(&ry, ahead, it),
-                self.heave.solve(&rz, ahead, it),
-                self.yaw.solve(&rr, ahead, it),
-            ];
-            for (o, taken) in outcomes {
-                self.stats.solves += 1;
-                self.stats.fallbacks += u64::from(!taken);
-                self.stats.capped += u64::from(!o.converged);
-                self.stats.max_iterations = self.stats.max_iterations.max(o.iterations);
+        // Staggered re-planning: every group solves at the first step (so that there is a
+        // plan), then once per sample period at its own phase (SOLVE_PHASE), so that a step
+        // holds at most one group's solve.
+        let first = !self.started;
+        let ts = self.sample_period;
+        let due = |s: f64| first || s >= ts * (1.0 - 1e-9);
+        let it = self.max_iterations;
+        let mut outcomes: [Option<(Outcome, bool)>; 4] = [None; 4];
+        let any_due = self.since_solve.iter().any(|&s| due(s));
+        let ahead = match preview {
+            Some(table) if any_due && table.is_valid() && t.is_finite() => {
+                self.lookahead.fill(table, t);
+                Some(&self.lookahead)
             }
+            _ => None,
+        };
+        if due(self.since_solve[0]) {
+            outcomes[0] = Some(self.surge_pitch.solve(&rx, ahead, it));
+        }
+        if due(self.since_solve[1]) {
+            outcomes[1] = Some(self.sway_roll.solve(&ry, ahead, it));
+        }
+        if due(self.since_solve[2]) {
+            outcomes[2] = Some(self.heave.solve(&rz, ahead, it));
+        }
+        if due(self.since_solve[3]) {
+            outcomes[3] = Some(self.yaw.solve(&rr, ahead, it));
+        }
+        let mut step_iterations = 0;
+        for (g, outcome) in outcomes.iter().enumerate() {
+            let Some((o, taken)) = *outcome else {
+                continue;
+            };
+            self.since_solve[g] = if first {
+                // the phase in whole internal steps, as time already elapsed of the period
+                let offset = (SOLVE_PHASE[g] * ts / dt).round() * dt;
+                if offset > 0.0 && offset < ts * (1.0 - 1e-9) {
+                    ts - offset
+                } else {
+                    0.0
+                }
+            } else {
+                0.0
+            };
+            self.stats.solves += 1;
+            self.stats.fallbacks += u64::from(!taken);
+            self.stats.capped += u64::from(!o.converged);
+            self.stats.max_iterations = self.stats.max_iterations.max(o.iterations);
+            step_iterations += o.iterations;
+        }
+        self.started = true;
+        if !first {
+            self.stats.max_step_iterations = self.stats.max_step_iterations.max(step_iterations);
         }
         self.surge_pitch.advance(&rx, dt);
         self.sway_roll.advance(&ry, dt);
         self.heave.advance(&rz, dt);
         self.yaw.advance(&rr, dt);
-        self.since_solve += dt;
+        for s in &mut self.since_solve {
+            *s += dt;
+        }
         let (x, vx) = self.surge_pitch.dof(0);
         let (th, vth) = self.surge_pitch.dof(1);
         let (y, vy) = self.sway_roll.dof(0);
@@ -1341,13 +1409,16 @@ mod state_visit {
             sway_roll.visit_state(v);
             heave.visit_state(v);
             yaw.visit_state(v);
-            since_solve.visit_state(v);
+            for s in since_solve.iter_mut() {
+                s.visit_state(v);
+            }
             started.visit_state(v);
             let Stats {
                 solves,
                 fallbacks,
                 capped,
                 max_iterations,
+                max_step_iterations,
             } = stats;
             for c in [solves, fallbacks, capped] {
                 let mut lo = *c as u32;
@@ -1357,6 +1428,7 @@ mod state_visit {
                 *c = u64::from(lo) | (u64::from(hi) << 32);
             }
             v.u32(max_iterations);
+            v.u32(max_step_iterations);
             demand.visit_state(v);
         }
     }
@@ -1561,6 +1633,87 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_groups_solve_staggered_once_per_sample_period() {
+        let mut m = Mpc::new(&Defaults::new()).unwrap();
+        let u = input([2.0, 1.0, -GRAVITY + 0.5], [0.1, 0.1, 0.2]);
+        m.step(&u, 1e-3);
+        assert_eq!(
+            m.stats().solves,
+            4,
+            "all four groups plan at the first step"
+        );
+        // Then one group at a time, each once per 10 ms: at steps 3 (heave), 5 (sway+roll),
+        // 8 (yaw), 10 (surge+pitch) of every period.
+        let mut solved_at = Vec::new();
+        for k in 1..=40 {
+            let before = m.stats().solves;
+            m.step(&u, 1e-3);
+            let n = m.stats().solves - before;
+            assert!(n <= 1, "step {k}: {n} solves");
+            if n == 1 {
+                solved_at.push(k % 10);
+            }
+        }
+        assert_eq!(solved_at, [3, 5, 8, 0].repeat(4));
+        assert!(m.stats().max_step_iterations <= m.stats().max_iterations);
+        // A sample period of one internal step: no staggering possible, all four every step.
+        let mut m = Mpc::new(&Defaults::new().with(names::SAMPLE_PERIOD, 0.001)).unwrap();
+        for k in 1..=5u64 {
+            m.step(&u, 1e-3);
+            assert_eq!(m.stats().solves, 4 * k);
+        }
+    }
+
+    /// docs/interface.md "Reproduction settings": every platform position and velocity limit
+    /// 100, every acceleration limit 10⁴, `tilt.rateLimit` 100 rad/s.
+    fn reproduction_settings() -> Defaults {
+        let mut src = Defaults::new().with(names::TILT_RATE_LIMIT, 100.0);
+        for ax in ["surge", "sway", "heave", "roll", "pitch", "yaw"] {
+            src = src
+                .with(&format!("platform.limit.{ax}"), 100.0)
+                .with(&format!("platform.limit.velocity.{ax}"), 100.0)
+                .with(&format!("platform.limit.acceleration.{ax}"), 1e4);
+        }
+        src
+    }
+
+    #[test]
+    fn step4_under_the_reproduction_settings_does_not_chatter() {
+        // With the input scale at the opened acceleration limit (7500 rad/s² planned) the
+        // pitch rows were 10⁵ times the others, the ADMM did not converge and the pitch
+        // chattered between ±2° from block to block (427 °/s, 599 sign changes of the pitch
+        // acceleration between 10 ms blocks, 12 % fallbacks; now 22 °/s, 30, none).
+        let mut m = Mpc::new(&reproduction_settings()).unwrap();
+        let run = step4(&mut m, 25.0);
+        let rate: Vec<f64> = run.iter().map(|d| d.attitude_rate.y).collect();
+        let max_rate = rate.iter().fold(0.0f64, |a, r| a.max(r.abs()));
+        // The pitch acceleration of each 10 ms block (the plan holds it over the block).
+        let acc: Vec<f64> = rate
+            .chunks_exact(10)
+            .map(|c| (c[9] - c[0]) / 9e-3)
+            .collect();
+        let significant: Vec<f64> = acc.into_iter().filter(|a| a.abs() > 1e-3).collect();
+        let flips = significant
+            .windows(2)
+            .filter(|w| w[0].signum() != w[1].signum())
+            .count();
+        let st = m.stats();
+        println!(
+            "reproduction step4: max pitch rate {:.2} deg/s, {flips} sign changes of the block pitch acceleration, {st:?}",
+            max_rate / DEG
+        );
+        // The pitch is bounded at asin(F_t/g) = 3.2°: a smooth cue tilts there and back in
+        // about a second each way.
+        assert!(
+            run.iter().any(|d| d.attitude.y > 2.0 * DEG),
+            "the tilt is used"
+        );
+        assert!(max_rate < 0.5, "pitch rate {:.1} deg/s", max_rate / DEG);
+        assert!(flips < 100, "{flips} sign changes");
+        assert!(st.fallbacks * 100 < st.solves, "{st:?}");
     }
 
     #[test]
@@ -2208,8 +2361,10 @@ mod explore_speed {
         ];
         let mut m = Mpc::new(&src).unwrap();
         let n = 40_000;
+        let mut single = Vec::with_capacity(n as usize);
         let t0 = std::time::Instant::now();
         for k in 0..n {
+            let ts = std::time::Instant::now();
             let ph = 2.0 * std::f64::consts::PI * (k % 8192) as f64 / 8192.0;
             let u: Vec<f64> = (0..6)
                 .map(|j| {
@@ -2227,14 +2382,85 @@ mod explore_speed {
                 angular_velocity: Vector3::new(g * u[3], g * u[4], g * u[5]),
             };
             m.step(&v, 1e-3);
+            single.push(ts.elapsed().as_secs_f64() * 1e6);
         }
         let el = t0.elapsed();
         let s = m.stats();
+        single.sort_by(f64::total_cmp);
+        let q = |p: f64| single[((single.len() - 1) as f64 * p).round() as usize];
         println!(
-            "{spec}: {:?}/step, capped {:.1} %, fallbacks {:.2} %",
+            "{spec}: {:?}/step, single step p99 {:.1} / p99.99 {:.1} / max {:.1} µs (wall time), capped {:.1} %, fallbacks {:.2} %, most iterations of a solve {} and of a step {}",
             el / n,
+            q(0.99),
+            q(0.9999),
+            q(1.0),
             100.0 * s.capped as f64 / s.solves as f64,
-            100.0 * s.fallbacks as f64 / s.solves as f64
+            100.0 * s.fallbacks as f64 / s.solves as f64,
+            s.max_iterations,
+            s.max_step_iterations
+        );
+    }
+}
+
+#[cfg(test)]
+mod explore_repro {
+    use super::*;
+    use crate::params::test_support::Defaults;
+
+    #[test]
+    #[ignore]
+    fn explore_reproduction_step4() {
+        let spec = std::env::var("MPC_W").unwrap_or_default();
+        let mut src = Defaults::new().with("tilt.rateLimit", 100.0);
+        for ax in ["surge", "sway", "heave", "roll", "pitch", "yaw"] {
+            src = src
+                .with(&format!("platform.limit.{ax}"), 100.0)
+                .with(&format!("platform.limit.velocity.{ax}"), 100.0)
+                .with(&format!("platform.limit.acceleration.{ax}"), 1e4);
+        }
+        for kv in spec.split(',').filter(|s| !s.is_empty()) {
+            let (k, v) = kv.split_once('=').unwrap();
+            src = src.with(&format!("mpc.{k}"), v.parse().unwrap());
+        }
+        let mut m = Mpc::new(&src).unwrap();
+        let mut prev_rate = 0.0;
+        let mut prev_acc_sign = 0.0;
+        let (mut flips, mut max_rate, mut max_x, mut max_th) = (0, 0.0f64, 0.0f64, 0.0f64);
+        for k in 0..30_000 {
+            let t = (k as f64 + 0.5) * 1e-3;
+            let fx = if (1.0..21.0).contains(&t) { 4.0 } else { 0.0 };
+            let d = m.step(
+                &VehicleMotion {
+                    specific_force: Vector3::new(fx, 0.0, -GRAVITY),
+                    angular_velocity: Vector3::zeros(),
+                },
+                1e-3,
+            );
+            let r = d.attitude_rate.y;
+            let acc = (r - prev_rate) / 1e-3;
+            if acc.abs() > 1e-6 {
+                let s = acc.signum();
+                if s != prev_acc_sign && prev_acc_sign != 0.0 {
+                    flips += 1;
+                }
+                prev_acc_sign = s;
+            }
+            prev_rate = r;
+            max_rate = max_rate.max(r.abs());
+            max_x = max_x.max(d.position.x.abs());
+            max_th = max_th.max(d.attitude.y.abs());
+            if std::env::var("MPC_TRACE").is_ok() && k % 10 == 0 && k < 3000 {
+                println!(
+                    "{t:.3} x {:.4} th {:.5} thdot {:.5}",
+                    d.position.x, d.attitude.y, r
+                );
+            }
+        }
+        println!(
+            "{spec}: max pitch rate {:.2} deg/s, pitch-acc sign flips {flips}, max surge {max_x:.3} m, max pitch {:.3} deg, {:?}",
+            max_rate * 180.0 / std::f64::consts::PI,
+            max_th * 180.0 / std::f64::consts::PI,
+            m.stats()
         );
     }
 }
