@@ -197,6 +197,8 @@ struct ConstraintMap {
     terminal: [f64; 2],
     /// c_s of the planned-stop rows q_k + c_s·q̇_k, s.
     stop: [f64; 2],
+    /// The planned-stop rows' scale: their bound ℓL at initialisation (or 1), m or rad.
+    stop_scale: [f64; 2],
 }
 
 impl ConstraintMap {
@@ -229,7 +231,7 @@ impl LinearMap for ConstraintMap {
                 o[k] = xn;
                 o[n + k] = q / self.position_scale[d];
                 o[2 * n + k] = v / self.velocity_scale[d];
-                o[3 * n + k] = (q + self.stop[d] * v) / self.position_scale[d];
+                o[3 * n + k] = (q + self.stop[d] * v) / self.stop_scale[d];
             }
             o[4 * n] = (q + self.terminal[d] * v) / self.position_scale[d];
         }
@@ -243,9 +245,9 @@ impl LinearMap for ConstraintMap {
             let mut pv = yd[4 * n] * self.terminal[d] / self.position_scale[d];
             for k in (0..n).rev() {
                 let t = self.tau[k];
-                pq += (yd[n + k] + yd[3 * n + k]) / self.position_scale[d];
+                pq += yd[n + k] / self.position_scale[d] + yd[3 * n + k] / self.stop_scale[d];
                 pv += yd[2 * n + k] / self.velocity_scale[d]
-                    + yd[3 * n + k] * self.stop[d] / self.position_scale[d];
+                    + yd[3 * n + k] * self.stop[d] / self.stop_scale[d];
                 out[k * self.nd + d] = yd[k] + self.input_scale[d] * (pq * 0.5 * t * t + pv * t);
                 pv += pq * t;
             }
@@ -422,8 +424,10 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         let mut velocity_scale = [1.0; 2];
         let mut terminal = [0.0; 2];
         let mut stop = [0.0; 2];
+        let mut stop_scale = [1.0; 2];
         for d in 0..nd {
             stop[d] = limits[d].stop;
+            stop_scale[d] = scale(limits[d].stop_position);
             input_scale[d] = scale(limits[d].acceleration);
             // At most the acceleration whose effect over the horizon is SCALE_RATIO times the
             // position or velocity scale: with a far larger one (limits opened, the
@@ -468,6 +472,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             velocity_scale,
             terminal,
             stop,
+            stop_scale,
         };
         let admm = Admm::new(&p, &map, settings)
             .map_err(|_| "the condensed cost is not positive definite")?;
@@ -610,8 +615,9 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                     (-lim.stop_position).min(brake),
                     lim.stop_position.max(brake),
                 );
-                self.lo[o + 3 * nb + k] = (slo - free) / ps;
-                self.hi[o + 3 * nb + k] = (shi - free) / ps;
+                let ss = self.map.stop_scale[d];
+                self.lo[o + 3 * nb + k] = (slo - free) / ss;
+                self.hi[o + 3 * nb + k] = (shi - free) / ss;
             }
             let qt = q0 + v0 * self.horizon + self.map.terminal[d] * v0;
             self.lo[o + 4 * nb] = (-lim.position - qt) / ps;
