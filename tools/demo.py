@@ -595,6 +595,8 @@ def display_value(v, md):
         return str(v.start).lower()
     if v.type in ("Enumeration", "Integer"):
         return str(v.start)
+    if v.type == "String":
+        return repr(v.start or "")
     value, unit = float(v.start), v.unit or ""
     text = f"{value:.6g} {unit}" if unit and unit != "1" else f"{value:.6g}"
     if v.displayUnit and (unit == "rad" or unit.startswith("rad/")):

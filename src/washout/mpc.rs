@@ -56,7 +56,14 @@
 //! c = V_ℓ/(2A_ℓ). Because the stopping distance q̇²/(2A) lies between 0 and c·|q̇| for
 //! |q̇| ≤ V, the stopping point of a full-deceleration brake from the end of the plan is
 //! inside the limits: the plan always ends where the platform can stop. ℓ = 0.75 keeps the
-//! plan below the output stage's soft zone (0.8 L by default), so the stage stays idle.
+//! plan below the output stage's soft zone (0.8 L by default). **Planned stop**, at every
+//! block end: |q_k + c_s·q̇_k| ≤ ℓL with c_s = ℓ·√(L/(2A_p)), L the envelope's limit and A_p
+//! the stage's planning acceleration (`platform.planning.acceleration.*`): the stage brakes a
+//! motion towards a limit once |q̇| > √(2A_p(L − |q|)) ([`crate::limits`]); the row's line lies
+//! below that concave curve on [0, ℓL] (it does at both ends), so a plan that keeps to it
+//! leaves the stage idle. Widened, like the rate rows, to what braking at ℓA from the present
+//! state gives, so it is never infeasible by itself; c_s is fixed at initialisation (the
+//! matrix of the rows is), a retune changes the bounds only.
 //! An axis whose limits are 0 (the FD301's surge, sway, yaw) is locked: its input is 0, and
 //! the planning knows it (tilt alone carries the sustained cue).
 //!
