@@ -73,8 +73,12 @@ def test_step4_is_cued_forward_and_by_tilt(fmu_path, runs):
     held = simulate(fmu_path, "mpc", "step4", reproduction=False, outputs=OUT,
                     start_values={"frame": 2, "mpc.reference.timeConstant": 1000.0,
                                   "mpc.tilt.maxSpecificForce": G})
-    for r, tilt, share in ((held, 5.0, 0.25), (runs["step4"], 1.0, 0.05)):
-        check_step4(r, tilt, share)
+    # With the reference held the plan expects the 4 m/s² for ever: a surge onset would have to
+    # be braked again within the planned-stop rows (|x + c_s ẋ| <= ℓL, c_s = 0.84 s), so it
+    # leaves the onset to the tilt (measured 2026-12-18: surge only backwards, at most 0.30 m,
+    # never a wrong-way felt cue); the default (cue assumed to fade) surges forward.
+    check_step4(held, 5.0, 0.25, surge_onset=False)
+    check_step4(runs["step4"], 1.0, 0.05)
     bound = np.degrees(np.arcsin(0.55 / G))
     pitch = np.degrees(runs["step4"]["platform.pitch"])
     assert pitch.max() <= bound * 1.02
@@ -82,13 +86,14 @@ def test_step4_is_cued_forward_and_by_tilt(fmu_path, runs):
     assert pitch.max() >= bound * 0.95
 
 
-def check_step4(r, tilt, share):
+def check_step4(r, tilt, share, surge_onset=True):
     t = r["time"]
     onset = (t > 1.0) & (t < 3.0)
     hold = (t > 10.0) & (t < 20.0)
     felt = r["perception.simulator.specificForce.x"]
     # aerospace axes: surge forward at the onset, then a positive (nose-up) pitch carries the cue
-    assert r["platform.surge"][onset].max() > 0.05
+    if surge_onset:
+        assert r["platform.surge"][onset].max() > 0.05
     assert np.degrees(r["platform.pitch"][hold]).mean() > tilt
     assert felt[hold].mean() > share * 4.0
     # never a wrong-way cue while the vehicle pushes forward
