@@ -852,6 +852,40 @@ mod preview_tests {
         (before, physical, perceived)
     }
 
+    /// The largest |felt f_x| (ẍ + g·sin θ at the motion reference point) before the surge
+    /// step of [`surge_step`], with the step as an exact preview file.
+    fn pre_cue(force_margin: f64) -> f64 {
+        let src = mpc(2.0).with("mpc.preview.forceMargin", force_margin);
+        let mut p = Pipeline::new(&src).unwrap();
+        p.initialise(&surge_step(0.0));
+        let h = 0.01;
+        p.set_preview(&rows(surge_step, h, 10.0)).unwrap();
+        let mut worst = 0.0f64;
+        for k in 0..195 {
+            let t = k as f64 * h;
+            p.advance_at(&surge_step(t), h, t, None);
+            let o = p.outputs();
+            let felt =
+                o.platform.acceleration.x + GRAVITY * crate::math::sin(o.platform.attitude.y);
+            worst = worst.max(felt.abs());
+        }
+        worst
+    }
+
+    #[test]
+    fn with_preview_the_felt_force_keeps_to_its_band_before_an_onset() {
+        // The vehicle's force is 0 before 2 s: the felt force of the preparation stays within
+        // mpc.preview.forceMargin (0.3 m/s², plus the ADMM's tolerance and the discretisation
+        // between block ends); without the band (a margin of 100) the plan pre-positions with
+        // a larger felt force — the rows are what keeps it small.
+        let (with_band, without) = (pre_cue(0.3), pre_cue(100.0));
+        println!(
+            "largest felt f_x before the step: {with_band:.3} (band 0.3), {without:.3} (no band)"
+        );
+        assert!(with_band <= 0.36, "{with_band}");
+        assert!(without > with_band + 0.1, "{without} vs {with_band}");
+    }
+
     #[test]
     fn an_exact_preview_anticipates_a_surge_step_and_lowers_the_errors() {
         let (b0, phys0, perc0) = run_surge_step(None);

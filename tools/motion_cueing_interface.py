@@ -331,9 +331,11 @@ VARIABLES = {
     "mpc.solver.rho": ("Real", "parameter", "fixed", 0.1, 1e-6, 1000000.0, "1", 274, 301),
     "mpc.solver.tolerance": ("Real", "parameter", "fixed", 0.001, 1e-14, 1.0, "1", 275, 302),
     "mpc.preview.samplePeriod": ("Real", "parameter", "fixed", 0.05, 0.001, 10.0, "s", 276, 303),
-    "mpc.preview.file": ("String", "parameter", "fixed", "", None, None, None, 0, 304),
-    "mpc.preview.useArray": ("Boolean", "parameter", "fixed", False, None, None, None, 8, 305),
-    "mpc.preview.vehicle": ("Real", "input", "continuous", 0.0, None, None, None, None, 306),
+    "mpc.preview.forceMargin": ("Real", "parameter", "fixed", 0.3, 0.0, 100.0, "m/s2", 277, 304),
+    "mpc.preview.rateMargin": ("Real", "parameter", "fixed", 0.004363323129985824, 0.0, 10.0, "rad/s", 278, 305),
+    "mpc.preview.file": ("String", "parameter", "fixed", "", None, None, None, 0, 306),
+    "mpc.preview.useArray": ("Boolean", "parameter", "fixed", False, None, None, None, 8, 307),
+    "mpc.preview.vehicle": ("Real", "input", "continuous", 0.0, None, None, None, None, 308),
 }
 
 #: The dimensions of every array variable (FMI 3.0 only; row-major, FMI 3.0 §2.2.6.3).
@@ -342,7 +344,7 @@ DIMENSIONS = {
 }
 
 #: The FMI 3.0 value reference of the independent variable time (FMI 3.0 only).
-FMI3_TIME_VR = 307
+FMI3_TIME_VR = 309
 
 #: The Integer alias of each Enumeration (model.xml, "Integer aliases").
 ALIASES = {

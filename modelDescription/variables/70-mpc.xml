@@ -73,6 +73,12 @@
   <Real name="mpc.preview.samplePeriod" causality="parameter" variability="fixed" unit="s" start="0.05" min="0.001" max="10"
         description="FMI 3.0 array preview mpc.preview.vehicle: time between two of its rows (row i is the vehicle's motion at the step's start + i times this); 51 rows at 0.05 s cover 2.5 s, the default horizon"
         source="our choice: 51 rows x 0.05 s = the default mpc.horizon (2.5 s); 50 ms resolves the library's fastest onsets (hard brake, 0.2 s)"/>
+  <Real name="mpc.preview.forceMargin" causality="parameter" variability="fixed" unit="m/s2" start="0.3" min="0" max="100"
+        description="With a preview: the felt specific force of surge + pitch and of sway + roll stays between 0 and the vehicle's, within this margin, at every block end of the plan (hard rows; dropped for a solve they make infeasible); no effect without a preview or with the translation locked (FD301)"
+        source="our choice, measured on the scenario library (docs/algorithms.md §12): 0.3 keeps every wrong-way cue at or below 0.34 m/s2 with preview (1.05 without the rows) at an unchanged perceived error"/>
+  <Real name="mpc.preview.rateMargin" causality="parameter" variability="fixed" unit="rad/s" start="0.004363323129985824" min="0" max="10"
+        description="With a preview: the platform's yaw rate stays between 0 and the vehicle's, within this margin, at every block end of the plan (widened to what the platform can reach); no effect without a preview"
+        source="our choice, measured on the scenario library (docs/algorithms.md §12): 0.25 deg/s; 2 deg/s let the plan pre-position in yaw (composite: 4.6 deg/s angular false cue), 0.5 deg/s 3.1"/>
   <String name="mpc.preview.file" causality="parameter" variability="fixed" start=""
           description="Preview of the vehicle's future motion for algorithm = mpc: a CSV file with a time column (s, simulation time, strictly increasing) and columns named like the vehicle.* inputs (missing ones take their start values); a relative path is relative to the FMU's resources folder; empty: no preview (docs/interface.md#preview)"
           source="issue 13; our choice: empty, no preview"/>

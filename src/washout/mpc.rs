@@ -154,6 +154,8 @@ pub mod names {
     pub const RHO: &str = "mpc.solver.rho";
     pub const TOLERANCE: &str = "mpc.solver.tolerance";
     pub const TILT_MAX_FORCE: &str = "mpc.tilt.maxSpecificForce";
+    pub const PREVIEW_FORCE_MARGIN: &str = "mpc.preview.forceMargin";
+    pub const PREVIEW_RATE_MARGIN: &str = "mpc.preview.rateMargin";
     pub const TILT_RATE_LIMIT: &str = "tilt.rateLimit";
     pub const FD301: &str = "fd301.enabled";
 }
@@ -165,6 +167,19 @@ pub mod names {
 /// 0.63, for roll and pitch: 3.93 rad/s² against the 6.28 that the tilt-rate scale gives, so
 /// any value above 125 would.
 pub const SCALE_RATIO: f64 = 200.0;
+
+/// The false-cue band a group keeps to when the vehicle's future is known (module
+/// documentation, "Reference with preview").
+#[derive(Clone, Copy, Debug)]
+enum PreviewBand {
+    /// Heave: none.
+    None,
+    /// Surge + pitch, sway + roll: the felt force u + coupling·angle between 0 and the
+    /// vehicle's within `margin` (m/s²), if the translation is not locked.
+    Felt { coupling: f64, margin: f64 },
+    /// Yaw: the rate between 0 and the vehicle's within `margin` (rad/s).
+    Rate { margin: f64 },
+}
 
 /// Largest primal residual (in units of the rows' scales, normally the planned limits) of a
 /// solution that is played out.
@@ -206,6 +221,10 @@ struct ConstraintMap {
     stop: [f64; 2],
     /// The planned-stop rows' scale: their bound ℓL at initialisation (or 1), m or rad.
     stop_scale: [f64; 2],
+    /// Tilt groups with a translation: the coupling c_g (±g) of the felt-force rows
+    /// f_k = u_{0,k} + c_g·q_{1,k} after all the degrees of freedom's rows (one per block);
+    /// 0: no such rows.
+    felt: f64,
 }
 
 impl ConstraintMap {
@@ -217,12 +236,22 @@ impl ConstraintMap {
     }
 }
 
+impl ConstraintMap {
+    /// The first felt-force row.
+    fn felt_offset(&self) -> usize {
+        self.nd * self.rows_per_dof()
+    }
+    fn felt_rows(&self) -> usize {
+        if self.felt != 0.0 { self.blocks() } else { 0 }
+    }
+}
+
 impl LinearMap for ConstraintMap {
     fn cols(&self) -> usize {
         self.nd * self.blocks()
     }
     fn rows(&self) -> usize {
-        self.nd * self.rows_per_dof()
+        self.nd * self.rows_per_dof() + self.felt_rows()
     }
     /// Forward: the double integrator from rest.
     fn apply(&self, x: &[f64], out: &mut [f64]) {
@@ -242,6 +271,18 @@ impl LinearMap for ConstraintMap {
             }
             o[4 * n] = (q + self.terminal[d] * v) / self.position_scale[d];
         }
+        if self.felt != 0.0 {
+            // f_k = u_{0,k} + c_g·q_{1,k}, in units of the translation's input scale
+            let off = self.felt_offset();
+            let (mut q, mut v) = (0.0, 0.0);
+            for (k, &t) in self.tau.iter().enumerate() {
+                let u1 = x[k * self.nd + 1] * self.input_scale[1];
+                q += v * t + 0.5 * u1 * t * t;
+                v += u1 * t;
+                let u0 = x[k * self.nd] * self.input_scale[0];
+                out[off + k] = (u0 + self.felt * q) / self.input_scale[0];
+            }
+        }
     }
     /// Backward: the adjoint recursion of [`ConstraintMap::apply`].
     fn apply_t(&self, y: &[f64], out: &mut [f64]) {
@@ -250,12 +291,23 @@ impl LinearMap for ConstraintMap {
             let yd = &y[d * self.rows_per_dof()..(d + 1) * self.rows_per_dof()];
             let mut pq = yd[4 * n] / self.position_scale[d];
             let mut pv = yd[4 * n] * self.terminal[d] / self.position_scale[d];
+            let felt = if self.felt != 0.0 {
+                &y[self.felt_offset()..self.felt_offset() + n]
+            } else {
+                &y[..0]
+            };
             for k in (0..n).rev() {
                 let t = self.tau[k];
                 pq += yd[n + k] / self.position_scale[d] + yd[3 * n + k] / self.stop_scale[d];
+                if d == 1 && !felt.is_empty() {
+                    pq += self.felt * felt[k] / self.input_scale[0];
+                }
                 pv += yd[2 * n + k] / self.velocity_scale[d]
                     + yd[3 * n + k] * self.stop[d] / self.stop_scale[d];
                 out[k * self.nd + d] = yd[k] + self.input_scale[d] * (pq * 0.5 * t * t + pv * t);
+                if d == 0 && !felt.is_empty() {
+                    out[k * self.nd] += felt[k];
+                }
                 pv += pq * t;
             }
         }
@@ -287,9 +339,17 @@ struct Group<const NZ: usize, const NW: usize, const NY: usize> {
     /// The group's references (f and/or ω components, in the order of the model's
     /// reference inputs) of a vehicle motion.
     select: fn(&VehicleMotion) -> [f64; 2],
+    /// δ of the felt-force rows, m/s².
+    felt_margin: f64,
+    /// Yaw: with preview the rate rows keep the platform's rate between 0 and the vehicle's
+    /// within this margin, rad/s.
+    rate_band: Option<f64>,
     horizon: f64,
     map: ConstraintMap,
     admm: Admm,
+    /// With preview, surge + pitch and sway + roll: the map with the felt-force rows and its
+    /// own solver (without preview the problem is the one without them, bit for bit).
+    felt: Option<(ConstraintMap, Admm)>,
     /// κ: the condensed cost is κ times the cost of the module documentation, in the
     /// normalised inputs.
     #[cfg_attr(not(test), allow(dead_code))]
@@ -324,6 +384,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         limits: [DofLimits; 2],
         settings: Settings,
         select: fn(&VehicleMotion) -> [f64; 2],
+        band: PreviewBand,
     ) -> Result<Self, &'static str> {
         let nb = tau.len();
         let n = nb * nd;
@@ -480,10 +541,23 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             terminal,
             stop,
             stop_scale,
+            felt: 0.0,
         };
         let admm = Admm::new(&p, &map, settings)
             .map_err(|_| "the condensed cost is not positive definite")?;
-        let m_rows = map.rows();
+        let felt = match band {
+            PreviewBand::Felt { coupling, .. } if nd == 2 && limits[0].acceleration > 0.0 => {
+                let map = ConstraintMap {
+                    felt: coupling,
+                    ..map.clone()
+                };
+                let admm = Admm::new(&p, &map, settings)
+                    .map_err(|_| "the condensed cost is not positive definite")?;
+                Some((map, admm))
+            }
+            _ => None,
+        };
+        let m_rows = felt.as_ref().map_or(map.rows(), |(m, _)| m.rows());
         Ok(Group {
             nd,
             model,
@@ -491,9 +565,18 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             start,
             decay_end,
             select,
+            felt_margin: match band {
+                PreviewBand::Felt { margin, .. } => margin,
+                _ => 0.0,
+            },
+            rate_band: match band {
+                PreviewBand::Rate { margin } if nd == 1 => Some(margin),
+                _ => None,
+            },
             horizon,
             map,
             admm,
+            felt,
             cost_scale: kappa,
             m_theta,
             theta: vec![0.0; np],
@@ -610,6 +693,17 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                         (vlo, vhi) = (-lim.velocity, lim.velocity);
                     }
                 }
+                if let (Some(margin), Some(_)) = (self.rate_band, preview) {
+                    // With preview, yaw: the platform's rate between 0 and the vehicle's,
+                    // within the margin, widened to what it can reach from its rate now.
+                    let w = self.rate_reference_at_end(r, preview, k);
+                    let reach = lim.acceleration * t_end;
+                    let blo = vlo.max((w.min(0.0) - margin).min(v0 + reach));
+                    let bhi = vhi.min((w.max(0.0) + margin).max(v0 - reach));
+                    if blo <= bhi {
+                        (vlo, vhi) = (blo, bhi);
+                    }
+                }
                 self.lo[o + 2 * nb + k] = (vlo - v0) / vs;
                 self.hi[o + 2 * nb + k] = (vhi - v0) / vs;
                 // Planned stop |q + c_s·q̇| ≤ ℓL, widened to what braking at ℓA from the
@@ -640,9 +734,46 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 self.admm.x[k * nd + d] = u / self.map.input_scale[d];
             }
         }
-        let out = self
-            .admm
-            .solve(&self.map, &self.q, &self.lo, &self.hi, max_iterations);
+        let rows = self.map.rows();
+        // With preview, first with the felt-force rows: between 0 and the vehicle's force,
+        // within the margin (module documentation); if they cannot be met from here, the
+        // problem without them.
+        let mut solved = None;
+        if let (Some(_), Some((fmap, fadmm))) = (preview, self.felt.as_mut()) {
+            let (t0, w0) = (self.z[2], self.z[3]);
+            let is0 = fmap.input_scale[0];
+            for k in 0..nb {
+                let t_end = self.start[k] + self.map.tau[k];
+                let f = match preview {
+                    Some(p) => {
+                        (self.select)(&p.end[k])[0]
+                            + (r[0] - (self.select)(&p.now)[0]) * self.decay_end[k]
+                    }
+                    None => r[0] * self.decay_end[k],
+                };
+                let free = fmap.felt * (t0 + w0 * t_end);
+                self.lo[rows + k] = (f.min(0.0) - self.felt_margin - free) / is0;
+                self.hi[rows + k] = (f.max(0.0) + self.felt_margin - free) / is0;
+            }
+            fadmm.x.copy_from_slice(&self.admm.x);
+            let out = fadmm.solve(fmap, &self.q, &self.lo, &self.hi, max_iterations);
+            if out.primal_residual <= ACCEPT_RESIDUAL && fadmm.x.iter().all(|x| x.is_finite()) {
+                self.admm.x.copy_from_slice(&fadmm.x);
+                solved = Some(out);
+            } else if !fadmm.x.iter().all(|x| x.is_finite()) {
+                fadmm.reset();
+            }
+        }
+        let out = match solved {
+            Some(out) => out,
+            None => self.admm.solve(
+                &self.map,
+                &self.q,
+                &self.lo[..rows],
+                &self.hi[..rows],
+                max_iterations,
+            ),
+        };
         let finite = self.admm.x.iter().all(|x| x.is_finite());
         let take = finite && out.primal_residual <= ACCEPT_RESIDUAL;
         if take {
@@ -1100,6 +1231,8 @@ impl Mpc {
         let fd301 = src.boolean(names::FD301);
         let lim = planned_limits(src, fd301, fraction)?;
         let tau = block_lengths(ts, horizon, blocks as usize);
+        let force_margin = non_negative(src, names::PREVIEW_FORCE_MARGIN)?;
+        let rate_margin = non_negative(src, names::PREVIEW_RATE_MARGIN)?;
         let err = |e: &str| ParamError::new("mpc.weight.*", e.to_string());
         let tilt_w = [wpf, wpw, wf, ww, wp, wv, wa, wav];
         let tilt = |coupling: f64,
@@ -1121,6 +1254,10 @@ impl Mpc {
                 l,
                 settings,
                 select,
+                PreviewBand::Felt {
+                    coupling,
+                    margin: force_margin,
+                },
             )
         };
         let surge_pitch = tilt(
@@ -1153,6 +1290,7 @@ impl Mpc {
             [lim[2], DofLimits::default()],
             settings,
             |m| [m.specific_force.z + GRAVITY, 0.0],
+            PreviewBand::None,
         )
         .map_err(err)?;
         let yaw = Group::new(
@@ -1169,6 +1307,9 @@ impl Mpc {
             [lim[5], DofLimits::default()],
             settings,
             |m| [m.angular_velocity.z, 0.0],
+            PreviewBand::Rate {
+                margin: rate_margin,
+            },
         )
         .map_err(err)?;
         Ok(Mpc {
@@ -1238,7 +1379,7 @@ impl Mpc {
         let mut outcomes: [Option<(Outcome, bool)>; 4] = [None; 4];
         let any_due = self.since_solve.iter().any(|&s| due(s));
         let ahead = match preview {
-            Some(table) if any_due && table.is_valid() && t.is_finite() => {
+            Some(table) if any_due && table.is_valid() && t.is_finite() && t < table.end() => {
                 self.lookahead.fill(table, t);
                 Some(&self.lookahead)
             }
@@ -1375,9 +1516,12 @@ mod state_visit {
                 start: _,
                 decay_end: _,
                 select: _,
+                felt_margin: _,
+                rate_band: _,
                 horizon: _,
                 map: _,
                 admm,
+                felt,
                 cost_scale: _,
                 m_theta: _,
                 theta: _,
@@ -1398,6 +1542,12 @@ mod state_visit {
             slice(&mut admm.z, v);
             slice(&mut admm.y, v);
             v.u32(&mut admm.rung);
+            if let Some((_, admm)) = felt {
+                slice(&mut admm.x, v);
+                slice(&mut admm.z, v);
+                slice(&mut admm.y, v);
+                v.u32(&mut admm.rung);
+            }
         }
     }
 
@@ -2294,8 +2444,8 @@ mod tests {
                 ("P", n, n, &g.admm_p()),
                 ("q", n, 1, &g.q),
                 ("A", rows, n, &a),
-                ("l", rows, 1, &g.lo),
-                ("u", rows, 1, &g.hi),
+                ("l", rows, 1, &g.lo[..rows]),
+                ("u", rows, 1, &g.hi[..rows]),
                 ("x_ours", n, 1, &x),
             ]);
             std::fs::write(PROBLEM, text).unwrap();
@@ -2314,8 +2464,8 @@ mod tests {
             same("P", &g.admm_p())
                 && same("q", &g.q)
                 && same("A", &a)
-                && same("l", &g.lo)
-                && same("u", &g.hi),
+                && same("l", &g.lo[..rows])
+                && same("u", &g.hi[..rows]),
             "the problem differs from the committed one: regenerate the data \
              (MOTION_CUEING_WRITE_MPC_QP=1, then tools/mpc_qp_reference.py)"
         );

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{48f61d54-5d21-61b2-2cae-360bc7711819}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{e6a52631-798a-7443-2a37-f3be9ff82886}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -1357,10 +1357,18 @@
       <Real unit="s" start="0.05" min="0.001" max="10"/>
     </ScalarVariable>
     <!-- 305 (70-mpc.xml) -->
+    <ScalarVariable name="mpc.preview.forceMargin" valueReference="277" description="With a preview: the felt specific force of surge + pitch and of sway + roll stays between 0 and the vehicle&apos;s, within this margin, at every block end of the plan (hard rows; dropped for a solve they make infeasible); no effect without a preview or with the translation locked (FD301) [source: our choice, measured on the scenario library (docs/algorithms.md §12): 0.3 keeps every wrong-way cue at or below 0.34 m/s2 with preview (1.05 without the rows) at an unchanged perceived error]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="0.3" min="0" max="100"/>
+    </ScalarVariable>
+    <!-- 306 (70-mpc.xml) -->
+    <ScalarVariable name="mpc.preview.rateMargin" valueReference="278" description="With a preview: the platform&apos;s yaw rate stays between 0 and the vehicle&apos;s, within this margin, at every block end of the plan (widened to what the platform can reach); no effect without a preview [source: our choice, measured on the scenario library (docs/algorithms.md §12): 0.25 deg/s; 2 deg/s let the plan pre-position in yaw (composite: 4.6 deg/s angular false cue), 0.5 deg/s 3.1]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.004363323129985824" min="0" max="10"/>
+    </ScalarVariable>
+    <!-- 307 (70-mpc.xml) -->
     <ScalarVariable name="mpc.preview.file" valueReference="0" description="Preview of the vehicle&apos;s future motion for algorithm = mpc: a CSV file with a time column (s, simulation time, strictly increasing) and columns named like the vehicle.* inputs (missing ones take their start values); a relative path is relative to the FMU&apos;s resources folder; empty: no preview (docs/interface.md#preview) [source: issue 13; our choice: empty, no preview]" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <!-- 306 (70-mpc.xml) -->
+    <!-- 308 (70-mpc.xml) -->
     <ScalarVariable name="mpc.preview.useArray" valueReference="8" description="FMI 3.0 only: take the preview from the array input mpc.preview.vehicle at every step instead of a file (true with a non-empty mpc.preview.file, or in FMI 2.0, is refused) [source: our choice: off]" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
