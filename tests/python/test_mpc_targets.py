@@ -9,13 +9,6 @@ output stage that shapes at most 1 % of the steps (the MPC keeps to the limits i
 default 6-DOF envelope and on the FD301. With preview its mean perceived specific-force error
 over the library is lower than without, and the lowest of the algorithms that meet the
 false-cue targets (each with its defaults), on both envelopes.
-
-Where mpc with preview misses a target, the miss is listed in SHORT_PREVIEW with the value
-measured (`target/venv/bin/python tests/python/test_mpc_targets.py mpc+preview` prints it):
-on the 6-DOF envelope the plan pre-positions before an onset it sees coming (docs/algorithms.md
-§12, "Reference with preview"), and the felt force of that preparation is a wrong-way or
-spurious cue just before the onset. A listed miss fails the test when it grows by more than
-SLACK or when the run meets the target again (then the list must shrink).
 """
 
 import math
@@ -37,19 +30,6 @@ SCENARIOS = list(generate.SCENARIOS)
 ENVELOPES = {"6dof": {}, "fd301": {"fd301.enabled": True}}
 TARGETS = {"wrongWay": 0.5, "spurious": 1.5, "angularFalse": math.radians(3.0), "limitedShare": 0.01}
 PREVIEW_TARGETS = {**TARGETS, "spurious": 1.0}
-#: How much worse than listed a pinned miss may measure (runs are deterministic; this admits
-#: compiler and libm differences across platforms).
-SLACK = 1.05
-#: (scenario, envelope): {target: value measured} for the targets mpc with preview misses, as
-#: printed by `target/venv/bin/python tests/python/test_mpc_targets.py mpc+preview`
-#: (measured 2026-12-18, docs/algorithms.md §12).
-SHORT_PREVIEW = {
-    ("hardBrake", "6dof"): {"wrongWay": 0.95, "spurious": 1.13},
-    ("launch", "6dof"): {"wrongWay": 1.05, "spurious": 1.21},
-    ("doubleLaneChange", "6dof"): {"wrongWay": 0.65},
-    ("stepSteer", "6dof"): {"wrongWay": 1.05, "spurious": 1.22},
-    ("composite", "6dof"): {"wrongWay": 0.92, "spurious": 1.09, "angularFalse": math.radians(6.95)},
-}
 #: The assessed columns: the algorithms with their defaults, and mpc with preview.
 COLUMNS = ["classical", "adaptive", "optimal", "cnsBased", "mpc", "mpc+preview"]
 
@@ -96,16 +76,8 @@ def summary(m):
 def test_mpc_meets_the_false_cue_targets(assessed, column, name, env):
     m = assessed[(column, name, env)]
     targets = PREVIEW_TARGETS if column == "mpc+preview" else TARGETS
-    failed = {k: m[k] for k, limit in targets.items() if not m[k] <= limit}
-    listed = SHORT_PREVIEW.get((name, env), {}) if column == "mpc+preview" else {}
-    if not listed:
-        assert not failed, f"{column}, {name} on {env}: {', '.join(failed)} above target: {summary(m)}"
-        return
-    assert failed, f"{column}, {name} on {env} now meets every target ({summary(m)}): remove it from SHORT_PREVIEW"
-    new = sorted(set(failed) - set(listed))
-    assert not new, f"{column}, {name} on {env}: {', '.join(new)} above target, not listed: {summary(m)}"
-    worse = [k for k in failed if failed[k] > SLACK * listed[k]]
-    assert not worse, f"{column}, {name} on {env}: {', '.join(worse)} worse than listed {listed}: {summary(m)}"
+    failed = [k for k, limit in targets.items() if not m[k] <= limit]
+    assert not failed, f"{column}, {name} on {env}: {', '.join(failed)} above target: {summary(m)}"
 
 
 def mean_error(assessed, column, env):
@@ -121,13 +93,17 @@ def test_with_preview_the_perception_error_falls(assessed, env):
 
 @pytest.mark.parametrize("env", ENVELOPES)
 def test_mpc_has_the_lowest_perception_error_of_the_algorithms_meeting_the_targets(assessed, env):
-    """Among the columns whose every run on this envelope meets the false-cue targets (no
-    preview: TARGETS), mpc has the lowest mean perceived specific-force error."""
-    passing = [c for c in COLUMNS if c != "mpc+preview"
-               and all(all(assessed[(c, n, env)][k] <= v for k, v in TARGETS.items()) for n in SCENARIOS)]
-    assert "mpc" in passing, passing
+    """Among the columns whose every run on this envelope meets the false-cue targets, mpc has
+    the lowest mean perceived specific-force error without preview, and mpc with preview the
+    lowest of all of them."""
+    passing = [c for c in COLUMNS
+               if all(all(assessed[(c, n, env)][k] <= v
+                          for k, v in (PREVIEW_TARGETS if c == "mpc+preview" else TARGETS).items())
+                      for n in SCENARIOS)]
+    assert {"mpc", "mpc+preview"} <= set(passing), passing
     mean = {c: mean_error(assessed, c, env) for c in passing}
-    assert min(mean, key=mean.get) == "mpc", mean
+    assert min(mean, key=mean.get) == "mpc+preview", mean
+    assert min((c for c in mean if c != "mpc+preview"), key=mean.get) == "mpc", mean
 
 
 @pytest.mark.parametrize("env", ENVELOPES)
