@@ -102,10 +102,16 @@
 //! - **Past the end of the preview** (t_e, its last value p_e), the preview continues as
 //!   `rest + (p_e − rest)·e^{−(t − t_e)/τ_r}` (rest: f = [0, 0, −g], ω = 0): the assumption
 //!   without preview, from the last known value. Blocks straddling t_e take the exact mean
-//!   of the two parts; once t ≥ t_e, r_k = r_now·d_k exactly (the same linear term and
-//!   bounds as without preview, to rounding), and as t crosses t_e the problem changes
-//!   continuously, so the plan does not jump. Before the preview's first time its first
-//!   value holds.
+//!   of the two parts; as t_e passes through the horizon the references change
+//!   continuously, and once t ≥ t_e the mpc plans without preview. Before the preview's
+//!   first time its first value holds.
+//! - **False-cue bands** (with preview only): at every block end the felt force of surge +
+//!   pitch and of sway + roll, u_k + c_g·θ_k, stays in [min(0, f_ref) − δ_f, max(0, f_ref)
+//!   + δ_f] (`mpc.preview.forceMargin`; rows of their own solver, the condensed cost
+//!   unchanged; the group re-solves without them if they cannot be met), and the yaw rate in
+//!   [min(0, ω_ref) − δ_ω, max(0, ω_ref) + δ_ω] (`mpc.preview.rateMargin`, widened to what
+//!   the platform can reach): knowing the future, the plain cost pre-positions the platform
+//!   before an onset, felt as a wrong-way cue (docs/algorithms.md §12).
 //!
 //! # Solver, fallback
 //!
