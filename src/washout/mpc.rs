@@ -105,9 +105,9 @@
 //!   of the two parts; as t_e passes through the horizon the references change
 //!   continuously, and once t ≥ t_e the mpc plans without preview. Before the preview's
 //!   first time its first value holds.
-//! - **False-cue bands** (with preview only): at every block end the felt force of surge +
-//!   pitch and of sway + roll, u_k + c_g·θ_k, stays in [min(0, f_ref) − δ_f, max(0, f_ref)
-//!   + δ_f] (`mpc.preview.forceMargin`; rows of their own solver, the condensed cost
+//! - **False-cue bands** (with preview only): at every block end the felt force of
+//!   surge and pitch and of sway and roll, u_k + c_g·θ_k, stays in
+//!   [min(0, f_ref) − δ_f, max(0, f_ref) + δ_f] (`mpc.preview.forceMargin`; rows of their own solver, the condensed cost
 //!   unchanged; the group re-solves without them if they cannot be met), and the yaw rate in
 //!   [min(0, ω_ref) − δ_ω, max(0, ω_ref) + δ_ω] (`mpc.preview.rateMargin`, widened to what
 //!   the platform can reach): knowing the future, the plain cost pre-positions the platform
