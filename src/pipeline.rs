@@ -852,21 +852,34 @@ mod preview_tests {
         (before, physical, perceived)
     }
 
-    /// The largest |felt f_x| (ẍ + g·sin θ at the motion reference point) before the surge
-    /// step of [`surge_step`], with the step as an exact preview file.
-    fn pre_cue(force_margin: f64) -> f64 {
+    /// A sway step: 3 m/s² to the right (aerospace y) on [2 s, 6 s), level, at rest otherwise.
+    fn sway_step(t: f64) -> Inputs {
+        Inputs {
+            acceleration: Vector3::new(0.0, if (2.0..6.0).contains(&t) { 3.0 } else { 0.0 }, 0.0),
+            ..Default::default()
+        }
+    }
+
+    /// The largest |felt force| along the step before it — f_x = ẍ + g·sin θ (surge) or
+    /// f_y = ÿ − g·sin φ (sway), at the motion reference point, aerospace axes — with the
+    /// step as an exact preview file.
+    fn pre_cue(step: fn(f64) -> Inputs, force_margin: f64) -> f64 {
         let src = mpc(2.0).with("mpc.preview.forceMargin", force_margin);
         let mut p = Pipeline::new(&src).unwrap();
-        p.initialise(&surge_step(0.0));
+        p.initialise(&step(0.0));
         let h = 0.01;
-        p.set_preview(&rows(surge_step, h, 10.0)).unwrap();
+        p.set_preview(&rows(step, h, 10.0)).unwrap();
+        let lateral = step(3.0).acceleration.y != 0.0;
         let mut worst = 0.0f64;
         for k in 0..195 {
             let t = k as f64 * h;
-            p.advance_at(&surge_step(t), h, t, None);
-            let o = p.outputs();
-            let felt =
-                o.platform.acceleration.x + GRAVITY * crate::math::sin(o.platform.attitude.y);
+            p.advance_at(&step(t), h, t, None);
+            let o = p.outputs().platform;
+            let felt = if lateral {
+                o.acceleration.y - GRAVITY * crate::math::sin(o.attitude.x)
+            } else {
+                o.acceleration.x + GRAVITY * crate::math::sin(o.attitude.y)
+            };
             worst = worst.max(felt.abs());
         }
         worst
@@ -877,13 +890,22 @@ mod preview_tests {
         // The vehicle's force is 0 before 2 s: the felt force of the preparation stays within
         // mpc.preview.forceMargin (0.3 m/s², plus the ADMM's tolerance and the discretisation
         // between block ends); without the band (a margin of 100) the plan pre-positions with
-        // a larger felt force — the rows are what keeps it small.
-        let (with_band, without) = (pre_cue(0.3), pre_cue(100.0));
-        println!(
-            "largest felt f_x before the step: {with_band:.3} (band 0.3), {without:.3} (no band)"
-        );
-        assert!(with_band <= 0.36, "{with_band}");
-        assert!(without > with_band + 0.1, "{without} vs {with_band}");
+        // a larger felt force — the rows are what keeps it small. Both groups, so the sign of
+        // each tilt coupling (+g pitch, −g roll) is pinned.
+        for (axis, step) in [
+            ("surge", surge_step as fn(f64) -> Inputs),
+            ("sway", sway_step),
+        ] {
+            let (with_band, without) = (pre_cue(step, 0.3), pre_cue(step, 100.0));
+            println!(
+                "{axis}: largest felt force before the step {with_band:.3} (band 0.3), {without:.3} (no band)"
+            );
+            assert!(with_band <= 0.36, "{axis}: {with_band}");
+            assert!(
+                without > with_band + 0.1,
+                "{axis}: {without} vs {with_band}"
+            );
+        }
     }
 
     #[test]

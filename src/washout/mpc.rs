@@ -160,8 +160,8 @@ pub mod names {
     pub const RHO: &str = "mpc.solver.rho";
     pub const TOLERANCE: &str = "mpc.solver.tolerance";
     pub const TILT_MAX_FORCE: &str = "mpc.tilt.maxSpecificForce";
-    pub const PREVIEW_FORCE_MARGIN: &str = "mpc.preview.forceMargin";
-    pub const PREVIEW_RATE_MARGIN: &str = "mpc.preview.rateMargin";
+    pub const PREVIEW_FORCE_MARGIN: &str = crate::variables::names::MPC_PREVIEW_FORCE_MARGIN;
+    pub const PREVIEW_RATE_MARGIN: &str = crate::variables::names::MPC_PREVIEW_RATE_MARGIN;
     pub const TILT_RATE_LIMIT: &str = "tilt.rateLimit";
     pub const FD301: &str = "fd301.enabled";
 }
@@ -612,8 +612,9 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
 
     /// The angular-velocity reference (the last one) at the end of block k (module
     /// documentation, "Reference"), from the present references `r` and the preview if any.
-    fn rate_reference_at_end(&self, r: &[f64], preview: Option<&Lookahead>, k: usize) -> f64 {
-        let c = r.len() - 1;
+    /// Reference component `c` of the group at the end of block k: the present value decaying
+    /// as e^{−t/τ_r}, or with a preview its value there plus the decaying present mismatch.
+    fn reference_at_end(&self, r: &[f64], preview: Option<&Lookahead>, k: usize, c: usize) -> f64 {
         match preview {
             None => r[c] * self.decay_end[k],
             Some(p) => {
@@ -691,7 +692,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 if let Some(tilt_rate) = lim.tilt_rate {
                     // |q̇ − ω_ref(t)| ≤ tilt rate, widened to what the platform can reach
                     // from its rate now (the bound is never infeasible by itself).
-                    let w = self.rate_reference_at_end(r, preview, k);
+                    let w = self.reference_at_end(r, preview, k, r.len() - 1);
                     let reach = lim.acceleration * t_end;
                     vlo = vlo.max((w - tilt_rate).min(v0 + reach));
                     vhi = vhi.min((w + tilt_rate).max(v0 - reach));
@@ -702,7 +703,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 if let (Some(margin), Some(_)) = (self.rate_band, preview) {
                     // With preview, yaw: the platform's rate between 0 and the vehicle's,
                     // within the margin, widened to what it can reach from its rate now.
-                    let w = self.rate_reference_at_end(r, preview, k);
+                    let w = self.reference_at_end(r, preview, k, r.len() - 1);
                     let reach = lim.acceleration * t_end;
                     let blo = vlo.max((w.min(0.0) - margin).min(v0 + reach));
                     let bhi = vhi.min((w.max(0.0) + margin).max(v0 - reach));
@@ -745,22 +746,18 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
         // within the margin (module documentation); if they cannot be met from here, the
         // problem without them.
         let mut solved = None;
-        if let (Some(_), Some((fmap, fadmm))) = (preview, self.felt.as_mut()) {
+        if let (Some(_), Some((fmap, _))) = (preview, self.felt.as_ref()) {
             let (t0, w0) = (self.z[2], self.z[3]);
-            let is0 = fmap.input_scale[0];
+            let (coupling, is0) = (fmap.felt, fmap.input_scale[0]);
             for k in 0..nb {
                 let t_end = self.start[k] + self.map.tau[k];
-                let f = match preview {
-                    Some(p) => {
-                        (self.select)(&p.end[k])[0]
-                            + (r[0] - (self.select)(&p.now)[0]) * self.decay_end[k]
-                    }
-                    None => r[0] * self.decay_end[k],
-                };
-                let free = fmap.felt * (t0 + w0 * t_end);
+                let f = self.reference_at_end(r, preview, k, 0);
+                let free = coupling * (t0 + w0 * t_end);
                 self.lo[rows + k] = (f.min(0.0) - self.felt_margin - free) / is0;
                 self.hi[rows + k] = (f.max(0.0) + self.felt_margin - free) / is0;
             }
+        }
+        if let (Some(_), Some((fmap, fadmm))) = (preview, self.felt.as_mut()) {
             fadmm.x.copy_from_slice(&self.admm.x);
             let out = fadmm.solve(fmap, &self.q, &self.lo, &self.hi, max_iterations);
             if out.primal_residual <= ACCEPT_RESIDUAL && fadmm.x.iter().all(|x| x.is_finite()) {
