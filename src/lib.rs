@@ -2,7 +2,6 @@
 #![deny(unsafe_code)]
 
 // The pipeline, in the order a vehicle sample travels through it.
-pub mod fd301;
 pub mod filters;
 pub mod fmi2;
 pub mod fmi3;
@@ -14,8 +13,12 @@ pub mod motion;
 pub mod params;
 pub mod perception;
 pub mod pipeline;
+pub mod platform;
 pub mod preview;
 pub mod snapshot;
 pub mod variables;
 pub mod vehicle;
 pub mod washout;
+
+/// The FD301 port, a mechanism of [`platform`].
+pub use platform::fd301;

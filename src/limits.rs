@@ -70,6 +70,7 @@
 use crate::math;
 use crate::motion::{PlatformDemand, PlatformMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
+use crate::platform::mechanism::Stage;
 use nalgebra::Vector3;
 
 /// The six axes in the order of [`Envelope`] arrays: surge, sway, heave, roll, pitch, yaw.
@@ -404,6 +405,17 @@ impl OutputStage {
     pub fn follow_rebased(&mut self, axes: [bool; 6]) {
         for (ax, _) in self.axes.iter_mut().zip(axes).filter(|(_, a)| *a) {
             ax.demand_v = ax.v;
+        }
+    }
+
+    /// [`OutputStage::step`] and [`OutputStage::shaped_axes`] of one internal step, as a
+    /// mechanism reports it (`crate::platform`).
+    pub fn command(&mut self, demand: &PlatformDemand, dt: f64) -> Stage {
+        let (motion, limited) = self.step(demand, dt);
+        Stage {
+            motion,
+            limited,
+            shaped: self.shaped_axes(demand),
         }
     }
 

@@ -31,18 +31,15 @@
 
 use crate::fd301;
 use crate::frames::{Frame, specific_force_at_rest};
-use crate::limits::{Envelope, OutputStage};
 use crate::motion::{PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, positive};
 use crate::perception::observer::{Observer, Perception};
 use crate::perception::simulator::{head_motion, head_offset};
+use crate::platform::{self, Mechanism};
 use crate::preview::{self, Rows, Table};
-use crate::variables::enums::{acceleration_kind, algorithm};
+use crate::variables::enums::acceleration_kind;
 use crate::variables::names;
-use crate::washout::adaptive::Adaptive;
-use crate::washout::classical::Classical;
-use crate::washout::mpc::Mpc;
-use crate::washout::optimal::Optimal;
+use crate::washout::{self, Commanded, StepContext, Washout};
 use nalgebra::Vector3;
 
 pub use crate::vehicle::Inputs;
@@ -54,28 +51,6 @@ pub enum AccelerationKind {
     Kinematic,
     /// Specific force, as an accelerometer reads it.
     SpecificForce,
-}
-
-/// The algorithm selected by the parameter `algorithm`.
-#[derive(Clone, Debug)]
-enum Algorithm {
-    Classical(Box<Classical>),
-    Adaptive(Box<Adaptive>),
-    Optimal(Box<Optimal>),
-    /// [P] §4: the adaptive washout fed with the CNS estimate of the vehicle motion.
-    CnsBased(Box<Adaptive>),
-    /// Model-predictive motion cueing (crate::washout::mpc).
-    Mpc(Box<Mpc>),
-}
-
-/// The envelope of the output stage: the 6-DOF `platform.limit.*`, or with the FD301 port
-/// its `fd301.limit.*` (which checks the 6-DOF limits too).
-fn envelope(src: &dyn ParamSource, fd301: bool) -> Result<Envelope, ParamError> {
-    if fd301 {
-        fd301::envelope(src)
-    } else {
-        Envelope::from_source(src)
-    }
 }
 
 /// Everything the FMU reports after a step: in the internal frame inside the pipeline, in
@@ -141,14 +116,16 @@ pub struct Pipeline {
     /// Offset of the driver's head from the platform's motion reference point, body
     /// aerospace axes, m (`cns.headOffset.*`).
     head_offset: Vector3<f64>,
-    algorithm: Algorithm,
+    /// The value of `algorithm` (the `Algorithm` enumeration) and the algorithm it selects
+    /// (crate::washout).
+    algorithm_code: i32,
+    algorithm: Box<dyn Washout>,
     vehicle_observer: Observer,
     simulator_observer: Observer,
-    stage: OutputStage,
+    /// The mechanism the parameters select (crate::platform): the 6-DOF box, or with
+    /// `fd301.enabled` the FD301 port.
+    platform: Box<dyn Mechanism>,
     outputs: Outputs,
-    /// `fd301.enabled`: the demand is projected on heave, roll and pitch and `stage` runs
-    /// with the FD301 envelope (crate::fd301).
-    fd301: bool,
     /// `platform.antiWindup`: the algorithm re-bases on the commanded motion (module
     /// documentation).
     anti_windup: bool,
@@ -186,33 +163,21 @@ impl Pipeline {
                 ));
             }
         };
-        let algorithm = match src.integer(names::ALGORITHM) {
-            algorithm::CLASSICAL => Algorithm::Classical(Box::new(Classical::new(src)?)),
-            algorithm::ADAPTIVE => Algorithm::Adaptive(Box::new(Adaptive::new(src)?)),
-            algorithm::OPTIMAL => Algorithm::Optimal(Box::new(Optimal::new(src)?)),
-            algorithm::CNS_BASED => Algorithm::CnsBased(Box::new(Adaptive::new(src)?)),
-            algorithm::MPC => Algorithm::Mpc(Box::new(Mpc::new(src)?)),
-            v => {
-                return Err(ParamError::new(
-                    names::ALGORITHM,
-                    format!("unknown value {v}"),
-                ));
-            }
-        };
+        let algorithm_code = src.integer(names::ALGORITHM);
+        let algorithm = washout::build(algorithm_code, src)?;
         let observer = Observer::new(src)?;
-        let fd301 = src.boolean(names::FD301_ENABLED);
         let mut p = Pipeline {
             frame,
             kind,
             max_step: positive(src, names::SOLVER_MAX_STEP)?,
             vehicle: crate::vehicle::Converter::new(src)?,
             head_offset: head_offset(src)?,
+            algorithm_code,
             algorithm,
             vehicle_observer: observer.clone(),
             simulator_observer: observer,
-            stage: OutputStage::new(envelope(src, fd301)?),
+            platform: platform::build(src)?,
             outputs: Outputs::default(),
-            fd301,
             anti_windup: src.boolean("platform.antiWindup"),
             preview: None,
             array_preview: Table::for_array(),
@@ -230,7 +195,7 @@ impl Pipeline {
         let u = &self.vehicle.initialise(u);
         let vehicle = self.vehicle_motion(u);
         self.vehicle_observer.reset_to(&vehicle);
-        let neutral = head_motion(&self.stage.motion(), self.head_offset);
+        let neutral = head_motion(&self.platform.motion(), self.head_offset);
         self.simulator_observer.reset_to(&neutral);
         self.publish(false);
     }
@@ -239,16 +204,11 @@ impl Pipeline {
     pub fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
         // The outputs of the last step are those of the parameters it ran with.
         self.refresh_perception();
-        match &mut self.algorithm {
-            Algorithm::Classical(a) => a.retune(src)?,
-            Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.retune(src)?,
-            Algorithm::Optimal(a) => a.retune(src)?,
-            Algorithm::Mpc(a) => a.retune(src)?,
-        }
+        self.algorithm.retune(src)?;
         self.vehicle_observer.retune(src)?;
         self.simulator_observer.retune(src)?;
         self.head_offset = head_offset(src)?;
-        self.stage.set_envelope(envelope(src, self.fd301)?);
+        self.platform.retune(src)?;
         Ok(())
     }
 
@@ -400,34 +360,25 @@ impl Pipeline {
         };
         for i in 0..n as u64 {
             self.vehicle_observer.advance(&vehicle, dt);
-            let demand = match &mut self.algorithm {
-                Algorithm::Classical(a) => a.step(&vehicle, dt),
-                Algorithm::Adaptive(a) => a.step(&vehicle, dt),
-                Algorithm::Optimal(a) => a.step(&vehicle, dt),
-                // [P] §4, docs/algorithms.md §5.4: the CNS estimates (f̂ = â − ĝ, ω̂, already in
-                // body aerospace axes) replace the vehicle inputs of the adaptive washout.
-                Algorithm::CnsBased(a) => a.step(&self.vehicle_observer.estimate(), dt),
-                Algorithm::Mpc(a) => a.step_with(&vehicle, dt, t + i as f64 * dt, table),
+            let ctx = StepContext {
+                dt,
+                time: t + i as f64 * dt,
+                preview: table,
+                vehicle_cns: &self.vehicle_observer,
             };
-            let demand = if self.fd301 {
-                fd301::project(&demand)
-            } else {
-                demand
-            };
-            let (motion, lim) = self.stage.step(&demand, dt);
-            limited |= lim;
-            let axes = self.stage.shaped_axes(&demand);
-            if self.anti_windup && axes.iter().any(|&a| a) {
-                match &mut self.algorithm {
-                    Algorithm::Classical(a) => a.rebase(&motion, axes, dt),
-                    Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.rebase(&motion, axes, dt),
-                    Algorithm::Optimal(a) => a.rebase(&motion, axes, dt),
-                    Algorithm::Mpc(a) => a.rebase(&motion, axes, dt),
-                }
-                self.stage.follow_rebased(axes);
+            let demand = self.algorithm.step(&vehicle, &ctx);
+            let stage = self.platform.command(&demand, dt);
+            limited |= stage.limited;
+            if self.anti_windup && stage.shaped.iter().any(|&a| a) {
+                self.algorithm.rebase(&Commanded {
+                    motion: &stage.motion,
+                    axes: stage.shaped,
+                    dt,
+                });
+                self.platform.follow_rebased(stage.shaped);
             }
             self.simulator_observer
-                .advance(&head_motion(&motion, self.head_offset), dt);
+                .advance(&head_motion(&stage.motion, self.head_offset), dt);
         }
         self.publish_motion(limited);
         self.perception_stale = true;
@@ -442,15 +393,10 @@ impl Pipeline {
 
     /// Collects the platform outputs of the current state.
     fn publish_motion(&mut self, limited: bool) {
-        let platform = self.stage.motion();
         let o = &mut self.outputs;
-        o.platform = platform;
+        o.platform = self.platform.motion();
         o.limited = limited;
-        o.fd301 = if self.fd301 {
-            fd301::Command::of(&platform, limited)
-        } else {
-            fd301::Command::default()
-        };
+        o.fd301 = self.platform.report(limited).fd301;
     }
 }
 
@@ -502,7 +448,7 @@ fn perceive(o: &mut Outputs, vehicle: &Observer, simulator: &Observer) {
 
 /// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
 mod state_visit {
-    use super::{Algorithm, Outputs, Pipeline, perceive};
+    use super::{Outputs, Pipeline, perceive};
     use crate::snapshot::{StateVisitor, VisitState};
 
     impl VisitState for Outputs {
@@ -540,36 +486,25 @@ mod state_visit {
                 max_step: _,
                 vehicle,
                 head_offset: _,
+                algorithm_code,
                 algorithm,
                 vehicle_observer,
                 simulator_observer,
-                stage,
+                platform,
                 outputs,
-                fd301: _,
                 anti_windup: _,
                 preview: _,
                 array_preview: _,
                 array_period: _,
                 perception_stale,
             } = self;
-            let tag = match algorithm {
-                Algorithm::Classical(_) => 1,
-                Algorithm::Adaptive(_) => 2,
-                Algorithm::Optimal(_) => 3,
-                Algorithm::CnsBased(_) => 4,
-                Algorithm::Mpc(_) => 5,
-            };
             vehicle.visit_state(v);
-            v.tag("algorithm", tag);
-            match algorithm {
-                Algorithm::Classical(a) => a.visit_state(v),
-                Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.visit_state(v),
-                Algorithm::Optimal(a) => a.visit_state(v),
-                Algorithm::Mpc(a) => a.visit_state(v),
-            }
+            // The enumeration value: a state restores only into the same algorithm.
+            v.tag("algorithm", *algorithm_code as u32);
+            algorithm.visit_state(v);
             vehicle_observer.visit_state(v);
             simulator_observer.visit_state(v);
-            stage.visit_state(v);
+            platform.visit_state(v);
             // The perception outputs are derived from the observers: computed before they
             // are written, and read back with the rest (so never out of date after a visit).
             if *perception_stale {
@@ -1072,7 +1007,11 @@ mod preview_measure {
                 .sum::<f64>();
         }
         let k = (n - 1) as f64;
-        if let Algorithm::Mpc(a) = &p.algorithm {
+        if let Some(a) = p
+            .algorithm
+            .as_any()
+            .downcast_ref::<crate::washout::mpc::Mpc>()
+        {
             let st = a.stats();
             println!(
                 "  preview {preview}: {} solves, {:.1} % at the iteration cap, {:.2} % fallbacks",

@@ -720,6 +720,19 @@ fn kinematics(trig: &EulerTrig, f: &[f64; 3], w: &[f64; 3]) -> ([f64; 3], [f64; 
     (f_i, rates)
 }
 
+/// The shape of every algorithm ([`super::Washout`]): the inherent methods above.
+impl super::Washout for Adaptive {
+    fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
+        Adaptive::retune(self, src)
+    }
+    fn step(&mut self, vehicle: &VehicleMotion, ctx: &super::StepContext) -> PlatformDemand {
+        Adaptive::step(self, vehicle, ctx.dt)
+    }
+    fn rebase(&mut self, c: &super::Commanded) {
+        Adaptive::rebase(self, c.motion, c.axes, c.dt)
+    }
+}
+
 /// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
 mod state_visit {
     use super::Adaptive;

@@ -593,6 +593,19 @@ impl Classical {
     }
 }
 
+/// The shape of every algorithm ([`super::Washout`]): the inherent methods above.
+impl super::Washout for Classical {
+    fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
+        Classical::retune(self, src)
+    }
+    fn step(&mut self, vehicle: &VehicleMotion, ctx: &super::StepContext) -> PlatformDemand {
+        Classical::step(self, vehicle, ctx.dt)
+    }
+    fn rebase(&mut self, c: &super::Commanded) {
+        Classical::rebase(self, c.motion, c.axes, c.dt)
+    }
+}
+
 /// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
 mod state_visit {
     use super::Classical;

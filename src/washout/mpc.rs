@@ -2630,3 +2630,17 @@ mod explore_repro {
         );
     }
 }
+
+/// The shape of every algorithm ([`super::Washout`]): the mpc plans at `ctx.time` with the
+/// preview `ctx.preview`.
+impl super::Washout for Mpc {
+    fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
+        Mpc::retune(self, src)
+    }
+    fn step(&mut self, vehicle: &VehicleMotion, ctx: &super::StepContext) -> PlatformDemand {
+        self.step_with(vehicle, ctx.dt, ctx.time, ctx.preview)
+    }
+    fn rebase(&mut self, c: &super::Commanded) {
+        Mpc::rebase(self, c.motion, c.axes, c.dt)
+    }
+}

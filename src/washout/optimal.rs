@@ -781,6 +781,19 @@ fn single_filter(d: &LqDesign) -> StateSpace<SINGLE_N, 1, 1> {
     }
 }
 
+/// The shape of every algorithm ([`super::Washout`]): the inherent methods above.
+impl super::Washout for Optimal {
+    fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
+        Optimal::retune(self, src)
+    }
+    fn step(&mut self, vehicle: &VehicleMotion, ctx: &super::StepContext) -> PlatformDemand {
+        Optimal::step(self, vehicle, ctx.dt)
+    }
+    fn rebase(&mut self, c: &super::Commanded) {
+        Optimal::rebase(self, c.motion, c.axes, c.dt)
+    }
+}
+
 /// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
 mod state_visit {
     use super::{Channel, Optimal};

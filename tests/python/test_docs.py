@@ -182,6 +182,27 @@ def test_no_path_outside_the_repository():
     assert not bad, "\n".join(bad)
 
 
+def architecture_paths():
+    """Every repository path named in backticks by docs/architecture.md: a `src/…`, `tests/…`,
+    `tools/…`, `modelDescription/…`, `modeldesc/…` or `docs/…` token (a trailing `/` names a
+    folder)."""
+    text = (DOCS / "architecture.md").read_text(encoding="utf-8")
+    prefixes = ("src/", "tests/", "tools/", "modelDescription/", "modeldesc/", "docs/", "presets/", "scenarios/")
+    paths = set()
+    for token in re.findall(r"`([^`\s]+)`", text):
+        token = token.rstrip(",.;:")
+        if token.startswith(prefixes) and "…" not in token and "NN" not in token and "my_algorithm" not in token:
+            paths.add(token)
+    return sorted(paths)
+
+
+def test_architecture_md_names_only_files_that_exist():
+    paths = architecture_paths()
+    assert len(paths) >= 20, paths  # the walk-through names the rooms it walks through
+    missing = [p for p in paths if not (ROOT / p).exists() or (p.endswith("/") and not (ROOT / p).is_dir())]
+    assert not missing, f"docs/architecture.md names paths that do not exist: {missing}"
+
+
 def test_the_variable_tables_of_interface_md_are_up_to_date():
     r = subprocess.run([sys.executable, str(ROOT / "tools" / "interface_doc.py"), "--check"],
                        capture_output=True, text=True)

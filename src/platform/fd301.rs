@@ -45,9 +45,11 @@
 //! washout a faster tilt channel for the onset (a tilt rate above the canal threshold, a
 //! deliberate trade-off).
 
-use crate::limits::Envelope;
+use super::mechanism::{Mechanism, Report, Stage};
+use crate::limits::{Envelope, OutputStage};
 use crate::motion::{PlatformDemand, PlatformMotion};
 use crate::params::{ParamError, ParamSource, non_negative};
+use crate::snapshot::{StateVisitor, VisitState};
 use nalgebra::Vector3;
 
 /// The FD301's axes, as indices of [`crate::limits::AXES`]: heave, roll, pitch.
@@ -86,50 +88,49 @@ pub fn project(d: &PlatformDemand) -> PlatformDemand {
     }
 }
 
-/// The commands of the FD301 port, internal frame (heave positive down; roll, pitch as
-/// aerospace Euler angles). Neutral (all zero, not saturated) when the port is disabled.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Command {
-    /// `fd301.heave`, m.
-    pub heave: f64,
-    /// `fd301.roll`, rad.
-    pub roll: f64,
-    /// `fd301.pitch`, rad.
-    pub pitch: f64,
-    /// `fd301.saturated`: an FD301 limit shaped the command in the last step.
-    pub saturated: bool,
+pub use super::mechanism::Fd301Command as Command;
+
+/// The FD301 as the pipeline's mechanism: its projection, then the output stage with its
+/// envelope (module documentation).
+#[derive(Clone, Debug)]
+pub struct Fd301 {
+    stage: OutputStage,
 }
 
-impl Command {
-    /// The commands of the stage's motion, and whether a limit acted.
-    pub fn of(motion: &PlatformMotion, saturated: bool) -> Self {
-        Command {
-            heave: motion.position.z,
-            roll: motion.attitude.x,
-            pitch: motion.attitude.y,
-            saturated,
+impl Fd301 {
+    /// Reads and checks `fd301.limit.*` and the stage's parameters.
+    pub fn new(src: &dyn ParamSource) -> Result<Self, ParamError> {
+        Ok(Fd301 {
+            stage: OutputStage::new(envelope(src)?),
+        })
+    }
+}
+
+impl Mechanism for Fd301 {
+    fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
+        self.stage.set_envelope(envelope(src)?);
+        Ok(())
+    }
+    fn command(&mut self, demand: &PlatformDemand, dt: f64) -> Stage {
+        self.stage.command(&project(demand), dt)
+    }
+    fn follow_rebased(&mut self, axes: [bool; 6]) {
+        self.stage.follow_rebased(axes);
+    }
+    fn motion(&self) -> PlatformMotion {
+        self.stage.motion()
+    }
+    fn report(&self, limited: bool) -> Report {
+        Report {
+            fd301: Command::of(&self.stage.motion(), limited),
         }
     }
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
-mod state_visit {
-    use super::Command;
-    use crate::snapshot::{StateVisitor, VisitState};
-
-    impl VisitState for Command {
-        fn visit_state(&mut self, v: &mut dyn StateVisitor) {
-            let Command {
-                heave,
-                roll,
-                pitch,
-                saturated,
-            } = self;
-            v.f64(heave);
-            v.f64(roll);
-            v.f64(pitch);
-            v.bool(saturated);
-        }
+/// The FMU state is the stage's.
+impl VisitState for Fd301 {
+    fn visit_state(&mut self, v: &mut dyn StateVisitor) {
+        self.stage.visit_state(v)
     }
 }
 
