@@ -12,6 +12,7 @@ tools/motion_cueing_interface.py) on every case of `cases()`:
   (docs/interface.md, tools/scenarios.py), all with the FMU's default parameters;
 - `step4+paper`: step4 with the paper's parameters (presets/paper.ssv);
 - `step4+fd301`: step4 with `fd301.enabled = true`;
+- `composite+fd301`: scenario composite (heave, roll and pitch all move) on the FD301;
 - for `mpc` only, `cityStop+preview`: scenario cityStop with its own CSV as `mpc.preview.file`.
 
 Each run: the FMU instantiated, the case's parameters set, initialised at t = 0, then stepped
@@ -85,6 +86,7 @@ def cases(algorithm):
     out["step4"] = (step4, {})
     out["step4+paper"] = (step4, dict(scenarios.PAPER))
     out["step4+fd301"] = (step4, {"fd301.enabled": True})
+    out["composite+fd301"] = (library_inputs("composite"), {"fd301.enabled": True})
     if algorithm == "mpc":
         csv = ROOT / "scenarios" / f"{PREVIEW_SCENARIO}.csv"
         out[f"{PREVIEW_SCENARIO}+preview"] = (library_inputs(PREVIEW_SCENARIO), {"mpc.preview.file": str(csv)})
