@@ -1,0 +1,354 @@
+//! One group of degrees of freedom (docs/algorithms.md §12): its prediction model discretised
+//! per block, the cost condensed to the inputs of all blocks and normalised (fixed at
+//! initialisation), and the accepted plan played out between solves.
+
+use super::horizon::reference_decays;
+use super::rows::{ConstraintMap, DofLimits, PreviewBand};
+use crate::filters::{Discrete, StateSpace};
+use crate::motion::VehicleMotion;
+use crate::washout::qp::{Admm, LinearMap, Settings};
+use nalgebra::{DMatrix, SVector};
+
+/// The weights of a group's cost outputs and inputs (docs/algorithms.md §12.2).
+pub(super) struct GroupWeights<'a> {
+    pub(super) outputs: &'a [f64],
+    pub(super) effort: &'a [f64],
+    pub(super) jerk: &'a [f64],
+}
+
+/// One group of degrees of freedom: its model, condensed QP, solver and plan.
+///
+/// Model: states z (the nd platform double integrators first, `[q_d, q̇_d]` at `2d, 2d+1`,
+/// then the organ states), inputs w = [u (nd accelerations); r (the vehicle references)],
+/// cost outputs y = C z + D w.
+#[derive(Clone, Debug)]
+pub(super) struct Group<const NZ: usize, const NW: usize, const NY: usize> {
+    pub(super) nd: usize,
+    pub(super) model: StateSpace<NZ, NW, NY>,
+    /// The model discretised for the last internal step.
+    pub(super) step_d: Discrete<NZ, NW, NY>,
+    /// Block lengths, s, and their start times.
+    pub(super) start: Vec<f64>,
+    /// The reference decay `e^{−t/τ_r}` at each block end.
+    pub(super) decay_end: Vec<f64>,
+    /// The group's references (f and/or ω components, in the order of the model's
+    /// reference inputs) of a vehicle motion.
+    pub(super) select: fn(&VehicleMotion) -> [f64; 2],
+    /// δ of the felt-force rows, m/s².
+    pub(super) felt_margin: f64,
+    /// Yaw: with preview the rate rows keep the platform's rate between 0 and the vehicle's
+    /// within this margin, rad/s.
+    pub(super) rate_band: Option<f64>,
+    pub(super) horizon: f64,
+    pub(super) map: ConstraintMap,
+    pub(super) admm: Admm,
+    /// With preview, surge + pitch and sway + roll: the map with the felt-force rows and its
+    /// own solver (without preview the problem is the one without them, bit for bit).
+    pub(super) felt: Option<(ConstraintMap, Admm)>,
+    /// κ: the condensed cost is κ times the cost of docs/algorithms.md §12.2, in the
+    /// normalised inputs.
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub(super) cost_scale: f64,
+    /// Linear term q̃ = m_theta · θ, θ = [z; r; u_applied; p_0 … p_{N−1}]
+    /// (docs/algorithms.md §12.6), row-major n × np.
+    pub(super) m_theta: Vec<f64>,
+    pub(super) theta: Vec<f64>,
+    pub(super) q: Vec<f64>,
+    pub(super) lo: Vec<f64>,
+    pub(super) hi: Vec<f64>,
+    pub(super) limits: [DofLimits; 2],
+    // Dynamic state.
+    pub(super) z: SVector<f64, NZ>,
+    /// The accepted plan: physical input per block and dof, `plan[k·nd + d]`.
+    pub(super) plan: Vec<f64>,
+    /// Time since the accepted plan was computed, s.
+    pub(super) plan_age: f64,
+    /// The input applied in the last internal step.
+    pub(super) applied: [f64; 2],
+}
+
+impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
+    /// The group of `nd` degrees of freedom of the continuous `model` over the blocks `tau`
+    /// (s): the condensed QP ([`sensitivities`], [`condensed_cost`], [`normalise`]), its
+    /// constraint map ([`ConstraintMap::new`]) and solvers, the platform at rest.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn new(
+        model: StateSpace<NZ, NW, NY>,
+        nd: usize,
+        tau: &[f64],
+        sample_period: f64,
+        reference_tau: f64,
+        weights: GroupWeights,
+        limits: [DofLimits; 2],
+        settings: Settings,
+        select: fn(&VehicleMotion) -> [f64; 2],
+        band: PreviewBand,
+    ) -> Result<Self, &'static str> {
+        let nb = tau.len();
+        let n = nb * nd;
+        let nr = NW - nd;
+        // θ = [z; r; u_applied; p_0 … p_{N−1}] (docs/algorithms.md §12.6).
+        let np = NZ + nr + nd + nb * nr;
+        let horizon: f64 = tau.iter().sum();
+        let decays = reference_decays(tau, reference_tau);
+        let disc: Vec<Discrete<NZ, NW, NY>> = tau.iter().map(|&t| model.discretize(t)).collect();
+        let (gy, fy) = sensitivities(&disc, nd, &decays.mean);
+        let (h, m) =
+            condensed_cost::<NZ, NW, NY>(&gy, &fy, nd, tau, horizon, sample_period, &weights);
+        let map = ConstraintMap::new(nd, tau, &limits, horizon);
+        let (kappa, p, m_theta) = normalise(&h, &m, &map.input_scale, nd)?;
+        let admm = Admm::new(&p, &map, settings)
+            .map_err(|_| "the condensed cost is not positive definite")?;
+        let felt = match band {
+            PreviewBand::Felt { coupling, .. } if nd == 2 && limits[0].acceleration > 0.0 => {
+                let map = ConstraintMap {
+                    felt: coupling,
+                    ..map.clone()
+                };
+                let admm = Admm::new(&p, &map, settings)
+                    .map_err(|_| "the condensed cost is not positive definite")?;
+                Some((map, admm))
+            }
+            _ => None,
+        };
+        let m_rows = felt.as_ref().map_or(map.rows(), |(m, _)| m.rows());
+        Ok(Group {
+            nd,
+            model,
+            step_d: model.discretize(1e-3),
+            start: decays.start,
+            decay_end: decays.end,
+            select,
+            felt_margin: match band {
+                PreviewBand::Felt { margin, .. } => margin,
+                _ => 0.0,
+            },
+            rate_band: match band {
+                PreviewBand::Rate { margin } if nd == 1 => Some(margin),
+                _ => None,
+            },
+            horizon,
+            map,
+            admm,
+            felt,
+            cost_scale: kappa,
+            m_theta,
+            theta: vec![0.0; np],
+            q: vec![0.0; n],
+            lo: vec![0.0; m_rows],
+            hi: vec![0.0; m_rows],
+            limits,
+            z: SVector::zeros(),
+            plan: vec![0.0; n],
+            plan_age: 0.0,
+            applied: [0.0; 2],
+        })
+    }
+
+    /// The planned input of dof d at time t after the plan was made (None past its end).
+    pub(super) fn plan_at(&self, t: f64, d: usize) -> Option<f64> {
+        if t >= self.horizon - 1e-12 {
+            return None;
+        }
+        let k = self
+            .start
+            .iter()
+            .rposition(|&s| s <= t + 1e-12)
+            .unwrap_or(0);
+        Some(self.plan[k * self.nd + d])
+    }
+
+    /// Advances the state by one internal step `dt` with the vehicle references `r`,
+    /// playing out the plan (or braking past its end).
+    pub(super) fn advance(&mut self, r: &[f64], dt: f64) {
+        if dt != self.step_d.h {
+            self.step_d = self.model.discretize(dt);
+        }
+        let mut w = SVector::<f64, NW>::zeros();
+        for d in 0..self.nd {
+            let lim = self.limits[d];
+            let u = match self.plan_at(self.plan_age, d) {
+                Some(u) => u,
+                None => (-self.z[2 * d + 1] / dt).clamp(-lim.acceleration, lim.acceleration),
+            };
+            w[d] = u;
+            self.applied[d] = u;
+        }
+        for (c, &rc) in r.iter().enumerate() {
+            w[self.nd + c] = rc;
+        }
+        self.step_d.step(&mut self.z, &w);
+        self.plan_age += dt;
+    }
+
+    /// New planned limits (after a retune); a state outside them is moved inside (the
+    /// output stage smooths the jump).
+    pub(super) fn set_limits(&mut self, limits: [DofLimits; 2]) {
+        self.limits = limits;
+        for (d, lim) in limits.iter().enumerate().take(self.nd) {
+            self.z[2 * d] = self.z[2 * d].clamp(-lim.position, lim.position);
+            self.z[2 * d + 1] = self.z[2 * d + 1].clamp(-lim.velocity, lim.velocity);
+        }
+    }
+
+    /// The normalised cost matrix P of the condensed problem (row-major).
+    #[cfg(test)]
+    pub(super) fn admm_p(&self) -> Vec<f64> {
+        self.admm.p().to_vec()
+    }
+
+    /// Position and velocity of dof d.
+    pub(super) fn dof(&self, d: usize) -> (f64, f64) {
+        (self.z[2 * d], self.z[2 * d + 1])
+    }
+
+    /// Anti-windup: the platform states of dof `d` set to the motion the output stage
+    /// commanded (position and its rate); the next solve plans from there.
+    pub(super) fn rebase_dof(&mut self, d: usize, position: f64, rate: f64) {
+        self.z[2 * d] = position;
+        self.z[2 * d + 1] = rate;
+    }
+}
+
+/// Output sensitivities of the blocks' models `disc` (nd inputs first, then the references):
+/// Y (the outputs at every block end, stacked nb·NY) = gy·u + fy·θ, u the inputs of all
+/// blocks (`u[k·nd + d]`), θ = [z; r; u_applied; p_0 … p_{N−1}] with the references r
+/// entering block k as `decay[k]·r` (the u_applied columns of fy are 0: they enter the jerk
+/// term only, [`condensed_cost`]).
+fn sensitivities<const NZ: usize, const NW: usize, const NY: usize>(
+    disc: &[Discrete<NZ, NW, NY>],
+    nd: usize,
+    decay: &[f64],
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let nb = disc.len();
+    let nr = NW - nd;
+    let np = NZ + nr + nd + nb * nr;
+    let rows = nb * NY;
+    let mut gy = DMatrix::<f64>::zeros(rows, nb * nd);
+    let mut fy = DMatrix::<f64>::zeros(rows, np);
+    for kb in 0..nb {
+        for d in 0..nd {
+            block_response(disc, kb, d, &mut gy, kb * nd + d);
+        }
+    }
+    for c in 0..NZ + nr {
+        let mut z = SVector::<f64, NZ>::zeros();
+        if c < NZ {
+            z[c] = 1.0;
+        }
+        for k in 0..nb {
+            let mut w = SVector::<f64, NW>::zeros();
+            if c >= NZ {
+                w[nd + c - NZ] = decay[k];
+            }
+            let y = disc[k].step(&mut z, &w);
+            for i in 0..NY {
+                fy[(k * NY + i, c)] = y[i];
+            }
+        }
+    }
+    // The preview's columns: reference c over block kb alone.
+    for kb in 0..nb {
+        for c in 0..nr {
+            block_response(disc, kb, nd + c, &mut fy, NZ + nr + nd + kb * nr + c);
+        }
+    }
+    (gy, fy)
+}
+
+/// Column `col` of `out`: the outputs at the block ends (from rest) of a unit input `input`
+/// of the model over block `kb` alone.
+fn block_response<const NZ: usize, const NW: usize, const NY: usize>(
+    disc: &[Discrete<NZ, NW, NY>],
+    kb: usize,
+    input: usize,
+    out: &mut DMatrix<f64>,
+    col: usize,
+) {
+    let mut z = SVector::<f64, NZ>::zeros();
+    for (k, dk) in disc.iter().enumerate().skip(kb) {
+        let mut w = SVector::<f64, NW>::zeros();
+        if k == kb {
+            w[input] = 1.0;
+        }
+        let y = dk.step(&mut z, &w);
+        for i in 0..NY {
+            out[(k * NY + i, col)] = y[i];
+        }
+    }
+}
+
+/// The condensed cost ½ uᵀ h u + uᵀ m θ (up to a constant) of the outputs Y = gy·u + fy·θ:
+/// each block's outputs weighted by its length over the `horizon`, the effort, and the
+/// jerk Δu_k²/τ̄_k (Δu_0 against the input applied now, θ's u_applied part; τ̄_0 with the
+/// `sample_period`) (docs/algorithms.md §12.2).
+fn condensed_cost<const NZ: usize, const NW: usize, const NY: usize>(
+    gy: &DMatrix<f64>,
+    fy: &DMatrix<f64>,
+    nd: usize,
+    tau: &[f64],
+    horizon: f64,
+    sample_period: f64,
+    weights: &GroupWeights,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let nb = tau.len();
+    let nr = NW - nd;
+    let rows = nb * NY;
+    let mut omega = DMatrix::<f64>::zeros(rows, rows);
+    for k in 0..nb {
+        for i in 0..NY {
+            omega[(k * NY + i, k * NY + i)] = 2.0 * tau[k] / horizon * weights.outputs[i];
+        }
+    }
+    let gto = gy.transpose() * &omega;
+    let mut h = &gto * gy;
+    let mut m = &gto * fy;
+    for k in 0..nb {
+        let tbar = 0.5 * (tau[k] + if k == 0 { sample_period } else { tau[k - 1] });
+        for d in 0..nd {
+            let j = k * nd + d;
+            h[(j, j)] += 2.0 * tau[k] / horizon * weights.effort[d];
+            let c = 2.0 * weights.jerk[d] / (horizon * tbar);
+            h[(j, j)] += c;
+            if k == 0 {
+                m[(j, NZ + nr + d)] -= c;
+            } else {
+                let i = j - nd;
+                h[(i, i)] += c;
+                h[(i, j)] -= c;
+                h[(j, i)] -= c;
+            }
+        }
+    }
+    (h, m)
+}
+
+/// The cost in the normalised inputs x = u / scale (`input_scale[d]` of dof d), scaled to a
+/// unit mean diagonal: κ, P = κ·S h S and m_theta = κ·S m (both row-major).
+fn normalise(
+    h: &DMatrix<f64>,
+    m: &DMatrix<f64>,
+    input_scale: &[f64; 2],
+    nd: usize,
+) -> Result<(f64, Vec<f64>, Vec<f64>), &'static str> {
+    let (n, np) = (h.nrows(), m.ncols());
+    let s = |j: usize| input_scale[j % nd];
+    let mean_diag = (0..n).map(|j| h[(j, j)] * s(j) * s(j)).sum::<f64>() / n as f64;
+    if !(mean_diag > 0.0 && mean_diag.is_finite()) {
+        return Err("the cost has no curvature (all weights 0?)");
+    }
+    let kappa = 1.0 / mean_diag;
+    let mut p = vec![0.0; n * n];
+    for i in 0..n {
+        for j in 0..n {
+            p[i * n + j] = kappa * s(i) * s(j) * h[(i, j)];
+        }
+    }
+    let mut m_theta = vec![0.0; n * np];
+    for i in 0..n {
+        for c in 0..np {
+            m_theta[i * np + c] = kappa * s(i) * m[(i, c)];
+        }
+    }
+    Ok((kappa, p, m_theta))
+}

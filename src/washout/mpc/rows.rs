@@ -1,0 +1,364 @@
+//! The constraint rows of a group's QP (docs/algorithms.md §12.3 and its
+//! table of the rows): the planned limits of each degree of freedom, the rows as a linear map
+//! of the normalised inputs, and their bounds from the present state at every solve.
+
+use super::horizon::Lookahead;
+use super::names;
+use super::problem::Group;
+use crate::frames::GRAVITY;
+use crate::limits::Envelope;
+use crate::math;
+use crate::params::{ParamError, ParamSource, non_negative};
+use crate::washout::qp::LinearMap;
+
+/// The largest ratio of the input scale (normally the planned acceleration limit) to the
+/// acceleration that moves a degree of freedom by its position scale over the horizon
+/// (4L/T_h²) or by its velocity scale (2V/T_h): our choice, round, and large enough to leave
+/// the scales of the default envelopes (6-DOF and FD301) unchanged — their largest ratio is
+/// 0.63, for roll and pitch: 3.93 rad/s² against the 6.28 that the tilt-rate scale gives, so
+/// any value above 125 would.
+pub const SCALE_RATIO: f64 = 200.0;
+
+/// The false-cue band a group keeps to when the vehicle's future is known
+/// (docs/algorithms.md §12.7, the false-cue bands).
+#[derive(Clone, Copy, Debug)]
+pub(super) enum PreviewBand {
+    /// Heave: none.
+    None,
+    /// Surge + pitch, sway + roll: the felt force u + coupling·angle between 0 and the
+    /// vehicle's within `margin` (m/s²), if the translation is not locked.
+    Felt { coupling: f64, margin: f64 },
+    /// Yaw: the rate between 0 and the vehicle's within `margin` (rad/s).
+    Rate { margin: f64 },
+}
+
+/// The planned limits of one degree of freedom (ℓ applied): position, velocity, acceleration.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(super) struct DofLimits {
+    pub(super) position: f64,
+    pub(super) velocity: f64,
+    pub(super) acceleration: f64,
+    /// Roll and pitch: the largest rate of the platform beyond the vehicle's own angular
+    /// velocity (the tilt's rate, kept below the canal threshold), rad/s.
+    pub(super) tilt_rate: Option<f64>,
+    /// The output stage's planned braking bound as a linear row at every block end,
+    /// |q + c_s·q̇| ≤ `stop_position` (docs/algorithms.md §12.3, planned stop): c_s, s.
+    pub(super) stop: f64,
+    /// ℓ·L of the envelope in force (without the tilt's angle bound), m or rad.
+    pub(super) stop_position: f64,
+}
+
+/// The planned limits of every axis (surge, sway, heave, roll, pitch, yaw) from the
+/// envelope in force, ℓ, the tilt-rate limit and the tilt's largest specific force
+/// F_t = `mpc.tilt.maxSpecificForce`: |θ|, |φ| ≤ asin(F_t/g), so that a tilt cue the
+/// vehicle stops giving returns to neutral at the tilt-rate limit within F_t/(g·rate)
+/// and is never felt as more than F_t the wrong way or spuriously.
+pub(super) fn planned_limits(
+    src: &dyn ParamSource,
+    fd301: bool,
+    fraction: f64,
+) -> Result<[DofLimits; 6], ParamError> {
+    let env = if fd301 {
+        crate::fd301::envelope(src)?
+    } else {
+        Envelope::from_source(src)?
+    };
+    let tilt_rate = fraction * non_negative(src, names::TILT_RATE_LIMIT)?;
+    let tilt_force = non_negative(src, names::TILT_MAX_FORCE)?;
+    // F_t ≥ g: no bound on the tilt but the envelope.
+    let tilt_angle = if tilt_force >= GRAVITY {
+        f64::INFINITY
+    } else {
+        math::asin(tilt_force / GRAVITY)
+    };
+    let mut out = [DofLimits::default(); 6];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = DofLimits {
+            position: fraction * env.position[i],
+            velocity: fraction * env.velocity[i],
+            acceleration: fraction * env.acceleration[i],
+            tilt_rate: None,
+            // The stage's planned bound |q̇| ≤ √(2 A_p (L − |q|)) (crate::limits) holds on
+            // [0, ℓL] if it holds at both ends of the row's line: c_s = ℓ √(L / (2 A_p)).
+            stop: fraction * (env.position[i] / (2.0 * env.planning_acceleration[i / 3])).sqrt(),
+            stop_position: fraction * env.position[i],
+        };
+        if i == 3 || i == 4 {
+            o.tilt_rate = Some(tilt_rate.min(o.velocity));
+            o.position = o.position.min(tilt_angle);
+        }
+    }
+    Ok(out)
+}
+
+/// The constraint rows of a group as a linear map of the normalised inputs x (the input
+/// of block k, degree of freedom d is `x[k·nd + d]·input_scale[d]`). Rows per degree of
+/// freedom, in this order: the N inputs, the N positions, the N velocities at the block
+/// ends, the N planned-stop combinations q_k + c_s·q̇_k, the terminal combination; each
+/// divided by its scale (the planned limit at initialisation, or 1 for a locked axis; the
+/// input's at most [`SCALE_RATIO`] times what moves the position or velocity rows by their
+/// scale over the horizon) so that the bounds and the coefficients are of order 1.
+#[derive(Clone, Debug)]
+pub(super) struct ConstraintMap {
+    pub(super) nd: usize,
+    pub(super) tau: Vec<f64>,
+    pub(super) input_scale: [f64; 2],
+    pub(super) position_scale: [f64; 2],
+    pub(super) velocity_scale: [f64; 2],
+    /// c of the terminal row q_N + c·q̇_N, s.
+    pub(super) terminal: [f64; 2],
+    /// c_s of the planned-stop rows q_k + c_s·q̇_k, s.
+    pub(super) stop: [f64; 2],
+    /// The planned-stop rows' scale: their bound ℓL at initialisation (or 1), m or rad.
+    pub(super) stop_scale: [f64; 2],
+    /// Tilt groups with a translation: the coupling c_g (±g) of the felt-force rows
+    /// f_k = u_{0,k} + c_g·q_{1,k} after all the degrees of freedom's rows (one per block);
+    /// 0: no such rows.
+    pub(super) felt: f64,
+}
+
+impl ConstraintMap {
+    /// The rows of `nd` degrees of freedom over the blocks `tau` (s, summing to `horizon`),
+    /// scaled by the planned `limits` at initialisation; no felt-force rows.
+    pub(super) fn new(nd: usize, tau: &[f64], limits: &[DofLimits; 2], horizon: f64) -> Self {
+        let scale = |v: f64| if v > 0.0 { v } else { 1.0 };
+        let mut input_scale = [1.0; 2];
+        let mut position_scale = [1.0; 2];
+        let mut velocity_scale = [1.0; 2];
+        let mut terminal = [0.0; 2];
+        let mut stop = [0.0; 2];
+        let mut stop_scale = [1.0; 2];
+        for d in 0..nd {
+            stop[d] = limits[d].stop;
+            stop_scale[d] = scale(limits[d].stop_position);
+            input_scale[d] = scale(limits[d].acceleration);
+            // At most the acceleration whose effect over the horizon is SCALE_RATIO times the
+            // position or velocity scale: with a far larger one (limits opened, the
+            // reproduction settings) the position rows' coefficients (up to s·T_h²/4 / L)
+            // dwarf the other rows, and the ADMM (one ρ for all rows) no longer converges.
+            let vs = limits[d].tilt_rate.unwrap_or(limits[d].velocity);
+            let reach = (4.0 * SCALE_RATIO * limits[d].position / (horizon * horizon))
+                .min(2.0 * SCALE_RATIO * vs / horizon);
+            if reach > 0.0 {
+                input_scale[d] = input_scale[d].min(reach);
+            }
+            position_scale[d] = scale(limits[d].position);
+            // the tilt's rows in units of the tilt rate (its bound is the tight one)
+            velocity_scale[d] = scale(limits[d].tilt_rate.unwrap_or(limits[d].velocity));
+            if limits[d].acceleration > 0.0 {
+                terminal[d] = limits[d].velocity / (2.0 * limits[d].acceleration);
+            }
+        }
+        ConstraintMap {
+            nd,
+            tau: tau.to_vec(),
+            input_scale,
+            position_scale,
+            velocity_scale,
+            terminal,
+            stop,
+            stop_scale,
+            felt: 0.0,
+        }
+    }
+
+    fn blocks(&self) -> usize {
+        self.tau.len()
+    }
+    pub(super) fn rows_per_dof(&self) -> usize {
+        4 * self.blocks() + 1
+    }
+    /// The first felt-force row.
+    fn felt_offset(&self) -> usize {
+        self.nd * self.rows_per_dof()
+    }
+    fn felt_rows(&self) -> usize {
+        if self.felt != 0.0 { self.blocks() } else { 0 }
+    }
+}
+
+impl LinearMap for ConstraintMap {
+    fn cols(&self) -> usize {
+        self.nd * self.blocks()
+    }
+    fn rows(&self) -> usize {
+        self.nd * self.rows_per_dof() + self.felt_rows()
+    }
+    /// Forward: the double integrator from rest.
+    fn apply(&self, x: &[f64], out: &mut [f64]) {
+        let n = self.blocks();
+        for d in 0..self.nd {
+            let o = &mut out[d * self.rows_per_dof()..(d + 1) * self.rows_per_dof()];
+            let (mut q, mut v) = (0.0, 0.0);
+            for (k, &t) in self.tau.iter().enumerate() {
+                let xn = x[k * self.nd + d];
+                let u = xn * self.input_scale[d];
+                q += v * t + 0.5 * u * t * t;
+                v += u * t;
+                o[k] = xn;
+                o[n + k] = q / self.position_scale[d];
+                o[2 * n + k] = v / self.velocity_scale[d];
+                o[3 * n + k] = (q + self.stop[d] * v) / self.stop_scale[d];
+            }
+            o[4 * n] = (q + self.terminal[d] * v) / self.position_scale[d];
+        }
+        if self.felt != 0.0 {
+            // f_k = u_{0,k} + c_g·q_{1,k}, in units of the translation's input scale
+            let off = self.felt_offset();
+            let (mut q, mut v) = (0.0, 0.0);
+            for (k, &t) in self.tau.iter().enumerate() {
+                let u1 = x[k * self.nd + 1] * self.input_scale[1];
+                q += v * t + 0.5 * u1 * t * t;
+                v += u1 * t;
+                let u0 = x[k * self.nd] * self.input_scale[0];
+                out[off + k] = (u0 + self.felt * q) / self.input_scale[0];
+            }
+        }
+    }
+    /// Backward: the adjoint recursion of [`ConstraintMap::apply`].
+    fn apply_t(&self, y: &[f64], out: &mut [f64]) {
+        let n = self.blocks();
+        for d in 0..self.nd {
+            let yd = &y[d * self.rows_per_dof()..(d + 1) * self.rows_per_dof()];
+            let mut pq = yd[4 * n] / self.position_scale[d];
+            let mut pv = yd[4 * n] * self.terminal[d] / self.position_scale[d];
+            let felt = if self.felt != 0.0 {
+                &y[self.felt_offset()..self.felt_offset() + n]
+            } else {
+                &y[..0]
+            };
+            for k in (0..n).rev() {
+                let t = self.tau[k];
+                pq += yd[n + k] / self.position_scale[d] + yd[3 * n + k] / self.stop_scale[d];
+                if d == 1 && !felt.is_empty() {
+                    pq += self.felt * felt[k] / self.input_scale[0];
+                }
+                pv += yd[2 * n + k] / self.velocity_scale[d]
+                    + yd[3 * n + k] * self.stop[d] / self.stop_scale[d];
+                out[k * self.nd + d] = yd[k] + self.input_scale[d] * (pq * 0.5 * t * t + pv * t);
+                if d == 0 && !felt.is_empty() {
+                    out[k * self.nd] += felt[k];
+                }
+                pv += pq * t;
+            }
+        }
+    }
+}
+
+/// Position and velocity after `t` seconds of braking at `a` (≥ 0) from (q0, v0) to rest,
+/// then at rest.
+fn braking(q0: f64, v0: f64, a: f64, t: f64) -> (f64, f64) {
+    if a <= 0.0 {
+        return (q0 + v0 * t, v0);
+    }
+    let t_stop = v0.abs() / a;
+    if t >= t_stop {
+        (q0 + 0.5 * v0 * t_stop, 0.0)
+    } else {
+        let u = -v0.signum() * a;
+        (q0 + v0 * t + 0.5 * u * t * t, v0 + u * t)
+    }
+}
+
+impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
+    /// The bounds of every degree of freedom's rows: the planned limits less the free motion
+    /// from the current state, for the present references `r` and the preview if any.
+    pub(super) fn set_bounds(&mut self, r: &[f64], preview: Option<&Lookahead>) {
+        let nb = self.start.len();
+        let rpd = self.map.rows_per_dof();
+        for d in 0..self.nd {
+            let lim = self.limits[d];
+            let (q0, v0) = (self.z[2 * d], self.z[2 * d + 1]);
+            let o = d * rpd;
+            let (is, ps, vs) = (
+                self.map.input_scale[d],
+                self.map.position_scale[d],
+                self.map.velocity_scale[d],
+            );
+            for k in 0..nb {
+                let t_end = self.start[k] + self.map.tau[k];
+                let qf = q0 + v0 * t_end;
+                self.lo[o + k] = -lim.acceleration / is;
+                self.hi[o + k] = lim.acceleration / is;
+                self.lo[o + nb + k] = (-lim.position - qf) / ps;
+                self.hi[o + nb + k] = (lim.position - qf) / ps;
+                let (vlo, vhi) = self.velocity_bounds(d, k, r, preview);
+                self.lo[o + 2 * nb + k] = (vlo - v0) / vs;
+                self.hi[o + 2 * nb + k] = (vhi - v0) / vs;
+                // Planned stop |q + c_s·q̇| ≤ ℓL, widened to what braking at ℓA from the
+                // state now gives (never infeasible by itself, e.g. after a rebase).
+                let c = self.map.stop[d];
+                let free = qf + c * v0;
+                let (qb, vb) = braking(q0, v0, lim.acceleration, t_end);
+                let brake = qb + c * vb;
+                let (slo, shi) = (
+                    (-lim.stop_position).min(brake),
+                    lim.stop_position.max(brake),
+                );
+                let ss = self.map.stop_scale[d];
+                self.lo[o + 3 * nb + k] = (slo - free) / ss;
+                self.hi[o + 3 * nb + k] = (shi - free) / ss;
+            }
+            let qt = q0 + v0 * self.horizon + self.map.terminal[d] * v0;
+            self.lo[o + 4 * nb] = (-lim.position - qt) / ps;
+            self.hi[o + 4 * nb] = (lim.position - qt) / ps;
+        }
+    }
+
+    /// The bounds of dof d's velocity at the end of block k (physical, rad/s or m/s): the
+    /// planned limit; for the tilt relative to the reference's rate; for yaw with preview
+    /// within the false-cue band; the last two widened to what the platform can reach.
+    fn velocity_bounds(
+        &self,
+        d: usize,
+        k: usize,
+        r: &[f64],
+        preview: Option<&Lookahead>,
+    ) -> (f64, f64) {
+        let lim = self.limits[d];
+        let v0 = self.z[2 * d + 1];
+        let t_end = self.start[k] + self.map.tau[k];
+        let (mut vlo, mut vhi) = (-lim.velocity, lim.velocity);
+        if let Some(tilt_rate) = lim.tilt_rate {
+            // |q̇ − ω_ref(t)| ≤ tilt rate, widened to what the platform can reach
+            // from its rate now (the bound is never infeasible by itself).
+            let w = self.reference_at_end(r, preview, k, r.len() - 1);
+            let reach = lim.acceleration * t_end;
+            vlo = vlo.max((w - tilt_rate).min(v0 + reach));
+            vhi = vhi.min((w + tilt_rate).max(v0 - reach));
+            if vlo > vhi {
+                (vlo, vhi) = (-lim.velocity, lim.velocity);
+            }
+        }
+        if let (Some(margin), Some(_)) = (self.rate_band, preview) {
+            // With preview, yaw: the platform's rate between 0 and the vehicle's,
+            // within the margin, widened to what it can reach from its rate now.
+            let w = self.reference_at_end(r, preview, k, r.len() - 1);
+            let reach = lim.acceleration * t_end;
+            let blo = vlo.max((w.min(0.0) - margin).min(v0 + reach));
+            let bhi = vhi.min((w.max(0.0) + margin).max(v0 - reach));
+            if blo <= bhi {
+                (vlo, vhi) = (blo, bhi);
+            }
+        }
+        (vlo, vhi)
+    }
+
+    /// With preview and felt-force rows: their bounds, the felt force between 0 and the
+    /// vehicle's, within the margin (docs/algorithms.md §12.7, the false-cue bands).
+    pub(super) fn set_felt_bounds(&mut self, r: &[f64], preview: Option<&Lookahead>) {
+        let nb = self.start.len();
+        let rows = self.map.rows();
+        if let (Some(_), Some((fmap, _))) = (preview, self.felt.as_ref()) {
+            let (t0, w0) = (self.z[2], self.z[3]);
+            let (coupling, is0) = (fmap.felt, fmap.input_scale[0]);
+            for k in 0..nb {
+                let t_end = self.start[k] + self.map.tau[k];
+                let f = self.reference_at_end(r, preview, k, 0);
+                let free = coupling * (t0 + w0 * t_end);
+                self.lo[rows + k] = (f.min(0.0) - self.felt_margin - free) / is0;
+                self.hi[rows + k] = (f.max(0.0) + self.felt_margin - free) / is0;
+            }
+        }
+    }
+}
