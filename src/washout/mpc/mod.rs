@@ -1,0 +1,566 @@
+//! Model-predictive motion cueing (`algorithm = mpc`, issue 13): the platform motion is
+//! planned over a horizon **with** the platform's limits as hard constraints and the
+//! driver's vestibular organs in the cost, re-planned every `mpc.samplePeriod`, inside
+//! `fmi2DoStep`. Four independent groups of degrees of freedom (surge + pitch, sway + roll,
+//! heave, yaw), each a condensed QP solved by the in-crate ADMM ([`crate::washout::qp`]).
+//!
+//! docs/algorithms.md §12 gives the equations, the rationale and the measurements: the
+//! prediction model, the cost, the constraint rows (a table), the horizon and its move
+//! blocking, the reference with and without preview, the solver and its fallback.
+//!
+//! The files, one idea each:
+//! - this one: the [`Mpc`] (its parameters, the four groups, the staggered re-planning);
+//! - `models`: the continuous prediction models (tilt, heave, yaw; the canal without its
+//!   adaptation);
+//! - `problem`: a group, its condensed QP set up at initialisation and its plan played out;
+//! - `rows`: the constraint rows (planned limits, the linear map, the bounds of every solve);
+//! - `solve`: a re-plan (linear term, warm start, the ADMM with and without the band);
+//! - `horizon`: the blocks ([`block_lengths`]), the reference's decay and the preview over
+//!   the blocks;
+//! - `state`: the FMU-state serialisation.
+
+#[cfg(test)]
+mod explore;
+mod horizon;
+mod models;
+mod problem;
+mod rows;
+mod solve;
+mod state;
+#[cfg(test)]
+mod tests;
+
+pub use horizon::block_lengths;
+pub use rows::SCALE_RATIO;
+pub use solve::ACCEPT_RESIDUAL;
+
+use crate::frames::GRAVITY;
+use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
+use crate::params::{ParamError, ParamSource, non_negative, positive};
+use crate::perception::vestibular::{Canal, Otolith};
+use crate::preview::Table;
+use crate::washout::qp::{Outcome, Settings};
+use horizon::Lookahead;
+use nalgebra::Vector3;
+use problem::{Group, GroupWeights};
+use rows::{DofLimits, PreviewBand, planned_limits};
+
+/// The parameter names (modelDescription/variables/70-mpc.xml).
+pub mod names {
+    pub const SAMPLE_PERIOD: &str = "mpc.samplePeriod";
+    pub const HORIZON: &str = "mpc.horizon";
+    pub const BLOCKS: &str = "mpc.blocks";
+    pub const LIMIT_FRACTION: &str = "mpc.limitFraction";
+    pub const REFERENCE_TIME_CONSTANT: &str = "mpc.reference.timeConstant";
+    pub const W_PERCEIVED_FORCE: &str = "mpc.weight.perceivedSpecificForce";
+    pub const W_PERCEIVED_RATE: &str = "mpc.weight.perceivedAngularVelocity";
+    pub const W_FORCE: &str = "mpc.weight.specificForce";
+    pub const W_RATE: &str = "mpc.weight.angularVelocity";
+    pub const W_POSITION: &str = "mpc.weight.position";
+    pub const W_VELOCITY: &str = "mpc.weight.velocity";
+    pub const W_ANGLE: &str = "mpc.weight.angle";
+    pub const W_ANGLE_RATE: &str = "mpc.weight.angleRate";
+    pub const W_YAW: &str = "mpc.weight.yaw";
+    pub const W_ACCELERATION: &str = "mpc.weight.acceleration";
+    pub const W_ANGULAR_ACCELERATION: &str = "mpc.weight.angularAcceleration";
+    pub const W_JERK: &str = "mpc.weight.jerk";
+    pub const W_ANGULAR_JERK: &str = "mpc.weight.angularJerk";
+    pub const MAX_ITERATIONS: &str = "mpc.solver.maxIterations";
+    pub const RHO: &str = "mpc.solver.rho";
+    pub const TOLERANCE: &str = "mpc.solver.tolerance";
+    pub const TILT_MAX_FORCE: &str = "mpc.tilt.maxSpecificForce";
+    pub const PREVIEW_FORCE_MARGIN: &str = crate::variables::names::MPC_PREVIEW_FORCE_MARGIN;
+    pub const PREVIEW_RATE_MARGIN: &str = crate::variables::names::MPC_PREVIEW_RATE_MARGIN;
+    pub const TILT_RATE_LIMIT: &str = "tilt.rateLimit";
+    pub const FD301: &str = "fd301.enabled";
+}
+
+/// What the solver did, for tests and the benchmark.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Stats {
+    /// Group solves made.
+    pub solves: u64,
+    /// Group solves whose result was not taken (the shifted plan went on).
+    pub fallbacks: u64,
+    /// Group solves that stopped at the iteration cap.
+    pub capped: u64,
+    /// Largest iteration count of one group solve.
+    pub max_iterations: u32,
+    /// Largest iteration count of one internal step after the first (summed over the groups
+    /// that solved in it; with the staggering one group).
+    pub max_step_iterations: u32,
+}
+
+/// The phase of each group's solve within the sample period (surge+pitch, sway+roll, heave,
+/// yaw), as a fraction of it, rounded to whole internal steps: the two large groups (2·blocks
+/// variables) half a period apart, the small ones between them.
+pub const SOLVE_PHASE: [f64; 4] = [0.0, 0.5, 0.25, 0.75];
+
+/// The model-predictive washout (docs/algorithms.md §12).
+#[derive(Clone, Debug)]
+pub struct Mpc {
+    surge_pitch: Group<8, 4, 8>,
+    sway_roll: Group<8, 4, 8>,
+    heave: Group<4, 2, 4>,
+    yaw: Group<4, 2, 4>,
+    sample_period: f64,
+    max_iterations: u32,
+    fraction: f64,
+    fd301: bool,
+    // Dynamic state.
+    /// Per group (surge+pitch, sway+roll, heave, yaw): time since its last solve, s.
+    since_solve: [f64; 4],
+    started: bool,
+    stats: Stats,
+    demand: PlatformDemand,
+    /// Workspace of the solves with preview (not state).
+    lookahead: Lookahead,
+}
+
+/// ℓ = `mpc.limitFraction`, in (0, 1].
+fn fraction(src: &dyn ParamSource) -> Result<f64, ParamError> {
+    let f = positive(src, names::LIMIT_FRACTION)?;
+    if f > 1.0 {
+        return Err(ParamError::new(
+            names::LIMIT_FRACTION,
+            format!("must be <= 1, got {f}"),
+        ));
+    }
+    Ok(f)
+}
+
+/// `mpc.samplePeriod` (s), `mpc.horizon` (s) and `mpc.blocks`, checked: 1 to 200 blocks, the
+/// horizon between `mpc.blocks` and 1e5 sample periods.
+fn horizon_parameters(src: &dyn ParamSource) -> Result<(f64, f64, i32), ParamError> {
+    let ts = positive(src, names::SAMPLE_PERIOD)?;
+    let horizon = positive(src, names::HORIZON)?;
+    let blocks = src.integer(names::BLOCKS);
+    if !(1..=200).contains(&blocks) {
+        return Err(ParamError::new(
+            names::BLOCKS,
+            format!("must be in 1..=200, got {blocks}"),
+        ));
+    }
+    let samples = (horizon / ts).round();
+    if samples < f64::from(blocks) || samples > 1e5 {
+        return Err(ParamError::new(
+            format!(
+                "{}, {}, {}",
+                names::HORIZON,
+                names::SAMPLE_PERIOD,
+                names::BLOCKS
+            ),
+            format!(
+                "the horizon must hold between mpc.blocks and 1e5 sample periods, got {samples} for {blocks} blocks"
+            ),
+        ));
+    }
+    Ok((ts, horizon, blocks))
+}
+
+/// The weights of the cost, `mpc.weight.*` (docs/algorithms.md §12.2), each ≥ 0.
+struct Weights {
+    perceived_force: f64,
+    perceived_rate: f64,
+    force: f64,
+    rate: f64,
+    position: f64,
+    velocity: f64,
+    angle: f64,
+    angle_rate: f64,
+    yaw: f64,
+    acceleration: f64,
+    angular_acceleration: f64,
+    jerk: f64,
+    angular_jerk: f64,
+}
+
+impl Weights {
+    fn from_source(src: &dyn ParamSource) -> Result<Self, ParamError> {
+        let w = |name: &str| non_negative(src, name);
+        Ok(Weights {
+            perceived_force: w(names::W_PERCEIVED_FORCE)?,
+            perceived_rate: w(names::W_PERCEIVED_RATE)?,
+            force: w(names::W_FORCE)?,
+            rate: w(names::W_RATE)?,
+            position: w(names::W_POSITION)?,
+            velocity: w(names::W_VELOCITY)?,
+            angle: w(names::W_ANGLE)?,
+            angle_rate: w(names::W_ANGLE_RATE)?,
+            yaw: w(names::W_YAW)?,
+            acceleration: w(names::W_ACCELERATION)?,
+            angular_acceleration: w(names::W_ANGULAR_ACCELERATION)?,
+            jerk: w(names::W_JERK)?,
+            angular_jerk: w(names::W_ANGULAR_JERK)?,
+        })
+    }
+}
+
+/// `mpc.solver.maxIterations` (1 to 100 000) and the ADMM's settings (`mpc.solver.rho`,
+/// `mpc.solver.tolerance`; σ and the relaxation α fixed).
+fn solver_parameters(src: &dyn ParamSource) -> Result<(u32, Settings), ParamError> {
+    let max_iterations = src.integer(names::MAX_ITERATIONS);
+    if !(1..=100_000).contains(&max_iterations) {
+        return Err(ParamError::new(
+            names::MAX_ITERATIONS,
+            format!("must be in 1..=100000, got {max_iterations}"),
+        ));
+    }
+    let settings = Settings {
+        rho: positive(src, names::RHO)?,
+        sigma: 1e-6,
+        alpha: 1.6,
+        tolerance: positive(src, names::TOLERANCE)?,
+    };
+    Ok((max_iterations as u32, settings))
+}
+
+/// What the four groups share at initialisation: the blocks (s), the sample period and
+/// τ_r (s), the weights, the solver's settings and the margins of the preview's bands.
+struct Design<'a> {
+    tau: &'a [f64],
+    sample_period: f64,
+    reference_tau: f64,
+    weights: Weights,
+    settings: Settings,
+    force_margin: f64,
+    rate_margin: f64,
+}
+
+impl Design<'_> {
+    /// A tilt group (surge + pitch: `coupling` = g, sway + roll: −g; the otolith of surge and
+    /// sway, the canal of pitch and roll) with the planned limits `l` (translation, tilt) and
+    /// the vehicle's references `select` (f, ω).
+    fn tilt(
+        &self,
+        coupling: f64,
+        l: [DofLimits; 2],
+        select: fn(&VehicleMotion) -> [f64; 2],
+    ) -> Result<Group<8, 4, 8>, &'static str> {
+        let w = &self.weights;
+        Group::new(
+            models::tilt_model(coupling, &Otolith::SURGE_SWAY, &Canal::PITCH_ROLL)
+                .expect("valid organ constants"),
+            2,
+            self.tau,
+            self.sample_period,
+            self.reference_tau,
+            GroupWeights {
+                outputs: &[
+                    w.perceived_force,
+                    w.perceived_rate,
+                    w.force,
+                    w.rate,
+                    w.position,
+                    w.velocity,
+                    w.angle,
+                    w.angle_rate,
+                ],
+                effort: &[w.acceleration, w.angular_acceleration],
+                jerk: &[w.jerk, w.angular_jerk],
+            },
+            l,
+            self.settings,
+            select,
+            PreviewBand::Felt {
+                coupling,
+                margin: self.force_margin,
+            },
+        )
+    }
+
+    /// The heave group with the planned limits `l`; no preview band.
+    fn heave(&self, l: DofLimits) -> Result<Group<4, 2, 4>, &'static str> {
+        let w = &self.weights;
+        Group::new(
+            models::heave_model(&Otolith::HEAVE).expect("valid organ constants"),
+            1,
+            self.tau,
+            self.sample_period,
+            self.reference_tau,
+            GroupWeights {
+                outputs: &[w.perceived_force, w.force, w.position, w.velocity],
+                effort: &[w.acceleration],
+                jerk: &[w.jerk],
+            },
+            [l, DofLimits::default()],
+            self.settings,
+            |m| [m.specific_force.z + GRAVITY, 0.0],
+            PreviewBand::None,
+        )
+    }
+
+    /// The yaw group with the planned limits `l`; with preview its rate band.
+    fn yaw(&self, l: DofLimits) -> Result<Group<4, 2, 4>, &'static str> {
+        let w = &self.weights;
+        Group::new(
+            models::yaw_model(&Canal::YAW).expect("valid organ constants"),
+            1,
+            self.tau,
+            self.sample_period,
+            self.reference_tau,
+            GroupWeights {
+                outputs: &[w.perceived_rate, w.rate, w.yaw, w.angle_rate],
+                effort: &[w.angular_acceleration],
+                jerk: &[w.angular_jerk],
+            },
+            [l, DofLimits::default()],
+            self.settings,
+            |m| [m.angular_velocity.z, 0.0],
+            PreviewBand::Rate {
+                margin: self.rate_margin,
+            },
+        )
+    }
+}
+
+/// The vehicle's references of the groups now (f_x, ω_y; f_y, ω_x; f_z + g; ω_z), a
+/// non-finite component as 0.
+struct References {
+    surge_pitch: [f64; 2],
+    sway_roll: [f64; 2],
+    heave: [f64; 1],
+    yaw: [f64; 1],
+}
+
+impl References {
+    fn of(input: &VehicleMotion) -> Self {
+        let f = input.specific_force;
+        let w = input.angular_velocity;
+        // A non-finite input never reaches the plan (the FMI layer refuses it anyway).
+        let ok = |x: f64| if x.is_finite() { x } else { 0.0 };
+        References {
+            surge_pitch: [ok(f.x), ok(w.y)],
+            sway_roll: [ok(f.y), ok(w.x)],
+            heave: [ok(f.z + GRAVITY)],
+            yaw: [ok(w.z)],
+        }
+    }
+}
+
+impl Mpc {
+    /// Reads and checks the parameters (`mpc.*`, the envelope in force, `tilt.rateLimit`),
+    /// builds the four condensed problems and their solvers. The platform starts at rest.
+    pub fn new(src: &dyn ParamSource) -> Result<Self, ParamError> {
+        let (ts, horizon, blocks) = horizon_parameters(src)?;
+        let tau_r = positive(src, names::REFERENCE_TIME_CONSTANT)?;
+        let weights = Weights::from_source(src)?;
+        let (max_iterations, settings) = solver_parameters(src)?;
+        let fraction = fraction(src)?;
+        let fd301 = src.boolean(names::FD301);
+        let lim = planned_limits(src, fd301, fraction)?;
+        let tau = block_lengths(ts, horizon, blocks as usize);
+        let design = Design {
+            tau: &tau,
+            sample_period: ts,
+            reference_tau: tau_r,
+            weights,
+            settings,
+            force_margin: non_negative(src, names::PREVIEW_FORCE_MARGIN)?,
+            rate_margin: non_negative(src, names::PREVIEW_RATE_MARGIN)?,
+        };
+        let err = |e: &str| ParamError::new("mpc.weight.*", e.to_string());
+        let surge_pitch = design
+            .tilt(GRAVITY, [lim[0], lim[4]], |m| {
+                [m.specific_force.x, m.angular_velocity.y]
+            })
+            .map_err(err)?;
+        let sway_roll = design
+            .tilt(-GRAVITY, [lim[1], lim[3]], |m| {
+                [m.specific_force.y, m.angular_velocity.x]
+            })
+            .map_err(err)?;
+        let heave = design.heave(lim[2]).map_err(err)?;
+        let yaw = design.yaw(lim[5]).map_err(err)?;
+        Ok(Mpc {
+            surge_pitch,
+            sway_roll,
+            heave,
+            yaw,
+            sample_period: ts,
+            max_iterations,
+            fraction,
+            fd301,
+            since_solve: [0.0; 4],
+            started: false,
+            stats: Stats::default(),
+            demand: PlatformDemand::default(),
+            lookahead: Lookahead::new(&tau, tau_r),
+        })
+    }
+
+    /// Applies changed tunable parameters (the envelope and `tilt.rateLimit`; the `mpc.*`
+    /// parameters are fixed), keeping the state. On error nothing changes.
+    pub fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
+        let lim = planned_limits(src, self.fd301, self.fraction)?;
+        self.surge_pitch.set_limits([lim[0], lim[4]]);
+        self.sway_roll.set_limits([lim[1], lim[3]]);
+        self.heave.set_limits([lim[2], DofLimits::default()]);
+        self.yaw.set_limits([lim[5], DofLimits::default()]);
+        Ok(())
+    }
+
+    /// One internal step of `dt` s with the input held: re-plans each group whose sample
+    /// period has passed since its last plan (all of them at the first step, then each at its
+    /// phase [`SOLVE_PHASE`]), plays the plans out, returns the demand at the end of the step.
+    /// Allocates nothing. Without preview: [`Mpc::step_with`] with `None`.
+    pub fn step(&mut self, input: &VehicleMotion, dt: f64) -> PlatformDemand {
+        self.step_with(input, dt, 0.0, None)
+    }
+
+    /// [`Mpc::step`] at simulation time `t` (the start of the step), planning with the
+    /// `preview` of the vehicle's motion if any (docs/algorithms.md §12.7). Allocates nothing.
+    pub fn step_with(
+        &mut self,
+        input: &VehicleMotion,
+        dt: f64,
+        t: f64,
+        preview: Option<&Table>,
+    ) -> PlatformDemand {
+        if !(dt > 0.0 && dt.is_finite()) {
+            return self.demand;
+        }
+        let refs = References::of(input);
+        let first = !self.started;
+        let outcomes = self.replan(&refs, t, preview);
+        self.record_solves(&outcomes, first, dt);
+        self.surge_pitch.advance(&refs.surge_pitch, dt);
+        self.sway_roll.advance(&refs.sway_roll, dt);
+        self.heave.advance(&refs.heave, dt);
+        self.yaw.advance(&refs.yaw, dt);
+        for s in &mut self.since_solve {
+            *s += dt;
+        }
+        let (x, vx) = self.surge_pitch.dof(0);
+        let (th, vth) = self.surge_pitch.dof(1);
+        let (y, vy) = self.sway_roll.dof(0);
+        let (ph, vph) = self.sway_roll.dof(1);
+        let (z, vz) = self.heave.dof(0);
+        let (ps, vps) = self.yaw.dof(0);
+        self.demand = PlatformDemand {
+            position: Vector3::new(x, y, z),
+            velocity: Vector3::new(vx, vy, vz),
+            attitude: Vector3::new(ph, th, ps),
+            attitude_rate: Vector3::new(vph, vth, vps),
+        };
+        self.demand
+    }
+
+    /// Staggered re-planning: every group solves at the first step (so that there is a
+    /// plan), then once per sample period at its own phase ([`SOLVE_PHASE`]), so that a step
+    /// holds at most one group's solve. Returns each group's outcome and whether its plan was
+    /// taken, None for a group that did not solve.
+    fn replan(
+        &mut self,
+        refs: &References,
+        t: f64,
+        preview: Option<&Table>,
+    ) -> [Option<(Outcome, bool)>; 4] {
+        let first = !self.started;
+        let ts = self.sample_period;
+        let due = |s: f64| first || s >= ts * (1.0 - 1e-9);
+        let it = self.max_iterations;
+        let mut outcomes: [Option<(Outcome, bool)>; 4] = [None; 4];
+        let any_due = self.since_solve.iter().any(|&s| due(s));
+        let ahead = match preview {
+            Some(table) if any_due && table.is_valid() && t.is_finite() && t < table.end() => {
+                self.lookahead.fill(table, t);
+                Some(&self.lookahead)
+            }
+            _ => None,
+        };
+        if due(self.since_solve[0]) {
+            outcomes[0] = Some(self.surge_pitch.solve(&refs.surge_pitch, ahead, it));
+        }
+        if due(self.since_solve[1]) {
+            outcomes[1] = Some(self.sway_roll.solve(&refs.sway_roll, ahead, it));
+        }
+        if due(self.since_solve[2]) {
+            outcomes[2] = Some(self.heave.solve(&refs.heave, ahead, it));
+        }
+        if due(self.since_solve[3]) {
+            outcomes[3] = Some(self.yaw.solve(&refs.yaw, ahead, it));
+        }
+        outcomes
+    }
+
+    /// After the solves of a step of `dt` (`first`: the first step): each solved group's
+    /// time since its solve (at the first step its phase, in whole internal steps, as time
+    /// already elapsed of the period) and the statistics.
+    fn record_solves(&mut self, outcomes: &[Option<(Outcome, bool)>; 4], first: bool, dt: f64) {
+        let ts = self.sample_period;
+        let mut step_iterations = 0;
+        for (g, outcome) in outcomes.iter().enumerate() {
+            let Some((o, taken)) = *outcome else {
+                continue;
+            };
+            self.since_solve[g] = if first {
+                // the phase in whole internal steps, as time already elapsed of the period
+                let offset = (SOLVE_PHASE[g] * ts / dt).round() * dt;
+                if offset > 0.0 && offset < ts * (1.0 - 1e-9) {
+                    ts - offset
+                } else {
+                    0.0
+                }
+            } else {
+                0.0
+            };
+            self.stats.solves += 1;
+            self.stats.fallbacks += u64::from(!taken);
+            self.stats.capped += u64::from(!o.converged);
+            self.stats.max_iterations = self.stats.max_iterations.max(o.iterations);
+            step_iterations += o.iterations;
+        }
+        self.started = true;
+        if !first {
+            self.stats.max_step_iterations = self.stats.max_step_iterations.max(step_iterations);
+        }
+    }
+
+    /// Anti-windup (as the other washouts): on every axis the output stage shaped (`axes`:
+    /// surge, sway, heave, roll, pitch, yaw), the plan's platform states take the commanded
+    /// motion `to`, so the plan never runs away from what the platform does. The mpc keeps
+    /// to `mpc.limitFraction` of the envelope itself, so this acts only when the stage had
+    /// to (limits reduced during a run, a fallback).
+    pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6], _dt: f64) {
+        let (p, v, a, ar) = (to.position, to.velocity, to.attitude, to.attitude_rate);
+        if axes[0] {
+            self.surge_pitch.rebase_dof(0, p.x, v.x);
+        }
+        if axes[4] {
+            self.surge_pitch.rebase_dof(1, a.y, ar.y);
+        }
+        if axes[1] {
+            self.sway_roll.rebase_dof(0, p.y, v.y);
+        }
+        if axes[3] {
+            self.sway_roll.rebase_dof(1, a.x, ar.x);
+        }
+        if axes[2] {
+            self.heave.rebase_dof(0, p.z, v.z);
+        }
+        if axes[5] {
+            self.yaw.rebase_dof(0, a.z, ar.z);
+        }
+        for i in 0..3 {
+            if axes[i] {
+                self.demand.position[i] = p[i];
+                self.demand.velocity[i] = v[i];
+            }
+            if axes[3 + i] {
+                self.demand.attitude[i] = a[i];
+                self.demand.attitude_rate[i] = ar[i];
+            }
+        }
+    }
+
+    /// The last demand.
+    pub fn demand(&self) -> &PlatformDemand {
+        &self.demand
+    }
+
+    /// What the solver did so far.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+}
