@@ -29,34 +29,8 @@
 #include <sys/mman.h>
 #include <time.h>
 
-/* The parts of fmi2TypesPlatform.h and fmi2FunctionTypes.h used here. */
-typedef void *fmi2Component;
-typedef void *fmi2ComponentEnvironment;
-typedef unsigned int fmi2ValueReference;
-typedef double fmi2Real;
-typedef int fmi2Boolean;
-typedef const char *fmi2String;
-typedef int fmi2Status;
-enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal };
-enum { fmi2ModelExchange, fmi2CoSimulation };
-
-typedef struct {
-    void (*logger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-    void *(*allocateMemory)(size_t, size_t);
-    void (*freeMemory)(void *);
-    void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
-    fmi2ComponentEnvironment componentEnvironment;
-} fmi2CallbackFunctions;
-
-typedef fmi2Component (*Instantiate)(fmi2String, int, fmi2String, fmi2String,
-                                     const fmi2CallbackFunctions *, fmi2Boolean, fmi2Boolean);
-typedef fmi2Status (*SetupExperiment)(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real);
-typedef fmi2Status (*Simple)(fmi2Component);
-typedef void (*FreeInstance)(fmi2Component);
-typedef fmi2Status (*Reals)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Real *);
-typedef fmi2Status (*SetReals)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2Real *);
-typedef fmi2Status (*Booleans)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Boolean *);
-typedef fmi2Status (*DoStep)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
+/* The FMI 2.0 types, shared by the repository's C hosts. */
+#include "../../include/fmi2.h"
 
 /* The FMU calls the logger with the format "%s" (docs/fmi/logging.md). */
 static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
@@ -162,16 +136,18 @@ int main(int argc, char **argv) {
     snprintf(path, sizeof path, "%s/binaries/linux64/MotionCueing.so", dir);
     void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!lib) { fprintf(stderr, "dlopen: %s\n", dlerror()); return 2; }
-    Instantiate instantiate = (Instantiate)symbol(lib, "fmi2Instantiate");
-    SetupExperiment setup = (SetupExperiment)symbol(lib, "fmi2SetupExperiment");
-    Simple enter = (Simple)symbol(lib, "fmi2EnterInitializationMode");
-    Simple exit_init = (Simple)symbol(lib, "fmi2ExitInitializationMode");
-    Simple terminate = (Simple)symbol(lib, "fmi2Terminate");
-    FreeInstance free_instance = (FreeInstance)symbol(lib, "fmi2FreeInstance");
-    SetReals set_real = (SetReals)symbol(lib, "fmi2SetReal");
-    Reals get_real = (Reals)symbol(lib, "fmi2GetReal");
-    Booleans get_boolean = (Booleans)symbol(lib, "fmi2GetBoolean");
-    DoStep do_step = (DoStep)symbol(lib, "fmi2DoStep");
+    fmi2InstantiateTYPE *instantiate = (fmi2InstantiateTYPE *)symbol(lib, "fmi2Instantiate");
+    fmi2SetupExperimentTYPE *setup = (fmi2SetupExperimentTYPE *)symbol(lib, "fmi2SetupExperiment");
+    fmi2EnterInitializationModeTYPE *enter =
+        (fmi2EnterInitializationModeTYPE *)symbol(lib, "fmi2EnterInitializationMode");
+    fmi2ExitInitializationModeTYPE *exit_init =
+        (fmi2ExitInitializationModeTYPE *)symbol(lib, "fmi2ExitInitializationMode");
+    fmi2TerminateTYPE *terminate = (fmi2TerminateTYPE *)symbol(lib, "fmi2Terminate");
+    fmi2FreeInstanceTYPE *free_instance = (fmi2FreeInstanceTYPE *)symbol(lib, "fmi2FreeInstance");
+    fmi2SetRealTYPE *set_real = (fmi2SetRealTYPE *)symbol(lib, "fmi2SetReal");
+    fmi2GetRealTYPE *get_real = (fmi2GetRealTYPE *)symbol(lib, "fmi2GetReal");
+    fmi2GetBooleanTYPE *get_boolean = (fmi2GetBooleanTYPE *)symbol(lib, "fmi2GetBoolean");
+    fmi2DoStepTYPE *do_step = (fmi2DoStepTYPE *)symbol(lib, "fmi2DoStep");
 
     fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
     snprintf(path, sizeof path, "file://%s/resources", dir);

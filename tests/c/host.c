@@ -48,68 +48,45 @@
 #include <unistd.h>
 #endif
 
-/* fmi2TypesPlatform.h / fmi2FunctionTypes.h, the parts used here. */
-typedef void *fmi2Component;
-typedef void *fmi2ComponentEnvironment;
-typedef void *fmi2FMUstate;
-typedef unsigned int fmi2ValueReference;
-typedef double fmi2Real;
-typedef int fmi2Integer;
-typedef int fmi2Boolean;
-typedef char fmi2Char;
-typedef const fmi2Char *fmi2String;
-typedef char fmi2Byte;
-typedef int fmi2Status; /* fmi2OK = 0 ... fmi2Pending = 5 */
-enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending };
+#include "../../include/fmi2.h"
 
-typedef struct {
-    void (*logger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-    void *(*allocateMemory)(size_t, size_t);
-    void (*freeMemory)(void *);
-    void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
-    fmi2ComponentEnvironment componentEnvironment;
-} fmi2CallbackFunctions;
-
+/* The FMI 2.0 functions of the library, each looked up by name in load(). */
 typedef struct {
     void *lib;
-    const char *(*GetTypesPlatform)(void);
-    const char *(*GetVersion)(void);
-    fmi2Status (*SetDebugLogging)(fmi2Component, fmi2Boolean, size_t, const fmi2String[]);
-    fmi2Component (*Instantiate)(fmi2String, int, fmi2String, fmi2String, const fmi2CallbackFunctions *,
-                                 fmi2Boolean, fmi2Boolean);
-    void (*FreeInstance)(fmi2Component);
-    fmi2Status (*SetupExperiment)(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real);
-    fmi2Status (*EnterInitializationMode)(fmi2Component);
-    fmi2Status (*ExitInitializationMode)(fmi2Component);
-    fmi2Status (*Terminate)(fmi2Component);
-    fmi2Status (*Reset)(fmi2Component);
-    fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference[], size_t, fmi2Real[]);
-    fmi2Status (*GetInteger)(fmi2Component, const fmi2ValueReference[], size_t, fmi2Integer[]);
-    fmi2Status (*GetBoolean)(fmi2Component, const fmi2ValueReference[], size_t, fmi2Boolean[]);
-    fmi2Status (*GetString)(fmi2Component, const fmi2ValueReference[], size_t, fmi2String[]);
-    fmi2Status (*SetReal)(fmi2Component, const fmi2ValueReference[], size_t, const fmi2Real[]);
-    fmi2Status (*SetInteger)(fmi2Component, const fmi2ValueReference[], size_t, const fmi2Integer[]);
-    fmi2Status (*SetBoolean)(fmi2Component, const fmi2ValueReference[], size_t, const fmi2Boolean[]);
-    fmi2Status (*SetString)(fmi2Component, const fmi2ValueReference[], size_t, const fmi2String[]);
-    fmi2Status (*GetFMUstate)(fmi2Component, fmi2FMUstate *);
-    fmi2Status (*SetFMUstate)(fmi2Component, fmi2FMUstate);
-    fmi2Status (*FreeFMUstate)(fmi2Component, fmi2FMUstate *);
-    fmi2Status (*SerializedFMUstateSize)(fmi2Component, fmi2FMUstate, size_t *);
-    fmi2Status (*SerializeFMUstate)(fmi2Component, fmi2FMUstate, fmi2Byte[], size_t);
-    fmi2Status (*DeSerializeFMUstate)(fmi2Component, const fmi2Byte[], size_t, fmi2FMUstate *);
-    fmi2Status (*GetDirectionalDerivative)(fmi2Component, const fmi2ValueReference[], size_t,
-                                           const fmi2ValueReference[], size_t, const fmi2Real[], fmi2Real[]);
-    fmi2Status (*SetRealInputDerivatives)(fmi2Component, const fmi2ValueReference[], size_t,
-                                          const fmi2Integer[], const fmi2Real[]);
-    fmi2Status (*GetRealOutputDerivatives)(fmi2Component, const fmi2ValueReference[], size_t,
-                                           const fmi2Integer[], fmi2Real[]);
-    fmi2Status (*DoStep)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
-    fmi2Status (*CancelStep)(fmi2Component);
-    fmi2Status (*GetStatus)(fmi2Component, int, fmi2Status *);
-    fmi2Status (*GetRealStatus)(fmi2Component, int, fmi2Real *);
-    fmi2Status (*GetIntegerStatus)(fmi2Component, int, fmi2Integer *);
-    fmi2Status (*GetBooleanStatus)(fmi2Component, int, fmi2Boolean *);
-    fmi2Status (*GetStringStatus)(fmi2Component, int, fmi2String *);
+    fmi2GetTypesPlatformTYPE *GetTypesPlatform;
+    fmi2GetVersionTYPE *GetVersion;
+    fmi2SetDebugLoggingTYPE *SetDebugLogging;
+    fmi2InstantiateTYPE *Instantiate;
+    fmi2FreeInstanceTYPE *FreeInstance;
+    fmi2SetupExperimentTYPE *SetupExperiment;
+    fmi2EnterInitializationModeTYPE *EnterInitializationMode;
+    fmi2ExitInitializationModeTYPE *ExitInitializationMode;
+    fmi2TerminateTYPE *Terminate;
+    fmi2ResetTYPE *Reset;
+    fmi2GetRealTYPE *GetReal;
+    fmi2GetIntegerTYPE *GetInteger;
+    fmi2GetBooleanTYPE *GetBoolean;
+    fmi2GetStringTYPE *GetString;
+    fmi2SetRealTYPE *SetReal;
+    fmi2SetIntegerTYPE *SetInteger;
+    fmi2SetBooleanTYPE *SetBoolean;
+    fmi2SetStringTYPE *SetString;
+    fmi2GetFMUstateTYPE *GetFMUstate;
+    fmi2SetFMUstateTYPE *SetFMUstate;
+    fmi2FreeFMUstateTYPE *FreeFMUstate;
+    fmi2SerializedFMUstateSizeTYPE *SerializedFMUstateSize;
+    fmi2SerializeFMUstateTYPE *SerializeFMUstate;
+    fmi2DeSerializeFMUstateTYPE *DeSerializeFMUstate;
+    fmi2GetDirectionalDerivativeTYPE *GetDirectionalDerivative;
+    fmi2SetRealInputDerivativesTYPE *SetRealInputDerivatives;
+    fmi2GetRealOutputDerivativesTYPE *GetRealOutputDerivatives;
+    fmi2DoStepTYPE *DoStep;
+    fmi2CancelStepTYPE *CancelStep;
+    fmi2GetStatusTYPE *GetStatus;
+    fmi2GetRealStatusTYPE *GetRealStatus;
+    fmi2GetIntegerStatusTYPE *GetIntegerStatus;
+    fmi2GetBooleanStatusTYPE *GetBooleanStatus;
+    fmi2GetStringStatusTYPE *GetStringStatus;
 } Api;
 
 static const char *FMU_GUID;
@@ -205,7 +182,8 @@ static fmi2CallbackFunctions callbacks(Log *l) {
 
 static fmi2Component ready(const Api *a, const char *name, Log *log, int algorithm) {
     fmi2CallbackFunctions cb = callbacks(log);
-    fmi2Component c = a->Instantiate(name, 1, FMU_GUID, "file:///nonexistent/resources", &cb, 0, 0);
+    fmi2Component c =
+        a->Instantiate(name, fmi2CoSimulation, FMU_GUID, "file:///nonexistent/resources", &cb, 0, 0);
     if (!c) die("fmi2Instantiate returned NULL");
     CHECK(a->SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
     CHECK(a->EnterInitializationMode(c), fmi2OK);
@@ -239,7 +217,7 @@ static uint64_t run(const Api *a, fmi2Component c, size_t k0, size_t n, int seed
     for (size_t k = k0; k < k0 + n; k++) {
         inputs(k, seed, u);
         CHECK(a->SetReal(c, IN_VR, N_IN, u), fmi2OK);
-        CHECK(a->GetRealStatus(c, 2 /* fmi2LastSuccessfulTime */, &t), fmi2OK);
+        CHECK(a->GetRealStatus(c, fmi2LastSuccessfulTime, &t), fmi2OK);
         CHECK(a->DoStep(c, t, 1e-3, 1), fmi2OK);
         CHECK(a->GetReal(c, OUT_VR, N_OUT, y), fmi2OK);
         h = fnv(h, y, N_OUT * sizeof y[0]);
@@ -374,7 +352,7 @@ static int cmd_steps(const Api *a, long n, double h) {
         CHECK(a->SetReal(c, IN_VR, N_IN, u), fmi2OK);
         CHECK(a->DoStep(c, t, h, 1), fmi2OK);
         t += h; /* the master's own clock, with its rounding */
-        CHECK(a->GetRealStatus(c, 2, &t_fmu), fmi2OK);
+        CHECK(a->GetRealStatus(c, fmi2LastSuccessfulTime, &t_fmu), fmi2OK);
         if (fabs(t_fmu - t) > worst) worst = fabs(t_fmu - t);
         if (k + 1 == n / 10) print_usage("early");
         if (k + 1 == n / 2) print_usage("middle");
@@ -516,11 +494,12 @@ static int cmd_tour(const Api *a) {
     fmi2CallbackFunctions cb = callbacks(&log);
     if (strcmp(a->GetTypesPlatform(), "default") || strcmp(a->GetVersion(), "2.0")) die("inquiry");
     /* refused instantiations */
-    if (a->Instantiate(NULL, 1, FMU_GUID, NULL, &cb, 0, 0)) die("NULL name accepted");
-    if (a->Instantiate("x", 1, "{wrong}", NULL, &cb, 0, 0)) die("wrong FMU_GUID accepted");
-    if (a->Instantiate("x", 0, FMU_GUID, NULL, &cb, 0, 0)) die("ModelExchange accepted");
-    if (a->Instantiate("x", 1, FMU_GUID, NULL, NULL, 0, 0)) die("NULL callbacks accepted");
-    fmi2Component c = a->Instantiate("tour", 1, FMU_GUID, "file:///tmp/a%20b/resources", &cb, 1, 1);
+    if (a->Instantiate(NULL, fmi2CoSimulation, FMU_GUID, NULL, &cb, 0, 0)) die("NULL name accepted");
+    if (a->Instantiate("x", fmi2CoSimulation, "{wrong}", NULL, &cb, 0, 0)) die("wrong FMU_GUID accepted");
+    if (a->Instantiate("x", fmi2ModelExchange, FMU_GUID, NULL, &cb, 0, 0)) die("ModelExchange accepted");
+    if (a->Instantiate("x", fmi2CoSimulation, FMU_GUID, NULL, NULL, 0, 0)) die("NULL callbacks accepted");
+    fmi2Component c =
+        a->Instantiate("tour", fmi2CoSimulation, FMU_GUID, "file:///tmp/a%20b/resources", &cb, 1, 1);
     if (!c) die("fmi2Instantiate");
     CHECK(a->SetDebugLogging(c, 1, 0, NULL), fmi2OK);
     const fmi2String cats[] = {"logEvents", "logFmiCalls"};
@@ -567,7 +546,7 @@ static int cmd_tour(const Api *a) {
     fmi2String str = NULL;
     CHECK(a->GetString(c, NULL, 0, NULL), fmi2OK);
     CHECK(a->SetString(c, NULL, 0, NULL), fmi2Error); /* in the error state */
-    CHECK(a->GetStringStatus(c, 0, &str), fmi2Error);
+    CHECK(a->GetStringStatus(c, fmi2DoStepStatus, &str), fmi2Error);
     CHECK(a->Reset(c), fmi2OK);
     /* a second run */
     CHECK(a->SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
@@ -578,10 +557,10 @@ static int cmd_tour(const Api *a) {
     fmi2Status st;
     fmi2Integer ival;
     fmi2Boolean bval;
-    CHECK(a->GetStatus(c, 0, &st), fmi2Discard);
-    CHECK(a->GetIntegerStatus(c, 0, &ival), fmi2Discard);
-    CHECK(a->GetBooleanStatus(c, 3, &bval), fmi2OK);
-    CHECK(a->GetRealStatus(c, 2, &r), fmi2OK);
+    CHECK(a->GetStatus(c, fmi2DoStepStatus, &st), fmi2Discard);
+    CHECK(a->GetIntegerStatus(c, fmi2DoStepStatus, &ival), fmi2Discard);
+    CHECK(a->GetBooleanStatus(c, fmi2Terminated, &bval), fmi2OK);
+    CHECK(a->GetRealStatus(c, fmi2LastSuccessfulTime, &r), fmi2OK);
     CHECK(a->Terminate(c), fmi2OK);
     fmi2Real y[256];
     CHECK(a->GetReal(c, OUT_VR, N_OUT, y), fmi2OK);

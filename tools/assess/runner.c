@@ -35,43 +35,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef void *fmi2Component;
-typedef void *fmi2ComponentEnvironment;
-typedef unsigned int fmi2ValueReference;
-typedef double fmi2Real;
-typedef int fmi2Integer;
-typedef int fmi2Boolean;
-typedef const char *fmi2String;
-typedef int fmi2Status;
-
-typedef void (*fmi2CallbackLogger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String,
-                                   fmi2String, ...);
-typedef struct {
-    fmi2CallbackLogger logger;
-    void *(*allocateMemory)(size_t, size_t);
-    void (*freeMemory)(void *);
-    void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
-    fmi2ComponentEnvironment componentEnvironment;
-} fmi2CallbackFunctions;
-
-typedef fmi2Component (*Instantiate_t)(fmi2String, int, fmi2String, fmi2String,
-                                       const fmi2CallbackFunctions *, fmi2Boolean, fmi2Boolean);
-typedef void (*FreeInstance_t)(fmi2Component);
-typedef fmi2Status (*SetupExperiment_t)(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real,
-                                        fmi2Boolean, fmi2Real);
-typedef fmi2Status (*Component_t)(fmi2Component);
-typedef fmi2Status (*SetReal_t)(fmi2Component, const fmi2ValueReference[], size_t,
-                                const fmi2Real[]);
-typedef fmi2Status (*GetReal_t)(fmi2Component, const fmi2ValueReference[], size_t, fmi2Real[]);
-typedef fmi2Status (*SetInteger_t)(fmi2Component, const fmi2ValueReference[], size_t,
-                                   const fmi2Integer[]);
-typedef fmi2Status (*SetBoolean_t)(fmi2Component, const fmi2ValueReference[], size_t,
-                                   const fmi2Boolean[]);
-typedef fmi2Status (*SetString_t)(fmi2Component, const fmi2ValueReference[], size_t,
-                                  const fmi2String[]);
-typedef fmi2Status (*GetBoolean_t)(fmi2Component, const fmi2ValueReference[], size_t,
-                                   fmi2Boolean[]);
-typedef fmi2Status (*DoStep_t)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
+#include "../../include/fmi2.h"
 
 static int warnings;
 
@@ -179,22 +143,22 @@ int main(int argc, char **argv) {
 
     void *h = dlopen(so, RTLD_NOW | RTLD_LOCAL);
     if (!h) die("dlopen", dlerror());
-#define SYM(T, f)                                            \
-    T f = (T)dlsym(h, "fmi2" #f);                            \
+#define SYM(f)                                                           \
+    fmi2##f##TYPE *f = (fmi2##f##TYPE *)dlsym(h, "fmi2" #f);                \
     if (!f) die("missing symbol", "fmi2" #f);
-    SYM(Instantiate_t, Instantiate)
-    SYM(FreeInstance_t, FreeInstance)
-    SYM(SetupExperiment_t, SetupExperiment)
-    SYM(Component_t, EnterInitializationMode)
-    SYM(Component_t, ExitInitializationMode)
-    SYM(Component_t, Terminate)
-    SYM(SetReal_t, SetReal)
-    SYM(GetReal_t, GetReal)
-    SYM(SetInteger_t, SetInteger)
-    SYM(SetBoolean_t, SetBoolean)
-    SYM(SetString_t, SetString)
-    SYM(GetBoolean_t, GetBoolean)
-    SYM(DoStep_t, DoStep)
+    SYM(Instantiate)
+    SYM(FreeInstance)
+    SYM(SetupExperiment)
+    SYM(EnterInitializationMode)
+    SYM(ExitInitializationMode)
+    SYM(Terminate)
+    SYM(SetReal)
+    SYM(GetReal)
+    SYM(SetInteger)
+    SYM(SetBoolean)
+    SYM(SetString)
+    SYM(GetBoolean)
+    SYM(DoStep)
 #undef SYM
 
     size_t ni = inputs.n, nr = outreal.n, nb = outbool.n, nout = nr + nb;
@@ -210,9 +174,9 @@ int main(int argc, char **argv) {
     fclose(fi);
 
     fmi2CallbackFunctions cb = {logger, cb_calloc, free, NULL, NULL};
-    fmi2Component c = Instantiate("assess", 1, guid, uri[0] ? uri : NULL, &cb, 0, 0);
+    fmi2Component c = Instantiate("assess", fmi2CoSimulation, guid, uri[0] ? uri : NULL, &cb, 0, 0);
     if (!c) die("fmi2Instantiate returned NULL", NULL);
-    fmi2Status s = 0;
+    fmi2Status s = fmi2OK;
 #define CHECK(call, what)                                                       \
     do {                                                                        \
         s = (call);                                                             \

@@ -32,6 +32,7 @@ from fmpy import read_model_description
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 RUNNER_SOURCE = HERE / "runner.c"
+FMI2_HEADER = ROOT / "include" / "fmi2.h"  # included by runner.c: part of what the build stamp covers
 
 #: The eight vehicle inputs of the FMU (docs/interface.md), in the runner's column order.
 INPUTS = (
@@ -109,7 +110,7 @@ class Fmu:
         return [v.name for v in self.md.modelVariables if v.causality == "output"]
 
     def _compile(self):
-        src = RUNNER_SOURCE.read_bytes()
+        src = RUNNER_SOURCE.read_bytes() + FMI2_HEADER.read_bytes()
         stamp = self.workdir / "runner.sha256"
         digest = hashlib.sha256(src).hexdigest()
         if self.runner.exists() and stamp.exists() and stamp.read_text() == digest:

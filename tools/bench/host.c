@@ -84,53 +84,23 @@ int posix_memalign(void **out, size_t a, size_t n) {
     return 0;
 }
 
-/* ---- FMI 2.0 types (fmi2TypesPlatform.h, fmi2FunctionTypes.h) -------------------------- */
+/* ---- the FMI 2.0 entry points, looked up in the library by load() ---------------------- */
 
-typedef void *fmi2Component;
-typedef void *fmi2ComponentEnvironment;
-typedef unsigned int fmi2ValueReference;
-typedef double fmi2Real;
-typedef int fmi2Integer;
-typedef int fmi2Boolean;
-typedef const char *fmi2String;
-typedef int fmi2Status; /* fmi2OK = 0, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal */
-
-typedef void (*fmi2CallbackLogger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String,
-                                   fmi2String, ...);
-typedef struct {
-    fmi2CallbackLogger logger;
-    void *(*allocateMemory)(size_t, size_t);
-    void (*freeMemory)(void *);
-    void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
-    fmi2ComponentEnvironment componentEnvironment;
-} fmi2CallbackFunctions;
-
-typedef fmi2Component (*Instantiate_t)(fmi2String, int, fmi2String, fmi2String,
-                                       const fmi2CallbackFunctions *, fmi2Boolean, fmi2Boolean);
-typedef void (*FreeInstance_t)(fmi2Component);
-typedef fmi2Status (*SetDebugLogging_t)(fmi2Component, fmi2Boolean, size_t, const fmi2String[]);
-typedef fmi2Status (*SetupExperiment_t)(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean,
-                                        fmi2Real);
-typedef fmi2Status (*Component_t)(fmi2Component);
-typedef fmi2Status (*SetReal_t)(fmi2Component, const fmi2ValueReference[], size_t, const fmi2Real[]);
-typedef fmi2Status (*GetReal_t)(fmi2Component, const fmi2ValueReference[], size_t, fmi2Real[]);
-typedef fmi2Status (*SetInteger_t)(fmi2Component, const fmi2ValueReference[], size_t,
-                                   const fmi2Integer[]);
-typedef fmi2Status (*SetBoolean_t)(fmi2Component, const fmi2ValueReference[], size_t,
-                                   const fmi2Boolean[]);
-typedef fmi2Status (*DoStep_t)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
+#include "../../include/fmi2.h"
 
 static struct {
-    Instantiate_t Instantiate;
-    FreeInstance_t FreeInstance;
-    SetDebugLogging_t SetDebugLogging;
-    SetupExperiment_t SetupExperiment;
-    Component_t EnterInitializationMode, ExitInitializationMode, Terminate;
-    SetReal_t SetReal;
-    GetReal_t GetReal;
-    SetInteger_t SetInteger;
-    SetBoolean_t SetBoolean;
-    DoStep_t DoStep;
+    fmi2InstantiateTYPE *Instantiate;
+    fmi2FreeInstanceTYPE *FreeInstance;
+    fmi2SetDebugLoggingTYPE *SetDebugLogging;
+    fmi2SetupExperimentTYPE *SetupExperiment;
+    fmi2EnterInitializationModeTYPE *EnterInitializationMode;
+    fmi2ExitInitializationModeTYPE *ExitInitializationMode;
+    fmi2TerminateTYPE *Terminate;
+    fmi2SetRealTYPE *SetReal;
+    fmi2GetRealTYPE *GetReal;
+    fmi2SetIntegerTYPE *SetInteger;
+    fmi2SetBooleanTYPE *SetBoolean;
+    fmi2DoStepTYPE *DoStep;
 } fmi;
 
 /* ---- logger: keeps the last warning or error for the report ---------------------------- */
@@ -258,7 +228,7 @@ static void load(void) {
 }
 
 static fmi2Component instantiate(int logging) {
-    fmi2Component c = fmi.Instantiate("bench", 1 /* fmi2CoSimulation */, arg("guid", ""),
+    fmi2Component c = fmi.Instantiate("bench", fmi2CoSimulation, arg("guid", ""),
                                       arg("uri", NULL), &callbacks, 0, logging);
     if (!c) die("fmi2Instantiate returned NULL");
     return c;
