@@ -452,6 +452,21 @@ pub fn configure(cmd: &mut Command, p: &Platform) -> Result<(), String> {
     Ok(())
 }
 
+/// The commit time of HEAD (for reproducible dates), or None outside git: the
+/// `SOURCE_DATE_EPOCH` of every release build, these and the native one of `fmu`.
+pub(crate) fn source_date_epoch() -> Option<String> {
+    if let Ok(s) = std::env::var("SOURCE_DATE_EPOCH") {
+        return Some(s);
+    }
+    let out = Command::new("git")
+        .args(["log", "-1", "--format=%ct"])
+        .current_dir(root())
+        .output()
+        .ok()?;
+    let s = String::from_utf8(out.stdout).ok()?.trim().to_string();
+    (!s.is_empty()).then_some(s)
+}
+
 /// Builds the release library of every platform (one cargo invocation, so cargo schedules
 /// the targets on the cores) and returns each platform's library bytes.
 pub fn build_all() -> Result<Vec<(Platform, Vec<u8>)>, String> {
@@ -468,7 +483,7 @@ pub fn build_all() -> Result<Vec<(Platform, Vec<u8>)>, String> {
         cmd.args(["--target", p.triple]);
         configure(&mut cmd, p)?;
     }
-    if let Some(epoch) = crate::fmu::source_date_epoch() {
+    if let Some(epoch) = source_date_epoch() {
         cmd.env("SOURCE_DATE_EPOCH", epoch);
     }
     run(&mut cmd)?;

@@ -47,20 +47,6 @@ pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
     "fmi2Terminate",
 ];
 
-/// The commit time of HEAD (for reproducible dates), or None outside git.
-pub(crate) fn source_date_epoch() -> Option<String> {
-    if let Ok(s) = std::env::var("SOURCE_DATE_EPOCH") {
-        return Some(s);
-    }
-    let out = Command::new("git")
-        .args(["log", "-1", "--format=%ct"])
-        .current_dir(root())
-        .output()
-        .ok()?;
-    let s = String::from_utf8(out.stdout).ok()?.trim().to_string();
-    (!s.is_empty()).then_some(s)
-}
-
 /// Builds the release library and returns (library path, build-script OUT_DIR).
 fn release_build() -> Result<(PathBuf, PathBuf), String> {
     let mut cmd = cargo();
@@ -73,7 +59,7 @@ fn release_build() -> Result<(PathBuf, PathBuf), String> {
         "--message-format=json",
     ])
     .current_dir(root());
-    if let Some(epoch) = source_date_epoch() {
+    if let Some(epoch) = crate::cross::source_date_epoch() {
         cmd.env("SOURCE_DATE_EPOCH", epoch);
     }
     eprintln!("xtask: running cargo build --release --package motion_cueing --lib");
