@@ -173,12 +173,15 @@ ERRATA = [
 
 # --------------------------------------------------------------------------------------------
 
-#: The algorithms of [P] (compared with its tables) and ours beyond it (mpc, issue 13: rows of
-#: our own, no paper numbers).
-ALGS = [a for a in ALGORITHMS if a != "mpc"]
+#: Every algorithm of the FMU, in the order of its enumeration (modelDescription/), and those of
+#: them that [P] has numbers for (compared with its tables); the others (mpc, issue 13, and any
+#: added later) get rows of our own, with no paper numbers.
 ALL = list(ALGORITHMS)
-COLOURS = {"classical": "#1f77b4", "adaptive": "#ff7f0e", "optimal": "#2ca02c", "cnsBased": "#d62728",
-           "mpc": "#9467bd"}
+ALGS = [a for a in ALL if a in PAPER_TABLE5]
+#: matplotlib's tab10 palette, one colour per algorithm in the enumeration's order.
+PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+           "#bcbd22", "#17becf")
+COLOURS = {a: PALETTE[i % len(PALETTE)] for i, a in enumerate(ALL)}
 UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "°", "pitch": "°", "yaw": "°"}
 ANGLES = ("roll", "pitch", "yaw")
 ERRORS = ("specificForce", "angularVelocity", "vor")
@@ -228,8 +231,13 @@ def fd301_moves(result):
 def run_all(fmu, md, log, simulate=simulate):
     """step4 with the reproduction settings; rampStepRamp2 with the experiment settings, on the
     FD301 when `fd301.enabled` takes effect, else on the 6-DOF platform. Every simulation is
-    announced before it starts, numbered out of the total, with the time it took after it."""
-    total = 2 * len(ALL) + 1
+    announced before it starts, numbered out of the total, with the time it took after it.
+
+    The total is 2 x the algorithms: the FD301 probe (rampStepRamp2 cnsBased with fd301.enabled)
+    is the cnsBased run of rampStepRamp2 when the FD301 moves. Only an FMU whose FD301 does not
+    move needs one more, the cnsBased run on the 6-DOF platform: the log says so when the probe
+    shows it, before that run, and counts on to the new total."""
+    total = 2 * len(ALL)
     done = [0]
 
     def run(what, algorithm, scenario, settings):
@@ -250,11 +258,12 @@ def run_all(fmu, md, log, simulate=simulate):
     except Exception as e:  # an FMU that refuses the parameter: no FD301
         log(f"  fd301.enabled refused: {e}")
         probe, on_fd301 = None, False
-    log(f"  FD301 {'drives' if on_fd301 else 'does not move: running on the 6-DOF platform'}")
-    ramp = {}
     if on_fd301:
-        total -= 1
-        log(f"  the probe is the rampStepRamp2 cnsBased run: {total} simulations in all")
+        log("  FD301 drives: the probe is the rampStepRamp2 cnsBased run")
+    else:
+        total += 1
+        log(f"  FD301 does not move: running on the 6-DOF platform, cnsBased once more: {total} simulations in all")
+    ramp = {}
     for a in ALL:
         if on_fd301 and a == "cnsBased":
             ramp[a] = probe
