@@ -16,6 +16,7 @@
 use motion_cueing::fmi2::instance::Values;
 use motion_cueing::motion::PlatformMotion;
 use motion_cueing::pipeline::{Inputs, Outputs, Pipeline};
+use motion_cueing::variables::enums::algorithm;
 use motion_cueing::variables::{self as vars, Causality, Kind, Slot, Variability};
 use nalgebra::Vector3;
 
@@ -36,6 +37,12 @@ impl Rng {
     fn sign(&mut self) -> f64 {
         if self.next() < 0.5 { -1.0 } else { 1.0 }
     }
+}
+
+/// The value of every item of the `algorithm` enumeration, from the generated variable table.
+fn algorithms() -> impl Iterator<Item = i32> {
+    let algorithm = vars::lookup(vars::names::ALGORITHM).expect("the algorithm parameter");
+    algorithm.items.iter().map(|&(_, value)| value)
 }
 
 fn set(v: &mut Values, name: &str, x: f64) {
@@ -423,27 +430,27 @@ proptest::proptest! {
 
 #[test]
 fn classical_never_leaves_the_envelope() {
-    property(1);
+    property(algorithm::CLASSICAL);
 }
 
 #[test]
 fn adaptive_never_leaves_the_envelope() {
-    property(2);
+    property(algorithm::ADAPTIVE);
 }
 
 #[test]
 fn optimal_never_leaves_the_envelope() {
-    property(3);
+    property(algorithm::OPTIMAL);
 }
 
 #[test]
 fn cns_based_never_leaves_the_envelope() {
-    property(4);
+    property(algorithm::CNS_BASED);
 }
 
 #[test]
 fn mpc_never_leaves_the_envelope() {
-    property(5);
+    property(algorithm::MPC);
 }
 
 /// When the input stops, the platform returns to neutral, inside its limits all the way:
@@ -452,7 +459,7 @@ fn mpc_never_leaves_the_envelope() {
 #[test]
 fn the_platform_returns_to_neutral_inside_its_limits_when_the_input_stops() {
     for fd301 in [false, true] {
-        for algorithm in 1..=5 {
+        for algorithm in algorithms() {
             let mut values = Values::defaults();
             set(&mut values, "algorithm", f64::from(algorithm));
             set(&mut values, "fd301.enabled", f64::from(u8::from(fd301)));
@@ -610,7 +617,7 @@ fn refused_inputs_leave_every_output_finite_for_every_algorithm() {
     let inputs = reals(Causality::Input);
     let mut rng = Rng(0x0bad_1dea);
     for fd301 in [false, true] {
-        for algorithm in 1..=5 {
+        for algorithm in algorithms() {
             let (mut i, log) = instance(algorithm, fd301);
             assert_eq!(i.exit_initialization_mode(), Status::Ok);
             let mut values = Values::defaults();
@@ -664,7 +671,7 @@ fn refused_inputs_leave_every_output_finite_for_every_algorithm() {
 fn the_simulator_perception_is_that_of_the_fd301_motion() {
     use motion_cueing::perception::observer::Observer;
     use motion_cueing::perception::simulator::{head_motion, head_offset};
-    for algorithm in 1..=5 {
+    for algorithm in algorithms() {
         let mut values = Values::defaults();
         set(&mut values, "algorithm", f64::from(algorithm));
         set(&mut values, "fd301.enabled", 1.0);

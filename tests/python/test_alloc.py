@@ -15,6 +15,10 @@ import subprocess
 
 import pytest
 from conftest import PLATFORM, ROOT, vr
+from motion_cueing_interface import ENUMERATIONS
+
+#: name -> value of every algorithm, from the interface module generated from modelDescription/
+ALGORITHMS = ENUMERATIONS["Algorithm"]
 
 HOST_C = ROOT / "tools" / "bench" / "host.c"
 INPUTS = [
@@ -68,8 +72,8 @@ def algorithms(md):
 
 
 def test_every_declared_algorithm_is_covered(model_description):
-    # the parametrisation below must follow the enumeration of modelDescription.xml
-    assert [v for v, _ in algorithms(model_description)] == [1, 2, 3, 4, 5]
+    # the parametrisation below follows the generated enumeration: it must be the packed FMU's
+    assert algorithms(model_description) == [(v, name) for name, v in ALGORITHMS.items()]
 
 
 def test_the_counter_sees_the_librarys_allocations(run_host):
@@ -86,7 +90,7 @@ def test_the_counter_sees_the_librarys_allocations(run_host):
 
 
 @pytest.mark.parametrize("fd301", [False, True], ids=["fd301-off", "fd301-on"])
-@pytest.mark.parametrize("algorithm", [1, 2, 3, 4, 5], ids=["classical", "adaptive", "optimal", "cnsBased", "mpc"])
+@pytest.mark.parametrize("algorithm", list(ALGORITHMS.values()), ids=list(ALGORITHMS))
 def test_the_step_allocates_nothing(run_host, algorithm, fd301):
     r = run_host(algorithm, fd301=fd301)
     if r["available"] != "1":

@@ -14,6 +14,7 @@ import assess  # noqa: E402
 import metrics  # noqa: E402
 import ssp  # noqa: E402
 import tune  # noqa: E402
+from motion_cueing_interface import ENUMERATIONS  # noqa: E402
 from runner import Fmu  # noqa: E402
 
 
@@ -38,8 +39,9 @@ def test_scale_halves_every_platform_limit_and_names_are_checked(fmu):
                      ("platform.limit.surge=-1", r"platform.limit.surge = -1 is outside its range \[0, 1000\] m")]:
         with pytest.raises(SystemExit, match=msg):
             assess.parse_envelope(fmu, bad)
-    # the algorithms come from the FMU's enumeration, not from a list in the tools
-    assert list(fmu.enumeration("algorithm"))[:4] == ["classical", "adaptive", "optimal", "cnsBased"]
+    # the algorithms come from the FMU's enumeration, not from a list in the tools: every item of
+    # the generated interface module, in its order, with its value
+    assert list(fmu.enumeration("algorithm").items()) == list(ENUMERATIONS["Algorithm"].items())
 
 
 def test_objective_is_the_perceived_error_when_every_target_holds():

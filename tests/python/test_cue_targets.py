@@ -29,14 +29,17 @@ import generate  # noqa: E402
 import metrics  # noqa: E402
 import runner  # noqa: E402
 from assess import LIBRARY_OUTPUTS  # noqa: E402
+from motion_cueing_interface import ENUMERATIONS  # noqa: E402
 
 DT = 1e-3
 SCENARIOS = list(generate.SCENARIOS)
 ENVELOPES = ("6dof", "fd301", "halved")
 AXES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 DEFAULT_ALGORITHM = "classical"
-#: The algorithms checked; one the FMU does not have is reported, not skipped.
-ALGORITHMS = ("classical", "adaptive", "optimal", "cnsBased")
+#: The algorithms checked; one the FMU does not have is reported, not skipped. Every algorithm of
+#: the generated enumeration but mpc, so that a new one joins by itself: mpc has targets of its own
+#: (issue 13, with and without preview), checked by tests/python/test_mpc_targets.py.
+ALGORITHMS = tuple(a for a in ENUMERATIONS["Algorithm"] if a != "mpc")
 #: How much worse than listed a missed target may measure (runs are deterministic; this
 #: admits compiler and libm differences across platforms).
 SLACK = 1.05

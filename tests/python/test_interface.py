@@ -57,8 +57,12 @@ def test_declared(model_description, causality, names):
 
 def test_enumerations_have_the_values_of_interface_md(model_description):
     types = {t.name: {i.name: int(i.value) for i in t.items} for t in model_description.typeDefinitions}
-    # the four of docs/interface.md, and mpc (issue 13) after them
-    assert types["Algorithm"] == {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4, "mpc": 5}
+    # the published codes never change: the four of docs/interface.md, mpc (issue 13) after them;
+    # an algorithm added later takes the next code
+    published = {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4, "mpc": 5}
+    algorithm = types["Algorithm"]
+    assert dict(list(algorithm.items())[:len(published)]) == published
+    assert list(algorithm.values()) == list(range(1, len(algorithm) + 1))
     assert types["Frame"] == {"iso8855": 1, "aerospace": 2}
     assert types["AccelerationKind"] == {"kinematic": 1, "specificForce": 2}
 

@@ -20,13 +20,14 @@ import zipfile
 
 import pytest
 from fmpy import extract, read_model_description
+from motion_cueing_interface import ENUMERATIONS
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = pathlib.Path(os.environ.get("MOTION_CUEING_FMU", ROOT / "target" / "fmu" / "MotionCueing.fmu"))
 CROSS = ROOT / "target" / "cross"
 HOST_C = ROOT / "tests" / "c" / "host.c"
 BCRYPT_C = ROOT / "tests" / "c" / "bcryptprimitives.c"
-ALGORITHMS = {"classical": 1, "adaptive": 2, "optimal": 3, "cnsBased": 4, "mpc": 5}
+ALGORITHMS = ENUMERATIONS["Algorithm"]  # name -> value, generated from modelDescription/
 FMU3 = FMU.parent / "fmi3" / FMU.name
 STEPS = 20_000  # 20 s at 1 ms
 GLIBC_BASELINE = (2, 17)

@@ -48,7 +48,9 @@ def reseal(blob):
     return body + zlib.crc32(body).to_bytes(4, "little")
 
 
-CONFIGURATIONS = [(1, False), (2, False), (3, False), (4, False), (4, True), (5, False), (5, True)]  # (algorithm, fd301.enabled)
+#: (algorithm, fd301.enabled): every algorithm of the generated enumeration, on the 6-DOF platform
+#: and on the FD301.
+CONFIGURATIONS = [(a, fd301) for a in scenarios.ALGORITHMS.values() for fd301 in (False, True)]
 
 
 def ready(lib, md, algorithm, fd301, name="raw"):  # noqa: F811

@@ -45,14 +45,10 @@ const OUTPUTS: [&str; 12] = [
 /// The FD301 port's commands, read in addition when the port is enabled.
 const FD301_OUTPUTS: [&str; 3] = ["fd301.heave", "fd301.roll", "fd301.pitch"];
 
-/// The values of the `algorithm` enumeration.
-const ALGORITHMS: [(i32, &str); 5] = [
-    (1, "classical"),
-    (2, "adaptive"),
-    (3, "optimal"),
-    (4, "cnsBased"),
-    (5, "mpc"),
-];
+/// The items (name, value) of the `algorithm` enumeration, from the generated variable table.
+fn algorithms() -> &'static [(&'static str, i32)] {
+    vars::lookup(vars::names::ALGORITHM).map_or(&[], |v| v.items)
+}
 
 /// Targets of issue 8.
 const CLASSICAL_TARGET_NS: f64 = 100.0;
@@ -378,7 +374,7 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
     // 1. Rounds: the Python peer, then every configuration once, so that a burst of load on
     //    this shared machine hits one round and not one configuration.
     let mut rows: Vec<Row> = Vec::new();
-    for (alg, name) in ALGORITHMS {
+    for &(name, alg) in algorithms() {
         for fd in [false, true] {
             rows.push(Row {
                 alg,
@@ -459,7 +455,7 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
 
     // 2. fmi2ExitInitializationMode (the optimal algorithm solves its Riccati equations there).
     let mut init = Vec::new();
-    for (alg, name) in ALGORITHMS {
+    for &(name, alg) in algorithms() {
         let line = host.run(&[
             "mode=init".into(),
             format!("alg={alg_vr}:{alg}"),
@@ -470,7 +466,7 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
 
     // 3. Heap allocations in the step, and the control that the counter sees the library's.
     let mut allocs = Vec::new();
-    for (alg, name) in ALGORITHMS {
+    for &(name, alg) in algorithms() {
         for fd in [false, true] {
             let line = host.run(&[
                 "mode=alloc".into(),
@@ -817,7 +813,7 @@ fn profiles(host: &Host, alg_vr: u32) -> Result<String, String> {
         2 * STEPS
     );
     let dir = root().join("target/bench");
-    for (alg, name) in ALGORITHMS {
+    for &(name, alg) in algorithms() {
         let out_file = dir.join(format!("callgrind.{name}.out"));
         let status = Command::new("valgrind")
             .args([
