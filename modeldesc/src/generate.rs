@@ -143,20 +143,7 @@ pub fn rust(d: &Description, guid: &str, fmi2_file: &str, fmi3_file: &str) -> St
         }
         let _ = writeln!(w, "}}");
     }
-    let _ = writeln!(
-        w,
-        "/// The name of every variable, as a constant (parameter names are spelled once, here)."
-    );
-    let _ = writeln!(w, "pub mod names {{");
-    for v in &d.variables {
-        let _ = writeln!(
-            w,
-            "    pub const {}: &str = {:?};",
-            const_name(&v.name),
-            v.name
-        );
-    }
-    let _ = writeln!(w, "}}");
+    w.push_str(&crate::names::rust(d));
     let _ = writeln!(
         w,
         "/// The values of the items of every enumeration type, one module per type."

@@ -9,6 +9,7 @@
 //!   [`fmi2::parse`] reads the former back (the round trip is tested);
 //! - [`generate::rust`] gives the table the FMU's code includes (value references, variable
 //!   names, enumeration values), [`generate::python`] the module of the Python tests;
+//!   [`names`] the variable names as nested modules, per-axis arrays and structs;
 //! - [`guid`] derives the GUID (FMI 3.0: instantiationToken) from the content (SHA-256).
 //!
 //! Used by the FMU's build.rs and by the xtask.
@@ -17,6 +18,7 @@ pub mod fmi2;
 pub mod fmi3;
 pub mod generate;
 pub mod model;
+pub mod names;
 mod source;
 pub mod xml;
 

@@ -423,5 +423,7 @@ pub fn load(dir: &Path) -> Result<(Description, Vec<std::path::PathBuf>)> {
     assign_value_references(&mut variables);
     let mut read_files = vec![model_path];
     read_files.extend(files);
-    Ok((Description { model, variables }, read_files))
+    let d = Description { model, variables };
+    crate::names::check(&d).map_err(Error)?;
+    Ok((d, read_files))
 }
