@@ -48,6 +48,7 @@
 use crate::limits::Envelope;
 use crate::motion::{PlatformDemand, PlatformMotion};
 use crate::params::{ParamError, ParamSource, non_negative};
+use crate::variables::names::fd301::limit;
 use nalgebra::Vector3;
 
 /// The FD301's axes, as indices of [`crate::limits::AXES`]: heave, roll, pitch.
@@ -66,11 +67,10 @@ pub fn envelope(src: &dyn ParamSource) -> Result<Envelope, ParamError> {
         acceleration: [0.0; 6],
         ..platform
     };
-    for i in AXES {
-        let axis = crate::limits::AXES[i];
-        e.position[i] = non_negative(src, &format!("fd301.limit.{axis}"))?;
-        e.velocity[i] = non_negative(src, &format!("fd301.limit.velocity.{axis}"))?;
-        e.acceleration[i] = non_negative(src, &format!("fd301.limit.acceleration.{axis}"))?;
+    for (j, i) in AXES.into_iter().enumerate() {
+        e.position[i] = non_negative(src, limit::AXES[j])?;
+        e.velocity[i] = non_negative(src, limit::velocity::AXES[j])?;
+        e.acceleration[i] = non_negative(src, limit::acceleration::AXES[j])?;
     }
     Ok(e)
 }

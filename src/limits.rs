@@ -70,6 +70,7 @@
 use crate::math;
 use crate::motion::{PlatformDemand, PlatformMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
+use crate::variables::names::platform;
 use nalgebra::Vector3;
 
 /// The six axes in the order of [`Envelope`] arrays: surge, sway, heave, roll, pitch, yaw.
@@ -111,25 +112,34 @@ impl Envelope {
             planning_acceleration: [0.0; 2],
             planning_speed: [0.0; 2],
         };
-        for (i, axis) in AXES.iter().enumerate() {
+        for i in 0..AXES.len() {
             // A limit of 0 is valid: it locks the axis at neutral (module documentation).
-            e.position[i] = non_negative(src, &format!("platform.limit.{axis}"))?;
-            e.velocity[i] = non_negative(src, &format!("platform.limit.velocity.{axis}"))?;
-            e.acceleration[i] = non_negative(src, &format!("platform.limit.acceleration.{axis}"))?;
+            e.position[i] = non_negative(src, platform::limit::AXES[i])?;
+            e.velocity[i] = non_negative(src, platform::limit::velocity::AXES[i])?;
+            e.acceleration[i] = non_negative(src, platform::limit::acceleration::AXES[i])?;
         }
-        for (j, kind) in ["translation", "rotation"].iter().enumerate() {
-            e.planning_acceleration[j] =
-                positive(src, &format!("platform.planning.acceleration.{kind}"))?;
-            e.planning_speed[j] = positive(src, &format!("platform.planning.speed.{kind}"))?;
+        let (acceleration, speed) = (
+            platform::planning::acceleration::NAMES,
+            platform::planning::speed::NAMES,
+        );
+        for (j, (a, s)) in [
+            (acceleration.translation, speed.translation),
+            (acceleration.rotation, speed.rotation),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            e.planning_acceleration[j] = positive(src, a)?;
+            e.planning_speed[j] = positive(src, s)?;
         }
-        e.soft_zone = positive(src, "platform.softZone")?;
+        e.soft_zone = positive(src, platform::SOFT_ZONE)?;
         if e.soft_zone >= 1.0 {
             return Err(ParamError::new(
-                "platform.softZone",
+                platform::SOFT_ZONE,
                 format!("must be < 1, got {}", e.soft_zone),
             ));
         }
-        e.bandwidth = positive(src, "platform.trackingBandwidth")?;
+        e.bandwidth = positive(src, platform::TRACKING_BANDWIDTH)?;
         Ok(e)
     }
 }

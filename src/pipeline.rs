@@ -176,12 +176,12 @@ impl Pipeline {
                 format!("unknown value {}", src.integer(names::FRAME)),
             )
         })?;
-        let kind = match src.integer(names::VEHICLE_ACCELERATION_KIND) {
+        let kind = match src.integer(names::vehicle::ACCELERATION_KIND) {
             acceleration_kind::KINEMATIC => AccelerationKind::Kinematic,
             acceleration_kind::SPECIFIC_FORCE => AccelerationKind::SpecificForce,
             v => {
                 return Err(ParamError::new(
-                    names::VEHICLE_ACCELERATION_KIND,
+                    names::vehicle::ACCELERATION_KIND,
                     format!("unknown value {v}"),
                 ));
             }
@@ -200,11 +200,11 @@ impl Pipeline {
             }
         };
         let observer = Observer::new(src)?;
-        let fd301 = src.boolean(names::FD301_ENABLED);
+        let fd301 = src.boolean(names::fd301::ENABLED);
         let mut p = Pipeline {
             frame,
             kind,
-            max_step: positive(src, names::SOLVER_MAX_STEP)?,
+            max_step: positive(src, names::solver::MAX_STEP)?,
             vehicle: crate::vehicle::Converter::new(src)?,
             head_offset: head_offset(src)?,
             algorithm,
@@ -213,7 +213,7 @@ impl Pipeline {
             stage: OutputStage::new(envelope(src, fd301)?),
             outputs: Outputs::default(),
             fd301,
-            anti_windup: src.boolean("platform.antiWindup"),
+            anti_windup: src.boolean(names::platform::ANTI_WINDUP),
             preview: None,
             array_preview: Table::for_array(),
             array_period: positive(src, preview::SAMPLE_PERIOD)?,
@@ -504,6 +504,7 @@ fn perceive(o: &mut Outputs, vehicle: &Observer, simulator: &Observer) {
 mod state_visit {
     use super::{Algorithm, Outputs, Pipeline, perceive};
     use crate::snapshot::{StateVisitor, VisitState};
+    use crate::variables::names;
 
     impl VisitState for Outputs {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
@@ -560,7 +561,7 @@ mod state_visit {
                 Algorithm::Mpc(_) => 5,
             };
             vehicle.visit_state(v);
-            v.tag("algorithm", tag);
+            v.tag(names::ALGORITHM, tag);
             match algorithm {
                 Algorithm::Classical(a) => a.visit_state(v),
                 Algorithm::Adaptive(a) | Algorithm::CnsBased(a) => a.visit_state(v),

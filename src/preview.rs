@@ -43,11 +43,11 @@ use crate::vehicle::Inputs;
 use nalgebra::Vector3;
 
 /// The parameter of the preview file (declared by the interface, String).
-pub const FILE: &str = names::MPC_PREVIEW_FILE;
+pub const FILE: &str = names::mpc::preview::FILE;
 /// The time between two rows of the array (Real, s).
-pub const SAMPLE_PERIOD: &str = names::MPC_PREVIEW_SAMPLE_PERIOD;
+pub const SAMPLE_PERIOD: &str = names::mpc::preview::SAMPLE_PERIOD;
 /// The FMI 3.0 array input.
-pub const ARRAY: &str = names::MPC_PREVIEW_VEHICLE;
+pub const ARRAY: &str = names::mpc::preview::VEHICLE;
 
 /// The vehicle's future inputs as the master will give them (user frame, the FMU's inputs
 /// form), e.g. read from a CSV file: strictly increasing finite times (s, simulation time),
@@ -63,14 +63,14 @@ pub struct Rows {
 /// communication point at the start of the step), in the user's frame, with the columns below.
 pub const ARRAY_ROWS: usize = 51;
 pub const ARRAY_COLUMNS: [&str; 8] = [
-    names::VEHICLE_ACCELERATION_X,
-    names::VEHICLE_ACCELERATION_Y,
-    names::VEHICLE_ACCELERATION_Z,
-    names::VEHICLE_ANGULAR_VELOCITY_X,
-    names::VEHICLE_ANGULAR_VELOCITY_Y,
-    names::VEHICLE_ANGULAR_VELOCITY_Z,
-    names::VEHICLE_ATTITUDE_ROLL,
-    names::VEHICLE_ATTITUDE_PITCH,
+    names::vehicle::acceleration::X,
+    names::vehicle::acceleration::Y,
+    names::vehicle::acceleration::Z,
+    names::vehicle::angular_velocity::X,
+    names::vehicle::angular_velocity::Y,
+    names::vehicle::angular_velocity::Z,
+    names::vehicle::attitude::ROLL,
+    names::vehicle::attitude::PITCH,
 ];
 /// The number of values of the array, ARRAY_ROWS × ARRAY_COLUMNS.
 pub const ARRAY_LEN: usize = ARRAY_ROWS * ARRAY_COLUMNS.len();

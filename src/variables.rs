@@ -164,7 +164,7 @@ mod tests {
 
     #[test]
     fn the_preview_array_has_the_shape_of_the_preview() {
-        let v = lookup(names::MPC_PREVIEW_VEHICLE).unwrap();
+        let v = lookup(names::mpc::preview::VEHICLE).unwrap();
         assert_eq!(
             v.dimensions,
             [
@@ -186,7 +186,7 @@ mod tests {
                 "{c}"
             );
         }
-        let s = lookup(names::MPC_PREVIEW_FILE).unwrap();
+        let s = lookup(names::mpc::preview::FILE).unwrap();
         assert_eq!(
             (s.slot(), s.vr, s.start_str),
             (Slot::String, string::MPC_PREVIEW_FILE, "")

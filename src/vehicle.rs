@@ -45,6 +45,7 @@ use crate::frames::{EulerTrig, euler_rates_to_body_rates};
 use crate::math;
 use crate::params::{ParamError, ParamSource, finite, positive};
 use crate::snapshot::{StateVisitor, VisitState};
+use crate::variables::names;
 use nalgebra::Vector3;
 
 /// The vehicle inputs of one communication step, in the user's frame (docs/interface.md).
@@ -275,43 +276,48 @@ impl Converter {
     pub fn new(src: &dyn ParamSource) -> Result<Self, ParamError> {
         let motion = kind(
             src,
-            "vehicle.motionKind",
+            names::vehicle::MOTION_KIND,
             &[
                 MotionKind::Acceleration,
                 MotionKind::BodyVelocity,
                 MotionKind::InertialVelocity,
             ],
         )?;
-        if motion != MotionKind::Acceleration && src.integer("vehicle.accelerationKind") == 2 {
+        if motion != MotionKind::Acceleration && src.integer(names::vehicle::ACCELERATION_KIND) == 2
+        {
             return Err(ParamError::new(
-                "vehicle.motionKind, vehicle.accelerationKind",
+                [
+                    names::vehicle::MOTION_KIND,
+                    names::vehicle::ACCELERATION_KIND,
+                ]
+                .join(", "),
                 "an acceleration derived from vehicle.velocity is kinematic: set vehicle.accelerationKind = kinematic (1)",
             ));
         }
         let rates = kind(
             src,
-            "vehicle.angularRateKind",
+            names::vehicle::ANGULAR_RATE_KIND,
             &[RateKind::BodyRates, RateKind::EulerRates],
         )?;
         let attitude_kind = kind(
             src,
-            "vehicle.attitudeKind",
+            names::vehicle::ATTITUDE_KIND,
             &[AttitudeKind::EulerAngles, AttitudeKind::Quaternion],
         )?;
         let angular_acceleration = kind(
             src,
-            "vehicle.angularAccelerationKind",
+            names::vehicle::ANGULAR_ACCELERATION_KIND,
             &[
                 AngularAccelerationKind::Derived,
                 AngularAccelerationKind::Input,
             ],
         )?;
         let head = Vector3::new(
-            finite(src, "vehicle.headPosition.x")?,
-            finite(src, "vehicle.headPosition.y")?,
-            finite(src, "vehicle.headPosition.z")?,
+            finite(src, names::vehicle::head_position::X)?,
+            finite(src, names::vehicle::head_position::Y)?,
+            finite(src, names::vehicle::head_position::Z)?,
         );
-        let omega = 2.0 * std::f64::consts::PI * positive(src, "vehicle.derivative.cutoff")?;
+        let omega = 2.0 * std::f64::consts::PI * positive(src, names::vehicle::derivative::CUTOFF)?;
         Ok(Converter {
             motion,
             rates,
@@ -320,11 +326,11 @@ impl Converter {
             head,
             velocity: Differentiator::new(
                 omega,
-                positive(src, "vehicle.velocity.maxAcceleration")?,
+                positive(src, names::vehicle::velocity::MAX_ACCELERATION)?,
             ),
             angular: Differentiator::new(
                 omega,
-                positive(src, "vehicle.angularVelocity.maxAcceleration")?,
+                positive(src, names::vehicle::angular_velocity::MAX_ACCELERATION)?,
             ),
             attitude: Vector3::zeros(),
         })

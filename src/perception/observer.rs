@@ -121,6 +121,7 @@ use crate::filters::{Discrete, StateSpace, low_pass_1};
 use crate::frames::{GRAVITY, aerospace_to_head};
 use crate::motion::VehicleMotion;
 use crate::params::{ParamError, ParamSource, finite, positive};
+use crate::variables::names;
 
 type V3 = Vector3<f64>;
 
@@ -188,18 +189,18 @@ fn in_range(src: &dyn ParamSource, name: &str, lo: f64, hi: f64) -> Result<f64, 
 
 impl Design {
     fn new(src: &dyn ParamSource) -> Result<Self, ParamError> {
-        let tau_d = positive(src, "cns.canal.timeConstant")?;
-        let tau_a = positive(src, "cns.canal.adaptationTimeConstant")?;
-        let tau_hat = positive(src, "cns.canal.internalTimeConstant")?;
-        let f_canal = in_range(src, "cns.canal.lowPassFrequency", 0.0, 20.0)?;
-        let f_oto = in_range(src, "cns.otolith.lowPassFrequency", 0.0, 20.0)?;
-        let k_omega = in_range(src, "cns.gain.omega", 0.0, 1000.0)?;
-        let k_f = in_range(src, "cns.gain.f", 0.0, 1000.0)?;
-        let k_f_omega = in_range(src, "cns.gain.fOmega", 0.0, 1000.0)?;
-        let k_a = in_range(src, "cns.gain.a", -1000.0, 0.0)?;
-        let tau_v = positive(src, "cns.vor.velocityTimeConstant")?;
-        let g_t = in_range(src, "cns.vor.translationalGain", 0.0, 10.0)?;
-        let d = positive(src, "cns.targetDistance")?;
+        let tau_d = positive(src, names::cns::canal::TIME_CONSTANT)?;
+        let tau_a = positive(src, names::cns::canal::ADAPTATION_TIME_CONSTANT)?;
+        let tau_hat = positive(src, names::cns::canal::INTERNAL_TIME_CONSTANT)?;
+        let f_canal = in_range(src, names::cns::canal::LOW_PASS_FREQUENCY, 0.0, 20.0)?;
+        let f_oto = in_range(src, names::cns::otolith::LOW_PASS_FREQUENCY, 0.0, 20.0)?;
+        let k_omega = in_range(src, names::cns::gain::OMEGA, 0.0, 1000.0)?;
+        let k_f = in_range(src, names::cns::gain::F, 0.0, 1000.0)?;
+        let k_f_omega = in_range(src, names::cns::gain::F_OMEGA, 0.0, 1000.0)?;
+        let k_a = in_range(src, names::cns::gain::A, -1000.0, 0.0)?;
+        let tau_v = positive(src, names::cns::vor::VELOCITY_TIME_CONSTANT)?;
+        let g_t = in_range(src, names::cns::vor::TRANSLATIONAL_GAIN, 0.0, 10.0)?;
+        let d = positive(src, names::cns::TARGET_DISTANCE)?;
 
         // Physical canal s²/((s + a)(s + b)) in controllable form, q̇₁ = q₂,
         // q̇₂ = −ab q₁ − (a + b) q₂ + ω, α = ω − ab q₁ − (a + b) q₂, then optionally the

@@ -33,6 +33,7 @@ use nalgebra::Vector3;
 use crate::frames::{EulerTrig, Frame, GRAVITY_INERTIAL};
 use crate::motion::{PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, finite};
+use crate::variables::names;
 
 /// The specific force and angular velocity at the driver's head (platform body aerospace
 /// axes, SI) that `platform` produces; `head_offset` is r, the head relative to the motion
@@ -66,13 +67,13 @@ pub fn head_motion(platform: &PlatformMotion, head_offset: Vector3<f64>) -> Vehi
 /// `frame` parameter (as every user-facing vector) to the internal aerospace axes, m.
 pub fn head_offset(src: &dyn ParamSource) -> Result<Vector3<f64>, ParamError> {
     let v = Vector3::new(
-        finite(src, "cns.headOffset.x")?,
-        finite(src, "cns.headOffset.y")?,
-        finite(src, "cns.headOffset.z")?,
+        finite(src, names::cns::head_offset::X)?,
+        finite(src, names::cns::head_offset::Y)?,
+        finite(src, names::cns::head_offset::Z)?,
     );
-    let frame = src.integer("frame");
+    let frame = src.integer(names::FRAME);
     let frame = Frame::from_fmi(frame)
-        .ok_or_else(|| ParamError::new("frame", format!("not a Frame value: {frame}")))?;
+        .ok_or_else(|| ParamError::new(names::FRAME, format!("not a Frame value: {frame}")))?;
     Ok(frame.to_aerospace(v))
 }
 

@@ -74,6 +74,7 @@ use crate::frames::{EulerTrig, GRAVITY_INERTIAL};
 use crate::math;
 use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
+use crate::variables::names::{self, adaptive};
 use nalgebra::Vector3;
 
 /// Number of states of the ODE.
@@ -212,78 +213,78 @@ pub struct Adaptive {
     trig: EulerTrig,
 }
 
-fn axis_params(src: &dyn ParamSource, ax: &str) -> Result<AxisParams, ParamError> {
-    let n = |s: &str| format!("adaptive.{ax}.{s}");
+fn axis_params(src: &dyn ParamSource, n: adaptive::XY) -> Result<AxisParams, ParamError> {
     let mut w = [0.0; 8];
-    for (i, wi) in w.iter_mut().enumerate() {
-        *wi = non_negative(src, &n(&format!("w{}", i + 1)))?;
+    let w_names = [n.w1, n.w2, n.w3, n.w4, n.w5, n.w6, n.w7, n.w8];
+    for (wi, name) in w.iter_mut().zip(w_names) {
+        *wi = non_negative(src, name)?;
     }
     Ok(AxisParams {
-        d: positive(src, &n("d"))?,
-        e: positive(src, &n("e"))?,
+        d: positive(src, n.d)?,
+        e: positive(src, n.e)?,
         w,
-        rho: non_negative(src, &n("rho"))?,
-        g_lambda: non_negative(src, &n("gain.lambda"))?,
-        g_gamma: non_negative(src, &n("gain.gamma"))?,
-        g_delta: non_negative(src, &n("gain.delta"))?,
-        p_lambda: non_negative(src, &n("initial.lambda"))?,
-        p_gamma: non_negative(src, &n("initial.gamma"))?,
-        p_delta: non_negative(src, &n("initial.delta"))?,
+        rho: non_negative(src, n.rho)?,
+        g_lambda: non_negative(src, n.gain_lambda)?,
+        g_gamma: non_negative(src, n.gain_gamma)?,
+        g_delta: non_negative(src, n.gain_delta)?,
+        p_lambda: non_negative(src, n.initial_lambda)?,
+        p_gamma: non_negative(src, n.initial_gamma)?,
+        p_delta: non_negative(src, n.initial_delta)?,
     })
 }
 
 fn read_params(src: &dyn ParamSource) -> Result<Params, ParamError> {
-    let x = axis_params(src, "x")?;
-    let y = axis_params(src, "y")?;
+    let x = axis_params(src, adaptive::x::NAMES)?;
+    let y = axis_params(src, adaptive::y::NAMES)?;
     let yaw = YawParams {
-        k1: non_negative(src, "adaptive.yaw.k1")?,
-        k2: positive(src, "adaptive.yaw.k2")?,
+        k1: non_negative(src, adaptive::yaw::K1)?,
+        k2: positive(src, adaptive::yaw::K2)?,
         w: [
-            non_negative(src, "adaptive.yaw.w1")?,
-            non_negative(src, "adaptive.yaw.w2")?,
-            non_negative(src, "adaptive.yaw.w3")?,
+            non_negative(src, adaptive::yaw::W1)?,
+            non_negative(src, adaptive::yaw::W2)?,
+            non_negative(src, adaptive::yaw::W3)?,
         ],
-        rho: non_negative(src, "adaptive.yaw.rho")?,
-        g_delta: non_negative(src, "adaptive.yaw.gain.delta")?,
-        p_delta: non_negative(src, "adaptive.yaw.initial.delta")?,
+        rho: non_negative(src, adaptive::yaw::RHO)?,
+        g_delta: non_negative(src, adaptive::yaw::gain::DELTA)?,
+        p_delta: non_negative(src, adaptive::yaw::initial::DELTA)?,
     };
     let heave = HeaveParams {
-        k1: non_negative(src, "adaptive.z.k1")?,
-        k2: positive(src, "adaptive.z.k2")?,
-        k3: positive(src, "adaptive.z.k3")?,
+        k1: non_negative(src, adaptive::z::K1)?,
+        k2: positive(src, adaptive::z::K2)?,
+        k3: positive(src, adaptive::z::K3)?,
         w: [
-            non_negative(src, "adaptive.z.w1")?,
-            non_negative(src, "adaptive.z.w2")?,
-            non_negative(src, "adaptive.z.w3")?,
+            non_negative(src, adaptive::z::W1)?,
+            non_negative(src, adaptive::z::W2)?,
+            non_negative(src, adaptive::z::W3)?,
         ],
-        rho: non_negative(src, "adaptive.z.rho")?,
-        g_lambda: non_negative(src, "adaptive.z.gain.lambda")?,
-        p_lambda: non_negative(src, "adaptive.z.initial.lambda")?,
-        tilt_coupling: src.boolean("adaptive.z.tiltCoupling"),
+        rho: non_negative(src, adaptive::z::RHO)?,
+        g_lambda: non_negative(src, adaptive::z::gain::LAMBDA)?,
+        p_lambda: non_negative(src, adaptive::z::initial::LAMBDA)?,
+        tilt_coupling: src.boolean(adaptive::z::TILT_COUPLING),
     };
     if heave.k2 * heave.k3 <= heave.k1 {
         return Err(ParamError::new(
-            "adaptive.z.k1, adaptive.z.k2, adaptive.z.k3",
+            [adaptive::z::K1, adaptive::z::K2, adaptive::z::K3].join(", "),
             "the heave filter s^3 + k3 s^2 + k2 s + k1 must be stable: need k2*k3 > k1",
         ));
     }
-    let lambda_max = positive(src, "adaptive.bound.lambdaMax")?;
-    let gamma_max = positive(src, "adaptive.bound.gammaMax")?;
-    let sweep = positive(src, "adaptive.bound.sweepTime")?;
-    let tilt_max = positive(src, "adaptive.bound.tiltMax")?;
+    let lambda_max = positive(src, adaptive::bound::LAMBDA_MAX)?;
+    let gamma_max = positive(src, adaptive::bound::GAMMA_MAX)?;
+    let sweep = positive(src, adaptive::bound::SWEEP_TIME)?;
+    let tilt_max = positive(src, adaptive::bound::TILT_MAX)?;
     if tilt_max > 1.5 {
         return Err(ParamError::new(
-            "adaptive.bound.tiltMax",
+            adaptive::bound::TILT_MAX,
             format!("must be <= 1.5 rad (below 90 deg), got {tilt_max}"),
         ));
     }
-    let tilt_rate = non_negative(src, "tilt.rateLimit")?;
+    let tilt_rate = non_negative(src, names::tilt::RATE_LIMIT)?;
     // The δ bounds are [0, 1], so their references must lie there. P_λ and P_γ may exceed
     // λ_max, γ_max: the state starts at P projected into the bounds, the cost keeps P.
     for (name, v) in [
-        ("adaptive.x.initial.delta", x.p_delta),
-        ("adaptive.y.initial.delta", y.p_delta),
-        ("adaptive.yaw.initial.delta", yaw.p_delta),
+        (adaptive::x::initial::DELTA, x.p_delta),
+        (adaptive::y::initial::DELTA, y.p_delta),
+        (adaptive::yaw::initial::DELTA, yaw.p_delta),
     ] {
         if v > 1.0 {
             return Err(ParamError::new(
@@ -775,7 +776,7 @@ mod tests {
     /// the heave mode driven by the tilted specific force, as in [P].
     fn open() -> Defaults {
         paper()
-            .with("tilt.rateLimit", 100.0)
+            .with(names::tilt::RATE_LIMIT, 100.0)
             .with("adaptive.z.tiltCoupling", 1.0)
     }
 
@@ -935,7 +936,7 @@ mod tests {
     /// [P]'s coupling it reaches −0.81 m, Table 5), the tilt is that of the coupled run.
     #[test]
     fn the_tilt_does_not_drive_heave_by_default() {
-        let r = step4(&paper().with("tilt.rateLimit", 100.0), 1e-3);
+        let r = step4(&paper().with(names::tilt::RATE_LIMIT, 100.0), 1e-3);
         let heave = r.max(|d| d.position.z.abs());
         assert!(heave < 1e-9, "heave {heave}");
         let coupled = step4(&open(), 1e-3);
@@ -1354,8 +1355,8 @@ mod tests {
         assert!(e.name.contains("adaptive.z.k1"), "{e}");
         let e = Adaptive::new(&open().with("adaptive.yaw.initial.delta", 1.5)).unwrap_err();
         assert_eq!(e.name, "adaptive.yaw.initial.delta");
-        let e = Adaptive::new(&open().with("tilt.rateLimit", -1.0)).unwrap_err();
-        assert_eq!(e.name, "tilt.rateLimit");
+        let e = Adaptive::new(&open().with(names::tilt::RATE_LIMIT, -1.0)).unwrap_err();
+        assert_eq!(e.name, names::tilt::RATE_LIMIT);
         // P above its bound: the state starts projected into the bound.
         let a = Adaptive::new(&open().with("adaptive.bound.gammaMax", 1.0)).unwrap();
         assert_eq!(a.gains().gamma, [1.0, 1.0]);

@@ -55,42 +55,7 @@ use crate::frames::{GRAVITY, GRAVITY_INERTIAL, body_rates_to_euler_rates, body_t
 use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
 
-/// Parameter names (declared in `modelDescription/variables/10-classical.xml`).
-mod names {
-    pub const SF_SHAPE: &str = "classical.scaling.specificForce.shape";
-    pub const SF_GAIN: [&str; 3] = [
-        "classical.scaling.specificForce.x.gain",
-        "classical.scaling.specificForce.y.gain",
-        "classical.scaling.specificForce.z.gain",
-    ];
-    pub const SF_LIMIT: [&str; 3] = [
-        "classical.scaling.specificForce.x.limit",
-        "classical.scaling.specificForce.y.limit",
-        "classical.scaling.specificForce.z.limit",
-    ];
-    pub const RATE_SHAPE: &str = "classical.scaling.angularRate.shape";
-    pub const RATE_GAIN: [&str; 3] = [
-        "classical.scaling.angularRate.roll.gain",
-        "classical.scaling.angularRate.pitch.gain",
-        "classical.scaling.angularRate.yaw.gain",
-    ];
-    pub const RATE_LIMIT: [&str; 3] = [
-        "classical.scaling.angularRate.roll.limit",
-        "classical.scaling.angularRate.pitch.limit",
-        "classical.scaling.angularRate.yaw.limit",
-    ];
-    pub const TR_ZETA: &str = "classical.translation.zeta";
-    pub const TR_OMEGA: &str = "classical.translation.omega";
-    pub const TR_THIRD_ORDER: &str = "classical.translation.thirdOrder";
-    pub const TR_OMEGA_B: &str = "classical.translation.omegaB";
-    pub const LP_ZETA: &str = "classical.tilt.zeta";
-    pub const LP_OMEGA: &str = "classical.tilt.omega";
-    pub const TILT_LAW: &str = "classical.tilt.law";
-    pub const RO_OMEGA: &str = "classical.rotation.omega";
-    pub const TILT_RATE_LIMIT: &str = "tilt.rateLimit";
-    pub const HEAVE_TILT_COUPLING: &str = "classical.heave.tiltCoupling";
-    pub const FIT_TO_ENVELOPE: &str = "classical.fitToEnvelope";
-}
+use crate::variables::names::{self, classical};
 
 /// The level-at-rest specific force `[0, 0, −g]` (body aerospace, m/s²): the trim about which
 /// the specific force is scaled (docs/algorithms.md §2.5).
@@ -184,12 +149,12 @@ pub enum TiltLaw {
 
 impl TiltLaw {
     fn read(src: &dyn ParamSource) -> Result<Self, ParamError> {
-        match src.integer(names::TILT_LAW) {
+        match src.integer(classical::tilt::LAW) {
             1 => Ok(TiltLaw::SmallAngle),
             2 => Ok(TiltLaw::Asin),
             3 => Ok(TiltLaw::Atan),
             v => Err(ParamError::new(
-                names::TILT_LAW,
+                classical::tilt::LAW,
                 format!("must be 1 (small angle), 2 (asin) or 3 (atan), got {v}"),
             )),
         }
@@ -261,17 +226,17 @@ impl EnvelopeFit {
     /// From the position limits in force (`fd301.limit.*` with `fd301.enabled`, surge, sway
     /// and yaw then 0; `platform.limit.*` otherwise), when `classical.fitToEnvelope`.
     fn read(src: &dyn ParamSource) -> Result<Self, ParamError> {
-        if !src.boolean(names::FIT_TO_ENVELOPE) {
+        if !src.boolean(classical::FIT_TO_ENVELOPE) {
             return Ok(Self::NONE);
         }
-        let fd301 = src.boolean("fd301.enabled");
+        let fd301 = src.boolean(names::fd301::ENABLED);
         let mut l = [0.0; 6];
-        for (i, axis) in crate::limits::AXES.iter().enumerate() {
-            let on_fd301 = crate::fd301::AXES.contains(&i);
+        for (i, platform_limit) in names::platform::limit::AXES.into_iter().enumerate() {
+            let on_fd301 = crate::fd301::AXES.iter().position(|&a| a == i);
             l[i] = match (fd301, on_fd301) {
-                (true, false) => 0.0,
-                (true, true) => non_negative(src, &format!("fd301.limit.{axis}"))?,
-                (false, _) => non_negative(src, &format!("platform.limit.{axis}"))?,
+                (true, None) => 0.0,
+                (true, Some(j)) => non_negative(src, names::fd301::limit::AXES[j])?,
+                (false, _) => non_negative(src, platform_limit)?,
             };
         }
         let f = |i: usize| (l[i] / REFERENCE_LIMITS[i]).min(1.0);
@@ -285,8 +250,8 @@ impl EnvelopeFit {
 
 impl Tunables {
     fn read(src: &dyn ParamSource) -> Result<Self, ParamError> {
-        let sf_shape = Shape::read(src, names::SF_SHAPE)?;
-        let rate_shape = Shape::read(src, names::RATE_SHAPE)?;
+        let sf_shape = Shape::read(src, classical::scaling::specific_force::SHAPE)?;
+        let rate_shape = Shape::read(src, classical::scaling::angular_rate::SHAPE)?;
         let mut specific_force = [Scaling {
             gain: 1.0,
             limit: 1.0,
@@ -298,21 +263,29 @@ impl Tunables {
             shape: rate_shape,
         }; 3];
         for i in 0..3 {
-            specific_force[i] =
-                Scaling::read(src, names::SF_GAIN[i], names::SF_LIMIT[i], sf_shape)?;
-            angular_rate[i] =
-                Scaling::read(src, names::RATE_GAIN[i], names::RATE_LIMIT[i], rate_shape)?;
+            specific_force[i] = Scaling::read(
+                src,
+                classical::scaling::specific_force::GAIN[i],
+                classical::scaling::specific_force::LIMIT[i],
+                sf_shape,
+            )?;
+            angular_rate[i] = Scaling::read(
+                src,
+                classical::scaling::angular_rate::GAIN[i],
+                classical::scaling::angular_rate::LIMIT[i],
+                rate_shape,
+            )?;
         }
         Ok(Tunables {
             specific_force,
             angular_rate,
-            tr_zeta: positive(src, names::TR_ZETA)?,
-            tr_omega: positive(src, names::TR_OMEGA)?,
-            tr_omega_b: positive(src, names::TR_OMEGA_B)?,
-            lp_zeta: positive(src, names::LP_ZETA)?,
-            lp_omega: positive(src, names::LP_OMEGA)?,
-            ro_omega: positive(src, names::RO_OMEGA)?,
-            tilt_rate_limit: non_negative(src, names::TILT_RATE_LIMIT)?,
+            tr_zeta: positive(src, classical::translation::ZETA)?,
+            tr_omega: positive(src, classical::translation::OMEGA)?,
+            tr_omega_b: positive(src, classical::translation::OMEGA_B)?,
+            lp_zeta: positive(src, classical::tilt::ZETA)?,
+            lp_omega: positive(src, classical::tilt::OMEGA)?,
+            ro_omega: positive(src, classical::rotation::OMEGA)?,
+            tilt_rate_limit: non_negative(src, names::tilt::RATE_LIMIT)?,
             fit: EnvelopeFit::read(src)?,
         })
     }
@@ -428,8 +401,8 @@ impl Classical {
     pub fn new(src: &dyn ParamSource) -> Result<Self, ParamError> {
         let tun = Tunables::read(src)?;
         let tilt_law = TiltLaw::read(src)?;
-        let third_order = src.boolean(names::TR_THIRD_ORDER);
-        let heave_tilt_coupling = src.boolean(names::HEAVE_TILT_COUPLING);
+        let third_order = src.boolean(classical::translation::THIRD_ORDER);
+        let heave_tilt_coupling = src.boolean(classical::heave::TILT_COUPLING);
         let (hp_tr, lp, hp_ro) = Self::design(&tun, third_order);
         Ok(Classical {
             tun,

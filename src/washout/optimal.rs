@@ -70,6 +70,7 @@ use crate::frames::GRAVITY;
 use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource};
 use crate::perception::vestibular::{Canal, Otolith};
+use crate::variables::names::optimal;
 use nalgebra::{DMatrix, SMatrix, SVector, Vector3};
 
 /// States of a tilt channel filter: x_e (canal 3, tilt 1, otolith 2), x_d (3), platform angle.
@@ -372,10 +373,18 @@ pub(crate) enum Tilt {
 }
 
 impl Tilt {
-    fn prefix(self) -> &'static str {
+    fn names(self) -> (optimal::PitchRoll, optimal::Canal, optimal::Otolith) {
         match self {
-            Tilt::Pitch => "optimal.pitch",
-            Tilt::Roll => "optimal.roll",
+            Tilt::Pitch => (
+                optimal::pitch::NAMES,
+                optimal::pitch::canal::NAMES,
+                optimal::pitch::otolith::NAMES,
+            ),
+            Tilt::Roll => (
+                optimal::roll::NAMES,
+                optimal::roll::canal::NAMES,
+                optimal::roll::otolith::NAMES,
+            ),
         }
     }
     /// The tilt coupling of the linearised specific force: f_x = a_x + gθ, f_y = a_y − gφ.
@@ -387,11 +396,14 @@ impl Tilt {
     }
 }
 
-fn read(src: &dyn ParamSource, name: String, positive: bool) -> Result<Named, ParamError> {
-    let value = src.real(&name);
+fn read(src: &dyn ParamSource, name: &str, positive: bool) -> Result<Named, ParamError> {
+    let value = src.real(name);
     let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
     if ok {
-        Ok(Named { name, value })
+        Ok(Named {
+            name: name.to_string(),
+            value,
+        })
     } else if positive {
         Err(ParamError::new(
             name,
@@ -405,13 +417,15 @@ fn read(src: &dyn ParamSource, name: String, positive: bool) -> Result<Named, Pa
     }
 }
 
-fn read_canal(src: &dyn ParamSource, prefix: &str) -> Result<(Canal, Vec<String>), ParamError> {
-    let p = |s: &str| format!("{prefix}.canal.{s}");
-    let threshold = read(src, p("threshold"), true)?;
-    let tau_1 = read(src, p("tau1"), true)?;
-    let tau_2 = read(src, p("tau2"), true)?;
-    let tau_a = read(src, p("tauAdaptation"), true)?;
-    let tau_lead = read(src, p("tauLead"), false)?;
+fn read_canal(
+    src: &dyn ParamSource,
+    n: optimal::Canal,
+) -> Result<(Canal, Vec<String>), ParamError> {
+    let threshold = read(src, n.threshold, true)?;
+    let tau_1 = read(src, n.tau1, true)?;
+    let tau_2 = read(src, n.tau2, true)?;
+    let tau_a = read(src, n.tau_adaptation, true)?;
+    let tau_lead = read(src, n.tau_lead, false)?;
     let canal = Canal {
         gain: 1.0 / threshold.value,
         tau_1: tau_1.value,
@@ -431,13 +445,15 @@ fn read_canal(src: &dyn ParamSource, prefix: &str) -> Result<(Canal, Vec<String>
     ))
 }
 
-fn read_otolith(src: &dyn ParamSource, prefix: &str) -> Result<(Otolith, Vec<String>), ParamError> {
-    let p = |s: &str| format!("{prefix}.otolith.{s}");
-    let gain = read(src, p("gain"), true)?;
-    let k_prime = read(src, p("kPrime"), true)?;
-    let a0 = read(src, p("a0"), false)?;
-    let b0 = read(src, p("b0"), true)?;
-    let b1 = read(src, p("b1"), true)?;
+fn read_otolith(
+    src: &dyn ParamSource,
+    n: optimal::Otolith,
+) -> Result<(Otolith, Vec<String>), ParamError> {
+    let gain = read(src, n.gain, true)?;
+    let k_prime = read(src, n.k_prime, true)?;
+    let a0 = read(src, n.a0, false)?;
+    let b0 = read(src, n.b0, true)?;
+    let b1 = read(src, n.b1, true)?;
     let oto = Otolith {
         gain: gain.value * k_prime.value,
         a0: a0.value,
@@ -659,16 +675,16 @@ fn solve(
 
 /// Pitch/surge or roll/sway: canal, tilt integrator and otolith; u = [tilt rate, a].
 pub(crate) fn design_tilt(src: &dyn ParamSource, tilt: Tilt) -> Result<LqDesign, ParamError> {
-    let pre = tilt.prefix();
-    let (canal, canal_names) = read_canal(src, pre)?;
-    let (oto, oto_names) = read_otolith(src, pre)?;
-    let w = |s: &str| read(src, format!("{pre}.{s}"), false);
-    let q = [w("Q.canal")?, w("Q.otolith")?];
-    let r = [w("R.tiltRate")?, w("R.acceleration")?];
-    let rd = [w("Rd.integral")?, w("Rd.position")?, w("Rd.velocity")?];
+    let (n, canal_n, otolith_n) = tilt.names();
+    let (canal, canal_names) = read_canal(src, canal_n)?;
+    let (oto, oto_names) = read_otolith(src, otolith_n)?;
+    let w = |name: &str| read(src, name, false);
+    let q = [w(n.q_canal)?, w(n.q_otolith)?];
+    let r = [w(n.r_tilt_rate)?, w(n.r_acceleration)?];
+    let rd = [w(n.rd_integral)?, w(n.rd_position)?, w(n.rd_velocity)?];
     let gamma = [
-        read(src, format!("{pre}.gamma.tiltRate"), true)?,
-        read(src, format!("{pre}.gamma.acceleration"), true)?,
+        read(src, n.gamma_tilt_rate, true)?,
+        read(src, n.gamma_acceleration, true)?,
     ];
     let scc = canal.state_space().ok_or_else(|| {
         ParamError::new(
@@ -701,13 +717,13 @@ pub(crate) fn design_tilt(src: &dyn ParamSource, tilt: Tilt) -> Result<LqDesign,
 
 /// Yaw: canal only; x_d = [∫ψ, ψ], u = ψ̇.
 pub(crate) fn design_yaw(src: &dyn ParamSource) -> Result<LqDesign, ParamError> {
-    let pre = "optimal.yaw";
-    let (canal, names) = read_canal(src, pre)?;
-    let w = |s: &str| read(src, format!("{pre}.{s}"), false);
-    let q = [w("Q.canal")?];
-    let r = [w("R.rate")?];
-    let rd = [w("Rd.integral")?, w("Rd.angle")?];
-    let gamma = [read(src, format!("{pre}.gamma.rate"), true)?];
+    use optimal::yaw as n;
+    let (canal, names) = read_canal(src, n::canal::NAMES)?;
+    let w = |name: &str| read(src, name, false);
+    let q = [w(n::q::CANAL)?];
+    let r = [w(n::r::RATE)?];
+    let rd = [w(n::rd::INTEGRAL)?, w(n::rd::ANGLE)?];
+    let gamma = [read(src, n::gamma::RATE, true)?];
     let scc = canal.state_space().ok_or_else(|| {
         ParamError::new(
             names.join(", "),
@@ -722,13 +738,17 @@ pub(crate) fn design_yaw(src: &dyn ParamSource) -> Result<LqDesign, ParamError> 
 /// Heave: otolith only, our 1-axis LQ (the paper's heave form is unknown, docs/algorithms.md
 /// §9.3); x_d = [∫z, z, ż], u = a_z.
 pub(crate) fn design_heave(src: &dyn ParamSource) -> Result<LqDesign, ParamError> {
-    let pre = "optimal.heave";
-    let (oto, names) = read_otolith(src, pre)?;
-    let w = |s: &str| read(src, format!("{pre}.{s}"), false);
-    let q = [w("Q.otolith")?];
-    let r = [w("R.acceleration")?];
-    let rd = [w("Rd.integral")?, w("Rd.position")?, w("Rd.velocity")?];
-    let gamma = [read(src, format!("{pre}.gamma.acceleration"), true)?];
+    use optimal::heave as n;
+    let (oto, names) = read_otolith(src, n::otolith::NAMES)?;
+    let w = |name: &str| read(src, name, false);
+    let q = [w(n::q::OTOLITH)?];
+    let r = [w(n::r::ACCELERATION)?];
+    let rd = [
+        w(n::rd::INTEGRAL)?,
+        w(n::rd::POSITION)?,
+        w(n::rd::VELOCITY)?,
+    ];
+    let gamma = [read(src, n::gamma::ACCELERATION, true)?];
     let ots = oto
         .state_space()
         .ok_or_else(|| ParamError::new(names.join(", "), "the otolith poles must be positive"))?;

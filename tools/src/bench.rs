@@ -8,7 +8,7 @@
 //! Benchmarks report; they never fail on a missed target (tests check behaviour, not time).
 
 use crate::{root, run};
-use motion_cueing::variables::{self as vars, Slot};
+use motion_cueing::variables::{self as vars, Slot, names};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -16,34 +16,34 @@ use std::process::Command;
 
 /// The 8 inputs, in the order the host's `in=` expects them.
 const INPUTS: [&str; 8] = [
-    "vehicle.acceleration.x",
-    "vehicle.acceleration.y",
-    "vehicle.acceleration.z",
-    "vehicle.angularVelocity.x",
-    "vehicle.angularVelocity.y",
-    "vehicle.angularVelocity.z",
-    "vehicle.attitude.roll",
-    "vehicle.attitude.pitch",
+    names::vehicle::acceleration::X,
+    names::vehicle::acceleration::Y,
+    names::vehicle::acceleration::Z,
+    names::vehicle::angular_velocity::X,
+    names::vehicle::angular_velocity::Y,
+    names::vehicle::angular_velocity::Z,
+    names::vehicle::attitude::ROLL,
+    names::vehicle::attitude::PITCH,
 ];
 
 /// What a platform reads every step: the 12 platform positions and velocities.
 const OUTPUTS: [&str; 12] = [
-    "platform.surge",
-    "platform.sway",
-    "platform.heave",
-    "platform.roll",
-    "platform.pitch",
-    "platform.yaw",
-    "platform.velocity.surge",
-    "platform.velocity.sway",
-    "platform.velocity.heave",
-    "platform.velocity.roll",
-    "platform.velocity.pitch",
-    "platform.velocity.yaw",
+    names::platform::SURGE,
+    names::platform::SWAY,
+    names::platform::HEAVE,
+    names::platform::ROLL,
+    names::platform::PITCH,
+    names::platform::YAW,
+    names::platform::velocity::SURGE,
+    names::platform::velocity::SWAY,
+    names::platform::velocity::HEAVE,
+    names::platform::velocity::ROLL,
+    names::platform::velocity::PITCH,
+    names::platform::velocity::YAW,
 ];
 
 /// The FD301 port's commands, read in addition when the port is enabled.
-const FD301_OUTPUTS: [&str; 3] = ["fd301.heave", "fd301.roll", "fd301.pitch"];
+const FD301_OUTPUTS: [&str; 3] = names::fd301::AXES;
 
 /// The values of the `algorithm` enumeration.
 const ALGORITHMS: [(i32, &str); 5] = [
@@ -356,8 +356,8 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
     compile_host(&exe)?;
     let cpu = last_allowed_cpu();
     let cpu_arg = cpu.map(|c| c as i64).unwrap_or(-1);
-    let alg_vr = vr("algorithm", Slot::Integer)?;
-    let fd_vr = vr("fd301.enabled", Slot::Boolean)?;
+    let alg_vr = vr(names::ALGORITHM, Slot::Integer)?;
+    let fd_vr = vr(names::fd301::ENABLED, Slot::Boolean)?;
     let host = Host {
         exe: exe.clone(),
         common: vec![
