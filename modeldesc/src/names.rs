@@ -453,3 +453,58 @@ fn emit(w: &mut String, n: &Node, shared: &[Shared], depth: usize) {
         let _ = writeln!(w, "{pad}}}");
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    fn description() -> Description {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription");
+        crate::load(&dir).unwrap().0
+    }
+
+    #[test]
+    fn modules_arrays_and_structs() {
+        let r = rust(&description());
+        for line in [
+            "pub const SURGE: &str = \"platform.limit.velocity.surge\";",
+            "pub const AXES: [&str; 6] = [SURGE, SWAY, HEAVE, ROLL, PITCH, YAW];",
+            "pub const GAIN: [&str; 3] = [x::GAIN, y::GAIN, z::GAIN];",
+            "pub const AXES: [&str; 4] = [W, X, Y, Z];",
+            "pub const FRAME: &str = \"frame\";",
+            "pub struct PitchRoll {",
+            "pub struct Canal {",
+            "pub const NAMES: super::super::Canal = super::super::Canal { threshold: \"optimal.yaw.canal.threshold\",",
+        ] {
+            assert!(r.contains(line), "{line}");
+        }
+        // adaptive.{x,y,z} differ below the axis: no arrays across them.
+        assert!(!r.contains("[x::W1, y::W1, z::W1]"));
+    }
+
+    #[test]
+    fn joint_numbers_are_an_axis_set() {
+        let mut d = description();
+        let v = d.variables[0].clone();
+        for i in 1..=6 {
+            let mut j = v.clone();
+            j.name = format!("hexapod.joint.{i}");
+            d.variables.push(j);
+        }
+        let r = rust(&d);
+        assert!(r.contains("pub const _6: &str = \"hexapod.joint.6\";"));
+        assert!(r.contains("pub const AXES: [&str; 6] = [_1, _2, _3, _4, _5, _6];"));
+    }
+
+    #[test]
+    fn two_names_with_one_identifier_are_an_error() {
+        let mut d = description();
+        let mut v = d.variables[0].clone();
+        v.name = "cns.gain.f_omega".into();
+        d.variables.push(v);
+        let e = check(&d).unwrap_err();
+        assert!(e.contains("`cns.gain`") && e.contains("F_OMEGA"), "{e}");
+        assert!(check(&description()).is_ok());
+    }
+}
