@@ -153,12 +153,12 @@ impl Pipeline {
                 format!("unknown value {}", src.integer(names::FRAME)),
             )
         })?;
-        let kind = match src.integer(names::VEHICLE_ACCELERATION_KIND) {
+        let kind = match src.integer(names::vehicle::ACCELERATION_KIND) {
             acceleration_kind::KINEMATIC => AccelerationKind::Kinematic,
             acceleration_kind::SPECIFIC_FORCE => AccelerationKind::SpecificForce,
             v => {
                 return Err(ParamError::new(
-                    names::VEHICLE_ACCELERATION_KIND,
+                    names::vehicle::ACCELERATION_KIND,
                     format!("unknown value {v}"),
                 ));
             }
@@ -169,7 +169,7 @@ impl Pipeline {
         let mut p = Pipeline {
             frame,
             kind,
-            max_step: positive(src, names::SOLVER_MAX_STEP)?,
+            max_step: positive(src, names::solver::MAX_STEP)?,
             vehicle: crate::vehicle::Converter::new(src)?,
             head_offset: head_offset(src)?,
             algorithm_code,
@@ -178,7 +178,7 @@ impl Pipeline {
             simulator_observer: observer,
             platform: platform::build(src)?,
             outputs: Outputs::default(),
-            anti_windup: src.boolean("platform.antiWindup"),
+            anti_windup: src.boolean(names::platform::ANTI_WINDUP),
             preview: None,
             array_preview: Table::for_array(),
             array_period: positive(src, preview::SAMPLE_PERIOD)?,
@@ -450,6 +450,7 @@ fn perceive(o: &mut Outputs, vehicle: &Observer, simulator: &Observer) {
 mod state_visit {
     use super::{Outputs, Pipeline, perceive};
     use crate::snapshot::{StateVisitor, VisitState};
+    use crate::variables::names;
 
     impl VisitState for Outputs {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
@@ -500,7 +501,7 @@ mod state_visit {
             } = self;
             vehicle.visit_state(v);
             // The enumeration value: a state restores only into the same algorithm.
-            v.tag("algorithm", *algorithm_code as u32);
+            v.tag(names::ALGORITHM, *algorithm_code as u32);
             algorithm.visit_state(v);
             vehicle_observer.visit_state(v);
             simulator_observer.visit_state(v);

@@ -19,7 +19,7 @@ use crate::variables::names;
 /// The mechanism the parameters select: the FD301 port with `fd301.enabled`, else the 6-DOF
 /// box.
 pub fn build(src: &dyn ParamSource) -> Result<Box<dyn Mechanism>, ParamError> {
-    Ok(if src.boolean(names::FD301_ENABLED) {
+    Ok(if src.boolean(names::fd301::ENABLED) {
         Box::new(fd301::Fd301::new(src)?)
     } else {
         Box::new(six_dof::SixDofBox::new(src)?)
