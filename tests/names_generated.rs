@@ -3,7 +3,8 @@
 //! renamed variable fails to compile instead of failing at run time.
 //!
 //! The test reads every name of `modelDescription/variables/*.xml` (and the generated Integer
-//! aliases), then scans every string literal outside `#[cfg(test)]` items and fails, listing
+//! aliases), then scans every string literal outside `#[cfg(test)]` items (and the
+//! files of `#[cfg(test)] mod x;`) and fails, listing
 //! file:line, on a literal that is a variable name, a dotted prefix of one with two segments or
 //! more (`"optimal.pitch"`), starts with a dotted prefix followed by `.` or `{`
 //! (`"platform.limit.{axis}"`), or is a format template whose fixed segments match a name
@@ -17,8 +18,6 @@ use std::path::{Path, PathBuf};
 /// (path prefixes relative to the repository). The integrator removes an entry when its
 /// file is converted; the list must be empty before issue 19 closes.
 const NOT_YET_CONVERTED: &[&str] = &[
-    // mpc: being split into src/washout/mpc/.
-    "src/washout/mpc",
     // The instance and the FMI 3.0 skin (flat constants): being split.
     "src/instance/",
     "src/fmi3/",
@@ -258,6 +257,38 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
+/// The files of modules declared `#[cfg(test)] mod name;` (`src/washout/mpc/tests.rs`): test
+/// code as a whole, like a `#[cfg(test)]` item.
+fn test_files(files: &[PathBuf]) -> BTreeSet<PathBuf> {
+    let mut out = BTreeSet::new();
+    for f in files {
+        let text = std::fs::read_to_string(f).unwrap();
+        let lines: Vec<&str> = text.lines().map(str::trim).collect();
+        for w in lines.windows(2) {
+            let Some(name) = w[1]
+                .strip_prefix("mod ")
+                .or_else(|| w[1].strip_prefix("pub mod "))
+                .or_else(|| w[1].strip_prefix("pub(crate) mod "))
+                .and_then(|m| m.strip_suffix(';'))
+            else {
+                continue;
+            };
+            if w[0] != "#[cfg(test)]" {
+                continue;
+            }
+            let stem = f.file_stem().unwrap();
+            let dir = if ["mod", "lib", "main"].iter().any(|s| stem == *s) {
+                f.parent().unwrap().to_path_buf()
+            } else {
+                f.with_extension("")
+            };
+            out.insert(dir.join(format!("{name}.rs")));
+            out.insert(dir.join(name).join("mod.rs"));
+        }
+    }
+    out
+}
+
 fn findings(skip_listed: bool) -> Vec<String> {
     let names = variable_names();
     let mut prefixes = BTreeSet::new();
@@ -277,8 +308,9 @@ fn findings(skip_listed: bool) -> Vec<String> {
     rust_files(&repo().join("src"), &mut files);
     rust_files(&repo().join("tools/src"), &mut files);
     files.sort();
+    let tests = test_files(&files);
     let mut found = Vec::new();
-    for f in files {
+    for f in files.into_iter().filter(|f| !tests.contains(f)) {
         let rel = f
             .strip_prefix(repo())
             .unwrap()
@@ -353,6 +385,17 @@ fn the_scan_finds_every_kind_of_hand_written_name() {
         .collect();
     let lines: Vec<usize> = hits.iter().map(|(l, _)| *l).collect();
     assert_eq!(lines, [3, 4, 5, 6, 7, 15], "{hits:?}");
+}
+
+#[test]
+fn test_modules_in_their_own_files_are_test_code() {
+    let mut files = Vec::new();
+    rust_files(&repo().join("src"), &mut files);
+    let tests = test_files(&files);
+    let mpc = repo().join("src/washout/mpc");
+    assert!(tests.contains(&mpc.join("tests.rs")), "{tests:?}");
+    assert!(tests.contains(&mpc.join("explore.rs")), "{tests:?}");
+    assert!(!tests.contains(&mpc.join("rows.rs")), "{tests:?}");
 }
 
 #[test]

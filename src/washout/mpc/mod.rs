@@ -39,41 +39,12 @@ use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource, non_negative, positive};
 use crate::perception::vestibular::{Canal, Otolith};
 use crate::preview::Table;
+use crate::variables::names::{self, mpc};
 use crate::washout::qp::{Outcome, Settings};
 use horizon::Lookahead;
 use nalgebra::Vector3;
 use problem::{Group, GroupWeights};
 use rows::{DofLimits, PreviewBand, planned_limits};
-
-/// The parameter names (modelDescription/variables/70-mpc.xml).
-pub mod names {
-    pub const SAMPLE_PERIOD: &str = "mpc.samplePeriod";
-    pub const HORIZON: &str = "mpc.horizon";
-    pub const BLOCKS: &str = "mpc.blocks";
-    pub const LIMIT_FRACTION: &str = "mpc.limitFraction";
-    pub const REFERENCE_TIME_CONSTANT: &str = "mpc.reference.timeConstant";
-    pub const W_PERCEIVED_FORCE: &str = "mpc.weight.perceivedSpecificForce";
-    pub const W_PERCEIVED_RATE: &str = "mpc.weight.perceivedAngularVelocity";
-    pub const W_FORCE: &str = "mpc.weight.specificForce";
-    pub const W_RATE: &str = "mpc.weight.angularVelocity";
-    pub const W_POSITION: &str = "mpc.weight.position";
-    pub const W_VELOCITY: &str = "mpc.weight.velocity";
-    pub const W_ANGLE: &str = "mpc.weight.angle";
-    pub const W_ANGLE_RATE: &str = "mpc.weight.angleRate";
-    pub const W_YAW: &str = "mpc.weight.yaw";
-    pub const W_ACCELERATION: &str = "mpc.weight.acceleration";
-    pub const W_ANGULAR_ACCELERATION: &str = "mpc.weight.angularAcceleration";
-    pub const W_JERK: &str = "mpc.weight.jerk";
-    pub const W_ANGULAR_JERK: &str = "mpc.weight.angularJerk";
-    pub const MAX_ITERATIONS: &str = "mpc.solver.maxIterations";
-    pub const RHO: &str = "mpc.solver.rho";
-    pub const TOLERANCE: &str = "mpc.solver.tolerance";
-    pub const TILT_MAX_FORCE: &str = "mpc.tilt.maxSpecificForce";
-    pub const PREVIEW_FORCE_MARGIN: &str = crate::variables::names::MPC_PREVIEW_FORCE_MARGIN;
-    pub const PREVIEW_RATE_MARGIN: &str = crate::variables::names::MPC_PREVIEW_RATE_MARGIN;
-    pub const TILT_RATE_LIMIT: &str = "tilt.rateLimit";
-    pub const FD301: &str = "fd301.enabled";
-}
 
 /// What the solver did, for tests and the benchmark.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -119,10 +90,10 @@ pub struct Mpc {
 
 /// ℓ = `mpc.limitFraction`, in (0, 1].
 fn fraction(src: &dyn ParamSource) -> Result<f64, ParamError> {
-    let f = positive(src, names::LIMIT_FRACTION)?;
+    let f = positive(src, mpc::LIMIT_FRACTION)?;
     if f > 1.0 {
         return Err(ParamError::new(
-            names::LIMIT_FRACTION,
+            mpc::LIMIT_FRACTION,
             format!("must be <= 1, got {f}"),
         ));
     }
@@ -132,26 +103,22 @@ fn fraction(src: &dyn ParamSource) -> Result<f64, ParamError> {
 /// `mpc.samplePeriod` (s), `mpc.horizon` (s) and `mpc.blocks`, checked: 1 to 200 blocks, the
 /// horizon between `mpc.blocks` and 1e5 sample periods.
 fn horizon_parameters(src: &dyn ParamSource) -> Result<(f64, f64, i32), ParamError> {
-    let ts = positive(src, names::SAMPLE_PERIOD)?;
-    let horizon = positive(src, names::HORIZON)?;
-    let blocks = src.integer(names::BLOCKS);
+    let ts = positive(src, mpc::SAMPLE_PERIOD)?;
+    let horizon = positive(src, mpc::HORIZON)?;
+    let blocks = src.integer(mpc::BLOCKS);
     if !(1..=200).contains(&blocks) {
         return Err(ParamError::new(
-            names::BLOCKS,
+            mpc::BLOCKS,
             format!("must be in 1..=200, got {blocks}"),
         ));
     }
     let samples = (horizon / ts).round();
     if samples < f64::from(blocks) || samples > 1e5 {
         return Err(ParamError::new(
+            format!("{}, {}, {}", mpc::HORIZON, mpc::SAMPLE_PERIOD, mpc::BLOCKS),
             format!(
-                "{}, {}, {}",
-                names::HORIZON,
-                names::SAMPLE_PERIOD,
-                names::BLOCKS
-            ),
-            format!(
-                "the horizon must hold between mpc.blocks and 1e5 sample periods, got {samples} for {blocks} blocks"
+                "the horizon must hold between {} and 1e5 sample periods, got {samples} for {blocks} blocks",
+                mpc::BLOCKS
             ),
         ));
     }
@@ -179,19 +146,19 @@ impl Weights {
     fn from_source(src: &dyn ParamSource) -> Result<Self, ParamError> {
         let w = |name: &str| non_negative(src, name);
         Ok(Weights {
-            perceived_force: w(names::W_PERCEIVED_FORCE)?,
-            perceived_rate: w(names::W_PERCEIVED_RATE)?,
-            force: w(names::W_FORCE)?,
-            rate: w(names::W_RATE)?,
-            position: w(names::W_POSITION)?,
-            velocity: w(names::W_VELOCITY)?,
-            angle: w(names::W_ANGLE)?,
-            angle_rate: w(names::W_ANGLE_RATE)?,
-            yaw: w(names::W_YAW)?,
-            acceleration: w(names::W_ACCELERATION)?,
-            angular_acceleration: w(names::W_ANGULAR_ACCELERATION)?,
-            jerk: w(names::W_JERK)?,
-            angular_jerk: w(names::W_ANGULAR_JERK)?,
+            perceived_force: w(mpc::weight::PERCEIVED_SPECIFIC_FORCE)?,
+            perceived_rate: w(mpc::weight::PERCEIVED_ANGULAR_VELOCITY)?,
+            force: w(mpc::weight::SPECIFIC_FORCE)?,
+            rate: w(mpc::weight::ANGULAR_VELOCITY)?,
+            position: w(mpc::weight::POSITION)?,
+            velocity: w(mpc::weight::VELOCITY)?,
+            angle: w(mpc::weight::ANGLE)?,
+            angle_rate: w(mpc::weight::ANGLE_RATE)?,
+            yaw: w(mpc::weight::YAW)?,
+            acceleration: w(mpc::weight::ACCELERATION)?,
+            angular_acceleration: w(mpc::weight::ANGULAR_ACCELERATION)?,
+            jerk: w(mpc::weight::JERK)?,
+            angular_jerk: w(mpc::weight::ANGULAR_JERK)?,
         })
     }
 }
@@ -199,18 +166,18 @@ impl Weights {
 /// `mpc.solver.maxIterations` (1 to 100 000) and the ADMM's settings (`mpc.solver.rho`,
 /// `mpc.solver.tolerance`; σ and the relaxation α fixed).
 fn solver_parameters(src: &dyn ParamSource) -> Result<(u32, Settings), ParamError> {
-    let max_iterations = src.integer(names::MAX_ITERATIONS);
+    let max_iterations = src.integer(mpc::solver::MAX_ITERATIONS);
     if !(1..=100_000).contains(&max_iterations) {
         return Err(ParamError::new(
-            names::MAX_ITERATIONS,
+            mpc::solver::MAX_ITERATIONS,
             format!("must be in 1..=100000, got {max_iterations}"),
         ));
     }
     let settings = Settings {
-        rho: positive(src, names::RHO)?,
+        rho: positive(src, mpc::solver::RHO)?,
         sigma: 1e-6,
         alpha: 1.6,
-        tolerance: positive(src, names::TOLERANCE)?,
+        tolerance: positive(src, mpc::solver::TOLERANCE)?,
     };
     Ok((max_iterations as u32, settings))
 }
@@ -343,11 +310,11 @@ impl Mpc {
     /// builds the four condensed problems and their solvers. The platform starts at rest.
     pub fn new(src: &dyn ParamSource) -> Result<Self, ParamError> {
         let (ts, horizon, blocks) = horizon_parameters(src)?;
-        let tau_r = positive(src, names::REFERENCE_TIME_CONSTANT)?;
+        let tau_r = positive(src, mpc::reference::TIME_CONSTANT)?;
         let weights = Weights::from_source(src)?;
         let (max_iterations, settings) = solver_parameters(src)?;
         let fraction = fraction(src)?;
-        let fd301 = src.boolean(names::FD301);
+        let fd301 = src.boolean(names::fd301::ENABLED);
         let lim = planned_limits(src, fd301, fraction)?;
         let tau = block_lengths(ts, horizon, blocks as usize);
         let design = Design {
@@ -356,10 +323,14 @@ impl Mpc {
             reference_tau: tau_r,
             weights,
             settings,
-            force_margin: non_negative(src, names::PREVIEW_FORCE_MARGIN)?,
-            rate_margin: non_negative(src, names::PREVIEW_RATE_MARGIN)?,
+            force_margin: non_negative(src, mpc::preview::FORCE_MARGIN)?,
+            rate_margin: non_negative(src, mpc::preview::RATE_MARGIN)?,
         };
-        let err = |e: &str| ParamError::new("mpc.weight.*", e.to_string());
+        // A design that fails is the weights' fault: `mpc.weight.*`.
+        let weights = mpc::weight::POSITION
+            .rsplit_once('.')
+            .map_or("", |(p, _)| p);
+        let err = |e: &str| ParamError::new(format!("{weights}.*"), e.to_string());
         let surge_pitch = design
             .tilt(GRAVITY, [lim[0], lim[4]], |m| {
                 [m.specific_force.x, m.angular_velocity.y]

@@ -3,12 +3,12 @@
 //! of the normalised inputs, and their bounds from the present state at every solve.
 
 use super::horizon::Lookahead;
-use super::names;
 use super::problem::Group;
 use crate::frames::GRAVITY;
 use crate::limits::Envelope;
 use crate::math;
 use crate::params::{ParamError, ParamSource, non_negative};
+use crate::variables::names::{self, mpc};
 use crate::washout::qp::LinearMap;
 
 /// The largest ratio of the input scale (normally the planned acceleration limit) to the
@@ -63,8 +63,8 @@ pub(super) fn planned_limits(
     } else {
         Envelope::from_source(src)?
     };
-    let tilt_rate = fraction * non_negative(src, names::TILT_RATE_LIMIT)?;
-    let tilt_force = non_negative(src, names::TILT_MAX_FORCE)?;
+    let tilt_rate = fraction * non_negative(src, names::tilt::RATE_LIMIT)?;
+    let tilt_force = non_negative(src, mpc::tilt::MAX_SPECIFIC_FORCE)?;
     // F_t ≥ g: no bound on the tilt but the envelope.
     let tilt_angle = if tilt_force >= GRAVITY {
         f64::INFINITY

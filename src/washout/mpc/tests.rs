@@ -229,7 +229,7 @@ fn the_groups_solve_staggered_once_per_sample_period() {
     assert_eq!(solved_at, [3, 5, 8, 0].repeat(4));
     assert!(m.stats().max_step_iterations <= m.stats().max_iterations);
     // A sample period of one internal step: no staggering possible, all four every step.
-    let mut m = Mpc::new(&Defaults::new().with(names::SAMPLE_PERIOD, 0.001)).unwrap();
+    let mut m = Mpc::new(&Defaults::new().with(mpc::SAMPLE_PERIOD, 0.001)).unwrap();
     for k in 1..=5u64 {
         m.step(&u, 1e-3);
         assert_eq!(m.stats().solves, 4 * k);
@@ -239,7 +239,7 @@ fn the_groups_solve_staggered_once_per_sample_period() {
 /// docs/interface.md "Reproduction settings": every platform position and velocity limit
 /// 100, every acceleration limit 10⁴, `tilt.rateLimit` 100 rad/s.
 fn reproduction_settings() -> Defaults {
-    let mut src = Defaults::new().with(names::TILT_RATE_LIMIT, 100.0);
+    let mut src = Defaults::new().with(names::tilt::RATE_LIMIT, 100.0);
     for ax in ["surge", "sway", "heave", "roll", "pitch", "yaw"] {
         src = src
             .with(&format!("platform.limit.{ax}"), 100.0)
@@ -325,34 +325,34 @@ fn reduced_limits_bring_the_plan_inside() {
 #[test]
 fn bad_parameters_are_refused_with_their_name() {
     for (name, v) in [
-        (names::SAMPLE_PERIOD, 0.0),
-        (names::HORIZON, f64::NAN),
-        (names::BLOCKS, 0.0),
-        (names::LIMIT_FRACTION, 1.5),
-        (names::W_FORCE, -1.0),
-        (names::RHO, 0.0),
+        (mpc::SAMPLE_PERIOD, 0.0),
+        (mpc::HORIZON, f64::NAN),
+        (mpc::BLOCKS, 0.0),
+        (mpc::LIMIT_FRACTION, 1.5),
+        (mpc::weight::SPECIFIC_FORCE, -1.0),
+        (mpc::solver::RHO, 0.0),
     ] {
         let e = Mpc::new(&Defaults::new().with(name, v)).unwrap_err();
         assert!(e.name.contains(name), "{name}: {e}");
     }
     // Fewer samples in the horizon than blocks.
-    let e = Mpc::new(&Defaults::new().with(names::HORIZON, 0.1)).unwrap_err();
-    assert!(e.name.contains(names::HORIZON), "{e}");
+    let e = Mpc::new(&Defaults::new().with(mpc::HORIZON, 0.1)).unwrap_err();
+    assert!(e.name.contains(mpc::HORIZON), "{e}");
     // All weights 0: no curvature.
     let mut src = Defaults::new();
     for n in [
-        names::W_PERCEIVED_FORCE,
-        names::W_PERCEIVED_RATE,
-        names::W_FORCE,
-        names::W_RATE,
-        names::W_POSITION,
-        names::W_VELOCITY,
-        names::W_ANGLE,
-        names::W_ANGLE_RATE,
-        names::W_ACCELERATION,
-        names::W_ANGULAR_ACCELERATION,
-        names::W_JERK,
-        names::W_ANGULAR_JERK,
+        mpc::weight::PERCEIVED_SPECIFIC_FORCE,
+        mpc::weight::PERCEIVED_ANGULAR_VELOCITY,
+        mpc::weight::SPECIFIC_FORCE,
+        mpc::weight::ANGULAR_VELOCITY,
+        mpc::weight::POSITION,
+        mpc::weight::VELOCITY,
+        mpc::weight::ANGLE,
+        mpc::weight::ANGLE_RATE,
+        mpc::weight::ACCELERATION,
+        mpc::weight::ANGULAR_ACCELERATION,
+        mpc::weight::JERK,
+        mpc::weight::ANGULAR_JERK,
     ] {
         src = src.with(n, 0.0);
     }
@@ -429,12 +429,12 @@ fn the_unconstrained_solution_is_the_least_squares_one() {
         .with("platform.limit.velocity.pitch", 1000.0)
         .with("platform.limit.acceleration.pitch", 10000.0)
         .with("tilt.rateLimit", 1000.0)
-        .with(names::MAX_ITERATIONS, 100_000.0)
-        .with(names::TOLERANCE, 1e-13)
+        .with(mpc::solver::MAX_ITERATIONS, 100_000.0)
+        .with(mpc::solver::TOLERANCE, 1e-13)
         // a well-conditioned cost: the solver's accuracy is what is tested here
-        .with(names::W_RATE, 1.0)
-        .with(names::W_FORCE, 4.0)
-        .with(names::TILT_MAX_FORCE, GRAVITY);
+        .with(mpc::weight::ANGULAR_VELOCITY, 1.0)
+        .with(mpc::weight::SPECIFIC_FORCE, 4.0)
+        .with(mpc::tilt::MAX_SPECIFIC_FORCE, GRAVITY);
     let mut m = Mpc::new(&src).unwrap();
     // A state with motion in every part of the model, then one solve.
     for k in 0..1500 {
@@ -447,28 +447,28 @@ fn the_unconstrained_solution_is_the_least_squares_one() {
     assert!(o.converged && taken, "{o:?}");
     let d = &src;
     let wo = [
-        d.real(names::W_PERCEIVED_FORCE),
-        d.real(names::W_PERCEIVED_RATE),
-        d.real(names::W_FORCE),
-        d.real(names::W_RATE),
-        d.real(names::W_POSITION),
-        d.real(names::W_VELOCITY),
-        d.real(names::W_ANGLE),
-        d.real(names::W_ANGLE_RATE),
+        d.real(mpc::weight::PERCEIVED_SPECIFIC_FORCE),
+        d.real(mpc::weight::PERCEIVED_ANGULAR_VELOCITY),
+        d.real(mpc::weight::SPECIFIC_FORCE),
+        d.real(mpc::weight::ANGULAR_VELOCITY),
+        d.real(mpc::weight::POSITION),
+        d.real(mpc::weight::VELOCITY),
+        d.real(mpc::weight::ANGLE),
+        d.real(mpc::weight::ANGLE_RATE),
     ];
     let we = [
-        d.real(names::W_ACCELERATION),
-        d.real(names::W_ANGULAR_ACCELERATION),
+        d.real(mpc::weight::ACCELERATION),
+        d.real(mpc::weight::ANGULAR_ACCELERATION),
     ];
-    let wj = [d.real(names::W_JERK), d.real(names::W_ANGULAR_JERK)];
+    let wj = [d.real(mpc::weight::JERK), d.real(mpc::weight::ANGULAR_JERK)];
     let w = GroupWeights {
         outputs: &wo,
         effort: &we,
         jerk: &wj,
     };
     let (ts, tau_r) = (
-        d.real(names::SAMPLE_PERIOD),
-        d.real(names::REFERENCE_TIME_CONSTANT),
+        d.real(mpc::SAMPLE_PERIOD),
+        d.real(mpc::reference::TIME_CONSTANT),
     );
     let n = g.plan.len();
     let h = 1.0;
@@ -571,25 +571,25 @@ fn the_linear_term_is_that_of_the_block_references_with_and_without_preview() {
     let src = Defaults::new();
     let mut m = Mpc::new(&src).unwrap();
     let (ts, tau_r) = (
-        src.real(names::SAMPLE_PERIOD),
-        src.real(names::REFERENCE_TIME_CONSTANT),
+        src.real(mpc::SAMPLE_PERIOD),
+        src.real(mpc::reference::TIME_CONSTANT),
     );
     let d = &src;
     let wo = [
-        d.real(names::W_PERCEIVED_FORCE),
-        d.real(names::W_PERCEIVED_RATE),
-        d.real(names::W_FORCE),
-        d.real(names::W_RATE),
-        d.real(names::W_POSITION),
-        d.real(names::W_VELOCITY),
-        d.real(names::W_ANGLE),
-        d.real(names::W_ANGLE_RATE),
+        d.real(mpc::weight::PERCEIVED_SPECIFIC_FORCE),
+        d.real(mpc::weight::PERCEIVED_ANGULAR_VELOCITY),
+        d.real(mpc::weight::SPECIFIC_FORCE),
+        d.real(mpc::weight::ANGULAR_VELOCITY),
+        d.real(mpc::weight::POSITION),
+        d.real(mpc::weight::VELOCITY),
+        d.real(mpc::weight::ANGLE),
+        d.real(mpc::weight::ANGLE_RATE),
     ];
     let we = [
-        d.real(names::W_ACCELERATION),
-        d.real(names::W_ANGULAR_ACCELERATION),
+        d.real(mpc::weight::ACCELERATION),
+        d.real(mpc::weight::ANGULAR_ACCELERATION),
     ];
-    let wj = [d.real(names::W_JERK), d.real(names::W_ANGULAR_JERK)];
+    let wj = [d.real(mpc::weight::JERK), d.real(mpc::weight::ANGULAR_JERK)];
     let w = GroupWeights {
         outputs: &wo,
         effort: &we,
@@ -693,7 +693,7 @@ fn a_preview_ending_inside_the_horizon_falls_back_without_a_jump() {
     let src = Defaults::new();
     let mut m = Mpc::new(&src).unwrap();
     step4(&mut m, 1.5);
-    let tau_r = src.real(names::REFERENCE_TIME_CONSTANT);
+    let tau_r = src.real(mpc::reference::TIME_CONSTANT);
     let table = smooth_table(2.0);
     let g = &mut m.surge_pitch;
     let r = [3.0, 0.05];
@@ -739,28 +739,28 @@ const REFERENCE: &str = concat!(
 /// of the defaults does not invalidate the data).
 fn golden_source() -> Defaults {
     Defaults::new()
-        .with(names::SAMPLE_PERIOD, 0.01)
-        .with(names::HORIZON, 2.5)
-        .with(names::BLOCKS, 34.0)
-        .with(names::LIMIT_FRACTION, 0.75)
-        .with(names::REFERENCE_TIME_CONSTANT, 1.0)
-        .with(names::W_PERCEIVED_FORCE, 1.0)
-        .with(names::W_PERCEIVED_RATE, 1.0)
-        .with(names::W_FORCE, 4.0)
-        .with(names::W_RATE, 1.0)
-        .with(names::W_POSITION, 0.5)
-        .with(names::W_VELOCITY, 0.5)
-        .with(names::W_ANGLE, 0.1)
-        .with(names::W_ANGLE_RATE, 0.1)
-        .with(names::W_YAW, 100.0)
-        .with(names::W_ACCELERATION, 0.01)
-        .with(names::W_ANGULAR_ACCELERATION, 0.01)
-        .with(names::W_JERK, 1e-4)
-        .with(names::W_ANGULAR_JERK, 1e-4)
-        .with(names::TILT_MAX_FORCE, 0.6)
-        .with(names::RHO, 0.1)
-        .with(names::TOLERANCE, 1e-13)
-        .with(names::MAX_ITERATIONS, 100_000.0)
+        .with(mpc::SAMPLE_PERIOD, 0.01)
+        .with(mpc::HORIZON, 2.5)
+        .with(mpc::BLOCKS, 34.0)
+        .with(mpc::LIMIT_FRACTION, 0.75)
+        .with(mpc::reference::TIME_CONSTANT, 1.0)
+        .with(mpc::weight::PERCEIVED_SPECIFIC_FORCE, 1.0)
+        .with(mpc::weight::PERCEIVED_ANGULAR_VELOCITY, 1.0)
+        .with(mpc::weight::SPECIFIC_FORCE, 4.0)
+        .with(mpc::weight::ANGULAR_VELOCITY, 1.0)
+        .with(mpc::weight::POSITION, 0.5)
+        .with(mpc::weight::VELOCITY, 0.5)
+        .with(mpc::weight::ANGLE, 0.1)
+        .with(mpc::weight::ANGLE_RATE, 0.1)
+        .with(mpc::weight::YAW, 100.0)
+        .with(mpc::weight::ACCELERATION, 0.01)
+        .with(mpc::weight::ANGULAR_ACCELERATION, 0.01)
+        .with(mpc::weight::JERK, 1e-4)
+        .with(mpc::weight::ANGULAR_JERK, 1e-4)
+        .with(mpc::tilt::MAX_SPECIFIC_FORCE, 0.6)
+        .with(mpc::solver::RHO, 0.1)
+        .with(mpc::solver::TOLERANCE, 1e-13)
+        .with(mpc::solver::MAX_ITERATIONS, 100_000.0)
 }
 
 fn write_blocks(blocks: &[(&str, usize, usize, &[f64])]) -> String {
