@@ -39,10 +39,9 @@ impl Rng {
     }
 }
 
-/// The value of every item of the `algorithm` enumeration, from the generated variable table.
+/// The value of every item of the `algorithm` enumeration, from the generated list.
 fn algorithms() -> impl Iterator<Item = i32> {
-    let algorithm = vars::lookup(vars::names::ALGORITHM).expect("the algorithm parameter");
-    algorithm.items.iter().map(|&(_, value)| value)
+    algorithm::ALL.into_iter().map(|(_, value)| value)
 }
 
 fn set(v: &mut Values, name: &str, x: f64) {

@@ -161,6 +161,21 @@ pub fn rust(d: &Description, guid: &str, fmi2_file: &str, fmi3_file: &str) -> St
                 i.value
             );
         }
+        let all: Vec<String> = t
+            .items
+            .iter()
+            .map(|i| format!("({:?}, {})", i.name, const_name(&i.name)))
+            .collect();
+        let _ = writeln!(
+            w,
+            "        /// Every item, (name, value), in declaration order."
+        );
+        let _ = writeln!(
+            w,
+            "        pub const ALL: [(&str, i32); {}] = [{}];",
+            all.len(),
+            all.join(", ")
+        );
         let _ = writeln!(w, "    }}");
     }
     let _ = writeln!(w, "}}");

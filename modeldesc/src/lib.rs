@@ -368,6 +368,32 @@ mod tests {
     }
 
     #[test]
+    fn every_enumeration_type_lists_its_items_in_declaration_order() {
+        let d = description();
+        let r = generate::rust(&d, "{g}", "a.xml", "b.xml");
+        assert!(r.contains(
+            "pub const ALL: [(&str, i32); 2] = [(\"iso8855\", ISO8855), (\"aerospace\", AEROSPACE)];"
+        ));
+        for t in &d.model.types {
+            let all = format!("pub const ALL: [(&str, i32); {}] = [", t.items.len());
+            assert!(r.contains(&all), "{}", t.name);
+        }
+        // An item `all` would be the list: refused.
+        let dir = std::env::temp_dir().join(format!("modeldesc-all-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("variables")).unwrap();
+        let model = std::fs::read_to_string(repo().join("modelDescription/model.xml")).unwrap();
+        let bad = model.replacen("name=\"iso8855\"", "name=\"all\"", 1);
+        assert_ne!(bad, model);
+        std::fs::write(dir.join("model.xml"), bad).unwrap();
+        let e = load(&dir).unwrap_err();
+        std::fs::remove_dir_all(&dir).unwrap();
+        assert!(
+            e.0.contains("item \"all\" would be the generated list `ALL`"),
+            "{e}"
+        );
+    }
+
+    #[test]
     fn generated_names() {
         assert_eq!(
             generate::const_name("vehicle.angularVelocity.x"),

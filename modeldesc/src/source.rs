@@ -105,8 +105,15 @@ pub(crate) fn model_from(root: &Element, ctx: &str) -> Result<Model> {
         let mut items = Vec::new();
         for i in &e.children {
             let value = i.req("value", &tctx)?;
+            let item = i.req("name", &tctx)?;
+            // The module `enums::<type>` holds one constant per item and `ALL`.
+            if crate::generate::const_name(item) == "ALL" {
+                return Err(Error(format!(
+                    "{tctx}: item {item:?} would be the generated list `ALL`; rename it"
+                )));
+            }
             items.push(Item {
-                name: i.req("name", &tctx)?.to_string(),
+                name: item.to_string(),
                 value: value
                     .parse()
                     .map_err(|_| Error(format!("{tctx}: item value {value:?}")))?,

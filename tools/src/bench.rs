@@ -45,9 +45,9 @@ const OUTPUTS: [&str; 12] = [
 /// The FD301 port's commands, read in addition when the port is enabled.
 const FD301_OUTPUTS: [&str; 3] = names::fd301::AXES;
 
-/// The items (name, value) of the `algorithm` enumeration, from the generated variable table.
+/// The items (name, value) of the `algorithm` enumeration, from the generated list.
 fn algorithms() -> &'static [(&'static str, i32)] {
-    vars::lookup(vars::names::ALGORITHM).map_or(&[], |v| v.items)
+    &vars::enums::algorithm::ALL
 }
 
 /// Targets of issue 8.
