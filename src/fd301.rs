@@ -112,10 +112,10 @@ impl Command {
     }
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+/// FMU-state serialisation: the dynamic state of the block (see `crate::state_visit`).
 mod state_visit {
     use super::Command;
-    use crate::snapshot::{StateVisitor, VisitState};
+    use crate::state_visit::{StateVisitor, VisitState};
 
     impl VisitState for Command {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {

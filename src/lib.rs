@@ -15,7 +15,7 @@ pub mod params;
 pub mod perception;
 pub mod pipeline;
 pub mod preview;
-pub mod snapshot;
+pub mod state_visit;
 pub mod variables;
 pub mod vehicle;
 pub mod washout;

@@ -423,10 +423,10 @@ impl OutputStage {
     }
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+/// FMU-state serialisation: the dynamic state of the block (see `crate::state_visit`).
 mod state_visit {
     use super::{Axis, OutputStage};
-    use crate::snapshot::{StateVisitor, VisitState};
+    use crate::state_visit::{StateVisitor, VisitState};
 
     /// The dynamic state: position, velocity, acceleration and previous demand rate of each
     /// axis, and the release rates of a lock (the envelope follows from the parameters).

@@ -47,10 +47,10 @@ pub struct PlatformMotion {
     pub attitude_acceleration: Vector3<f64>,
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+/// FMU-state serialisation: the dynamic state of the block (see `crate::state_visit`).
 mod state_visit {
     use super::{PlatformDemand, PlatformMotion};
-    use crate::snapshot::{StateVisitor, VisitState};
+    use crate::state_visit::{StateVisitor, VisitState};
 
     impl VisitState for PlatformDemand {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {

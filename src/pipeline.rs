@@ -500,10 +500,10 @@ fn perceive(o: &mut Outputs, vehicle: &Observer, simulator: &Observer) {
     o.error_vor = (s.vor - v.vor).norm();
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+/// FMU-state serialisation: the dynamic state of the block (see `crate::state_visit`).
 mod state_visit {
     use super::{Algorithm, Outputs, Pipeline, perceive};
-    use crate::snapshot::{StateVisitor, VisitState};
+    use crate::state_visit::{StateVisitor, VisitState};
 
     impl VisitState for Outputs {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {
@@ -583,7 +583,7 @@ mod state_visit {
     #[cfg(test)]
     mod tests {
         use super::*;
-        use crate::snapshot::test_support::*;
+        use crate::state_visit::test_support::*;
         use nalgebra::Vector3;
 
         #[test]

@@ -44,7 +44,7 @@
 use crate::frames::{EulerTrig, euler_rates_to_body_rates};
 use crate::math;
 use crate::params::{ParamError, ParamSource, finite, positive};
-use crate::snapshot::{StateVisitor, VisitState};
+use crate::state_visit::{StateVisitor, VisitState};
 use nalgebra::Vector3;
 
 /// The vehicle inputs of one communication step, in the user's frame (docs/interface.md).
@@ -707,7 +707,7 @@ mod tests {
 
     #[test]
     fn the_state_round_trips_through_a_visit() {
-        use crate::snapshot::test_support::{Fill, bits};
+        use crate::state_visit::test_support::{Fill, bits};
         let mut c = converter(Defaults::new().with("vehicle.motionKind", 2.0));
         c.visit_state(&mut Fill(0.0));
         assert_eq!(bits(&mut c).len(), 2 * 12 + 3);

@@ -1,4 +1,4 @@
-//! The FMU-state deserialiser (`src/fmi2/snapshot.rs`) on arbitrary bytes.
+//! The FMU-state deserialiser (`src/instance/serialized.rs`) on arbitrary bytes.
 //!
 //! Each input is tried three ways: as it is (nearly always refused at the header or the
 //! checksum); as a payload under a valid header and CRC-32; and as edits (byte flips, a
@@ -10,7 +10,7 @@
 
 use libfuzzer_sys::fuzz_target;
 use motion_cueing::fmi2::instance::{Instance, Status};
-use motion_cueing::fmi2::snapshot::{MAGIC, VERSION, crc32, decode, encode, guid_hash};
+use motion_cueing::fmi2::serialized::{MAGIC, VERSION, crc32, decode, encode, guid_hash};
 use motion_cueing::variables::{GUID, integer};
 use std::sync::OnceLock;
 

@@ -4,10 +4,10 @@
 //! - `ffi` — the 34 exported C functions; with `fmi3/ffi.rs` the only `unsafe` code.
 //!
 //! The core's modules are also reachable under their former paths here
-//! (`fmi2::instance`, `fmi2::state`, `fmi2::snapshot`), for code written against them.
+//! (`fmi2::instance`, `fmi2::state`, `fmi2::serialized`), for code written against them.
 
 #[allow(unsafe_code)]
 mod ffi;
 
 pub use crate::instance;
-pub use crate::instance::{snapshot, state};
+pub use crate::instance::{serialized, state};

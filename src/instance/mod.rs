@@ -1,7 +1,7 @@
 //! The instance core shared by the FMI 2.0 and FMI 3.0 skins (`src/fmi2/`, `src/fmi3/`):
 //! one FMU instance in safe Rust, without a single pointer — the value store
 //! ([`values`]), the parameter checks, the state machine ([`state`]), step splitting and FMU
-//! state capture and serialisation ([`snapshot`]). Its messages name the FMI 2.0 functions;
+//! state capture and serialisation ([`serialized`]). Its messages name the FMI 2.0 functions;
 //! the FMI 3.0 skin renames them (`fmi3::names`), as it maps value references and types.
 //!
 //! Each skin turns each C call into one call of a method here. Every method begins with
@@ -10,14 +10,14 @@
 //! the error state, `Fatal` in the fatal state.
 
 pub mod preview_file;
-pub mod snapshot;
+pub mod serialized;
 pub mod state;
 pub mod values;
 
 use crate::pipeline::{Inputs, Outputs, Pipeline};
 use crate::variables::{self as vars, Causality, Kind, LOG_CATEGORIES, Slot, Variability};
 use nalgebra::Vector3;
-use snapshot::SavedState;
+use serialized::SavedState;
 use state::{Call, ModelState, allowed};
 use std::collections::BTreeMap;
 use std::ffi::CString;
@@ -1076,7 +1076,7 @@ impl Instance {
     fn encoded(&mut self, fname: &str, id: usize) -> Result<Vec<u8>, Status> {
         self.begin(Call::SetFmuState, fname)?;
         match self.states.get_mut(&id) {
-            Some(b) => Ok(snapshot::encode(b)),
+            Some(b) => Ok(serialized::encode(b)),
             None => Err(self.unknown_state(fname, id)),
         }
     }
@@ -1111,12 +1111,12 @@ impl Instance {
     }
 
     /// `fmi2DeSerializeFMUstate`: checks `bytes` and makes them a state of this instance (see
-    /// `snapshot` for the format and the checks). `prev` is `*FMUstate` on entry: a state of
+    /// `serialized` for the format and the checks). `prev` is `*FMUstate` on entry: a state of
     /// this instance is overwritten in place (as fmi2GetFMUstate does; FMI 2.0 leaves it
     /// open), anything else is ignored and a new state made.
     pub fn deserialize_fmu_state(&mut self, prev: usize, bytes: &[u8]) -> Result<usize, Status> {
         self.begin(Call::SetFmuState, "fmi2DeSerializeFMUstate")?;
-        match snapshot::decode(bytes) {
+        match serialized::decode(bytes) {
             Ok(s) => match self.states.get_mut(&prev) {
                 Some(b) => {
                     **b = s;

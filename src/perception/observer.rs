@@ -626,10 +626,10 @@ fn canal_output(d: &Discrete<3, 1, 1>, x: &Matrix3<f64>, omega: &V3) -> V3 {
     (d.c * x).transpose() + omega * d.d[0]
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+/// FMU-state serialisation: the dynamic state of the block (see `crate::state_visit`).
 mod state_visit {
     use super::{Internal, Observer, Perception};
-    use crate::snapshot::{StateVisitor, VisitState};
+    use crate::state_visit::{StateVisitor, VisitState};
 
     impl VisitState for Perception {
         fn visit_state(&mut self, v: &mut dyn StateVisitor) {

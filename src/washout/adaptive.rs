@@ -720,10 +720,10 @@ fn kinematics(trig: &EulerTrig, f: &[f64; 3], w: &[f64; 3]) -> ([f64; 3], [f64; 
     (f_i, rates)
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+/// FMU-state serialisation: the dynamic state of the block (see `crate::state_visit`).
 mod state_visit {
     use super::Adaptive;
-    use crate::snapshot::{StateVisitor, VisitState};
+    use crate::state_visit::{StateVisitor, VisitState};
 
     /// The dynamic state: the 32 states (motion, adaptive parameters, sensitivities) and the
     /// last demand (the parameters follow from the FMU's parameter values).

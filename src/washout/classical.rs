@@ -593,10 +593,10 @@ impl Classical {
     }
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+/// FMU-state serialisation: the dynamic state of the block (see `crate::state_visit`).
 mod state_visit {
     use super::Classical;
-    use crate::snapshot::{StateVisitor, VisitState};
+    use crate::state_visit::{StateVisitor, VisitState};
 
     /// The dynamic state: the filter states, the rate-limited tilt and the last demand (the
     /// coefficients and their discretisation follow from the parameters and the step).

@@ -1496,10 +1496,10 @@ impl Mpc {
     }
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+/// FMU-state serialisation: the dynamic state of the block (see `crate::state_visit`).
 mod state_visit {
     use super::{Group, Mpc, Stats};
-    use crate::snapshot::{StateVisitor, VisitState};
+    use crate::state_visit::{StateVisitor, VisitState};
 
     fn slice(xs: &mut [f64], v: &mut dyn StateVisitor) {
         for x in xs {

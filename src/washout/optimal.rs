@@ -781,10 +781,10 @@ fn single_filter(d: &LqDesign) -> StateSpace<SINGLE_N, 1, 1> {
     }
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+/// FMU-state serialisation: the dynamic state of the block (see `crate::state_visit`).
 mod state_visit {
     use super::{Channel, Optimal};
-    use crate::snapshot::{StateVisitor, VisitState};
+    use crate::state_visit::{StateVisitor, VisitState};
 
     /// The dynamic state of a channel: its filter state and output (the discretisation is a
     /// cache for the last step size, recomputed from the design).

@@ -217,7 +217,7 @@ def test_fmpy_validates_both_descriptions(standard):
 
 
 def test_a_serialised_state_carries_the_preview_rows(tmp_path):
-    """The serialised state grows by exactly the preview table (src/instance/snapshot.rs:
+    """The serialised state grows by exactly the preview table (src/instance/serialized.rs:
     columns u32 + their value references u32 each + rows u64 + time and values f64) and the
     path's bytes: the number of docs/fmi/fmu-state.md."""
     scenario = ROOT / "scenarios" / "composite.csv"

@@ -1,6 +1,6 @@
 """FMU state through the packed FMU (docs/fmi-conformance.md §6b D): get, set, free, serialise.
 
-The serialised form (src/instance/snapshot.rs) is: magic `MCueFMUs`, format version (u32, 2),
+The serialised form (src/instance/serialized.rs) is: magic `MCueFMUs`, format version (u32, 2),
 the first 64 bits of the GUID (u64), payload length (u64), payload, CRC-32 of all that (zlib's crc32).
 """
 

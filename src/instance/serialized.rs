@@ -33,7 +33,7 @@
 //! initialisation; carried here so that a state restores without the file), its number of
 //! columns `u32`, their FMI 2.0 value references (`u32` each), its number of rows `u64`, the
 //! times and the values row by row (`f64`); with the pipeline, its dynamic state as
-//! [`crate::snapshot`] visits it (`f64`, `u8` 0/1 for a bool, `u32`).
+//! [`crate::state_visit`] visits it (`f64`, `u8` 0/1 for a bool, `u32`).
 //!
 //! Deserialising checks, in order: the size, magic, version, GUID hash, length and checksum;
 //! then the payload as `fmi2Set*` would check the values (finite and within [min, max] for
@@ -48,7 +48,7 @@ use super::preview_file::Table;
 use super::state::ModelState;
 use super::values::{MAX_STRING_BYTES, Values};
 use crate::pipeline::Pipeline;
-use crate::snapshot::{StateVisitor, VisitState};
+use crate::state_visit::{StateVisitor, VisitState};
 use crate::variables::{
     self as vars, Causality, Kind, N_ARRAY_ELEMENTS, N_BOOLEAN, N_INTEGER, N_REAL, N_STRING, Slot,
 };

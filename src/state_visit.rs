@@ -1,6 +1,6 @@
 //! Visiting the dynamic state of the pipeline's blocks, field by field, in a fixed order.
 //!
-//! FMU state serialisation (`fmi2SerializeFMUstate`, `src/fmi2/snapshot.rs`) stores the
+//! FMU state serialisation (`fmi2SerializeFMUstate`, `src/instance/serialized.rs`) stores the
 //! parameter values and, per block, only what evolves in time: filter states, adaptive
 //! parameters, the last demand. Deserialising rebuilds the blocks from the parameters
 //! (`Pipeline::new`) and then overwrites that dynamic state through the same visit, so a
@@ -11,7 +11,7 @@
 //! step size): rebuilding gives it back bit for bit. Every implementation destructures its
 //! struct naming all fields (`field: _` for those skipped), so a field added later does not
 //! compile until it is visited or knowingly skipped; the FMU-state round-trip tests of
-//! `src/fmi2/snapshot.rs` and `tests/python/test_state.py` check the choice.
+//! `src/instance/serialized.rs` and `tests/python/test_state.py` check the choice.
 //!
 //! This module knows no block: each state type implements [`VisitState`] beside its own
 //! definition (in a `state_visit` module of its file), so the dependencies run one way,
