@@ -3,6 +3,8 @@
 
 // The pipeline, in the order a vehicle sample travels through it.
 pub mod fd301;
+#[allow(unsafe_code)]
+mod ffi;
 pub mod filters;
 pub mod fmi2;
 pub mod fmi3;

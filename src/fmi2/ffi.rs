@@ -1,5 +1,5 @@
-//! The 34 FMI 2.0 common and co-simulation functions, hand-written: the only `unsafe` code
-//! of the crate.
+//! The 34 FMI 2.0 common and co-simulation functions, hand-written: with `src/fmi3/ffi/` and
+//! the helpers both share (`src/ffi.rs`), the only `unsafe` code of the crate.
 //!
 //! Rules, once for all functions:
 //! - **Panics** never cross this boundary: every body runs under `catch_unwind`. A panic is
@@ -18,9 +18,10 @@
 //!   foreign pointers (best effort).
 #![allow(clippy::missing_safety_doc)]
 
+use crate::ffi::{self, InstanceHandle, bytes, null_error, slice, slice_mut, string};
 use crate::instance::state::Call;
 use crate::instance::{Instance, LogFn, Status, StatusKind};
-use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
+use std::ffi::{CString, c_char, c_int, c_uint, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 type Component = *mut c_void;
@@ -49,66 +50,19 @@ struct Handle {
     inst: Instance,
 }
 
+impl InstanceHandle for Handle {
+    const MAGIC: u64 = MAGIC;
+    fn magic(&self) -> u64 {
+        self.magic
+    }
+    fn instance(&mut self) -> &mut Instance {
+        &mut self.inst
+    }
+}
+
 /// The handle behind a component pointer, or `None` for NULL or a foreign pointer.
 unsafe fn handle<'a>(c: Component) -> Option<&'a mut Handle> {
-    let h = c as *mut Handle;
-    if h.is_null() || !(h as usize).is_multiple_of(std::mem::align_of::<Handle>()) {
-        return None;
-    }
-    // SAFETY: non-NULL and aligned; a pointer from fmi2Instantiate points to a live Handle
-    // until fmi2FreeInstance. Anything else is the importer's undefined behaviour; the magic
-    // number makes a stale or foreign pointer likely to be caught.
-    let h = unsafe { &mut *h };
-    (h.magic == MAGIC).then_some(h)
-}
-
-/// A slice from a C array, or `None` if it is NULL with `n > 0`.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: the importer passes an array of n elements (FMI 2.0 §2.1).
-        Some(unsafe { std::slice::from_raw_parts(p, n) })
-    }
-}
-
-/// A mutable slice from a C array, or `None` if it is NULL with `n > 0`.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: as for `slice`, and the importer owns the array exclusively for the call.
-        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-    }
-}
-
-/// A C string as UTF-8, or `None` if NULL or not UTF-8.
-unsafe fn string<'a>(p: *const c_char) -> Option<&'a str> {
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: a non-NULL fmi2String is NUL-terminated (FMI 2.0 §2.1.2).
-    unsafe { CStr::from_ptr(p) }.to_str().ok()
-}
-
-/// The bytes of a C string without its NUL, or `None` if NULL (UTF-8 is checked by the core).
-unsafe fn bytes<'a>(p: *const c_char) -> Option<&'a [u8]> {
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: a non-NULL fmi2String is NUL-terminated (FMI 2.0 §2.1.2).
-    Some(unsafe { CStr::from_ptr(p) }.to_bytes())
-}
-
-fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "panic".into())
+    unsafe { ffi::handle(c) }
 }
 
 /// Runs `body` on the instance behind `c` under the panic boundary.
@@ -117,26 +71,12 @@ unsafe fn with(
     fname: &str,
     body: impl FnOnce(&mut Instance) -> Status,
 ) -> Fmi2Status {
-    let Some(h) = (unsafe { handle(c) }) else {
-        return Status::Error as c_int;
-    };
-    match catch_unwind(AssertUnwindSafe(|| {
-        #[cfg(test)]
-        tests::maybe_panic(&h.inst);
-        body(&mut h.inst)
-    })) {
-        Ok(s) => s as c_int,
-        Err(p) => {
-            let msg = format!(
-                "{fname}: internal error (panic: {}); the instance is unusable",
-                panic_message(&*p)
-            );
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                h.inst.log(Status::Fatal, "logStatusFatal", &msg);
-                h.inst.finish(Status::Fatal);
-            }));
-            Status::Fatal as c_int
-        }
+    unsafe {
+        ffi::with(c, fname, |h: &mut Handle| {
+            #[cfg(test)]
+            tests::maybe_panic(&h.inst);
+            body(&mut h.inst)
+        })
     }
 }
 
@@ -148,13 +88,6 @@ macro_rules! log_call {
             $inst.log(Status::Ok, "logFmiCalls", &msg);
         }
     };
-}
-
-fn null_error(inst: &mut Instance, fname: &str, what: &str) -> Status {
-    let msg = format!("{fname}: {what} is NULL");
-    let s = Status::Error;
-    inst.log(s, "logStatusError", &msg);
-    inst.finish(s)
 }
 
 // ---------------------------------------------------------------------------------------

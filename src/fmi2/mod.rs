@@ -1,7 +1,8 @@
 //! The FMI 2.0 co-simulation boundary: a thin skin over the instance core
 //! ([`crate::instance`]).
 //!
-//! - `ffi` — the 34 exported C functions; with `fmi3/ffi.rs` the only `unsafe` code.
+//! - `ffi` — the 34 exported C functions; with `fmi3/ffi/` and the shared helpers
+//!   (`src/ffi.rs`) the only `unsafe` code.
 //!
 //! The core's modules are also reachable under their former paths here
 //! (`fmi2::instance`, `fmi2::state`, `fmi2::serialized`), for code written against them.

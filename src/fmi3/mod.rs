@@ -1,8 +1,8 @@
 //! The FMI 3.0 co-simulation boundary: a thin skin over the same instance core as FMI 2.0.
 //!
 //! - `ffi` — the exported C functions (all of FMI 3.0; those of model exchange and
-//!   scheduled execution refuse); with `fmi2/ffi.rs` the
-//!   only `unsafe` code of the crate;
+//!   scheduled execution refuse), one file per section; with `fmi2/ffi.rs` and the shared
+//!   helpers (`src/ffi.rs`) the only `unsafe` code of the crate;
 //! - [`names`] — the FMI 3.0 names of the core's messages, and the value-reference mapping.
 //!
 //! What differs from FMI 2.0, and where it is handled (all in the skin):
