@@ -1,5 +1,6 @@
 //! The preview file of `mpc.preview.file` (docs/interface.md#preview): reading and
-//! checking it into a [`Table`], and the table into the `preview::Rows` the pipeline takes.
+//! checking it into a [`Table`], the table into the `preview::Rows` the pipeline takes, and
+//! loading it into the instance at initialisation (with the checks of `mpc.preview.useArray`).
 //!
 //! The format is the one of the scenario files (`scenarios/*.csv`): comma-separated values,
 //! a header line naming the columns, then one line per sample. One column is `time`
@@ -10,10 +11,12 @@
 //! accepted; quoting is not (no name or number needs it). Every error names the line (and
 //! column) and is never a panic.
 
-use super::Values;
+use super::{Instance, Status, Values};
+use crate::pipeline::Pipeline;
 use crate::preview::Rows;
 use crate::variables::{self as vars, Causality, Slot};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The largest preview file read (bytes): 64 MiB, a day at 100 Hz of all the vehicle inputs
 /// — anything larger is a mistake (the wrong file), not a preview.
@@ -214,12 +217,74 @@ impl Table {
             for (j, &vr) in self.columns.iter().enumerate() {
                 v.real[vr as usize] = self.data[k * n + j];
             }
-            inputs.push(super::inputs_of(&v));
+            inputs.push(super::outputs::inputs_of(&v));
         }
         Rows {
             time: self.time.clone(),
             inputs,
         }
+    }
+}
+
+/// Preview loading at initialisation, beside the parser it uses.
+impl Instance {
+    /// The preview parameters at initialisation (docs/interface.md#preview): reads
+    /// `mpc.preview.file` into the pipeline, or checks that `mpc.preview.useArray` can be
+    /// honoured. `Ok(Some(warning))` when they are set but the algorithm does not use them;
+    /// `Err` names the parameter and why.
+    pub(super) fn load_preview(&mut self, p: &mut Pipeline) -> Result<Option<String>, String> {
+        use crate::params::ParamSource;
+        use vars::names::{MPC_PREVIEW_FILE as FILE, MPC_PREVIEW_USE_ARRAY as USE_ARRAY};
+        self.preview = None;
+        let file = self.values.string[vars::string::MPC_PREVIEW_FILE as usize].clone();
+        let use_array = self.values.boolean[vars::boolean::MPC_PREVIEW_USE_ARRAY as usize];
+        if use_array && !self.fmi3 {
+            return Err(format!(
+                "{USE_ARRAY} = true refused: the array input mpc.preview.vehicle exists in FMI 3.0 only (in FMI 2.0, give the preview as {FILE})"
+            ));
+        }
+        if use_array && !file.is_empty() {
+            return Err(format!(
+                "{USE_ARRAY} = true and {FILE} = {file:?} refused: give the preview one way, the array input or the file"
+            ));
+        }
+        if self.values.integer(vars::names::ALGORITHM) != vars::enums::algorithm::MPC {
+            return Ok(if use_array {
+                Some(format!(
+                    "{USE_ARRAY} is only used by algorithm = mpc; it is ignored"
+                ))
+            } else if !file.is_empty() {
+                Some(format!(
+                    "{FILE} is only used by algorithm = mpc; the file {file:?} is not read"
+                ))
+            } else {
+                None
+            });
+        }
+        if file.is_empty() {
+            return Ok(None);
+        }
+        let at = |e: String| format!("{FILE} = {file:?}: {e}");
+        let path = resolve(&file, self.resources.as_deref()).map_err(at)?;
+        let table = read(&path).map_err(at)?;
+        p.set_preview(&table.rows())
+            .map_err(|e| at(e.to_string()))?;
+        let msg = format!(
+            "preview: {} rows of {} inputs from {}, t = {} .. {} s",
+            table.time.len(),
+            table.columns.len(),
+            path.display(),
+            table.time[0],
+            table.time[table.time.len() - 1]
+        );
+        self.log(Status::Ok, "logEvents", &msg);
+        self.preview = Some(Arc::new(table));
+        Ok(None)
+    }
+
+    /// The preview in force (read from `mpc.preview.file`), if any.
+    pub fn preview(&self) -> Option<&Table> {
+        self.preview.as_deref()
     }
 }
 
@@ -347,5 +412,90 @@ mod tests {
         );
         let e = read(Path::new("/nonexistent/preview.csv")).unwrap_err();
         assert!(e.contains("cannot read /nonexistent/preview.csv"), "{e}");
+    }
+
+    // Loading at initialisation (the instance).
+    use crate::instance::state::ModelState;
+    use crate::instance::tests::*;
+
+    #[test]
+    fn the_preview_file_is_read_at_initialisation_absolute_or_in_the_resources() {
+        let dir = TempDir::new("read");
+        std::fs::write(dir.0.join("p.csv"), PREVIEW).unwrap();
+        let abs = dir.0.join("p.csv").to_string_lossy().into_owned();
+        let mpc = vars::enums::algorithm::MPC;
+        for (file, resources) in [(abs.as_str(), None), ("p.csv", Some(dir.0.clone()))] {
+            let (mut i, log) = with_preview(mpc, file, false, false, resources);
+            assert_eq!(
+                i.exit_initialization_mode(),
+                Status::Ok,
+                "{:?}",
+                log.borrow()
+            );
+            let t = i.preview().unwrap();
+            assert_eq!(t.time, [0.0, 1.0, 2.0]);
+            assert_eq!(t.rows().inputs[1].pitch, 0.05);
+            assert_eq!(i.do_step(0.0, 0.01), Status::Ok);
+        }
+        // Missing: an error naming the parameter and the file.
+        let (mut i, log) = with_preview(mpc, "nope.csv", false, false, Some(dir.0.clone()));
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        let last = log.borrow().last().unwrap().clone();
+        assert!(
+            last.contains(
+                "fmi2ExitInitializationMode: mpc.preview.file = \"nope.csv\": cannot read"
+            ) && last.contains(&dir.0.join("nope.csv").display().to_string()),
+            "{last}"
+        );
+        assert_eq!(i.state(), ModelState::Error);
+        // A relative path without a resources folder.
+        let (mut i, log) = with_preview(mpc, "p.csv", false, false, None);
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        assert!(log.borrow().last().unwrap().contains("absolute path"));
+        // A bad file: the line is named.
+        std::fs::write(
+            dir.0.join("bad.csv"),
+            "time,vehicle.acceleration.x\n0,1\n0,2\n",
+        )
+        .unwrap();
+        let (mut i, log) = with_preview(mpc, "bad.csv", false, false, Some(dir.0.clone()));
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        assert!(
+            log.borrow()
+                .last()
+                .unwrap()
+                .contains("bad.csv: line 3: time 0 does not follow 0")
+        );
+        // Another algorithm: a warning, and the file is not read.
+        let (mut i, log) = with_preview(1, "nope.csv", false, false, Some(dir.0.clone()));
+        assert_eq!(i.exit_initialization_mode(), Status::Warning);
+        assert!(
+            log.borrow()
+                .iter()
+                .any(|m| m.contains("mpc.preview.file is only used by algorithm = mpc"))
+        );
+        assert!(i.preview().is_none());
+        assert_eq!(i.state(), ModelState::StepComplete);
+    }
+
+    #[test]
+    fn use_array_is_refused_in_fmi2_and_with_a_file() {
+        let mpc = vars::enums::algorithm::MPC;
+        let (mut i, log) = with_preview(mpc, "", true, false, None);
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        assert!(log.borrow().last().unwrap().contains(
+            "mpc.preview.useArray = true refused: the array input mpc.preview.vehicle exists in FMI 3.0 only"
+        ));
+        let (mut i, log) = with_preview(mpc, "/x.csv", true, true, None);
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        assert!(
+            log.borrow()
+                .last()
+                .unwrap()
+                .contains("give the preview one way")
+        );
+        let (mut i, _) = with_preview(mpc, "", true, true, None);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        assert_eq!(i.do_step(0.0, 0.01), Status::Ok);
     }
 }
