@@ -446,10 +446,10 @@ fn perceive(o: &mut Outputs, vehicle: &Observer, simulator: &Observer) {
     o.error_vor = (s.vor - v.vor).norm();
 }
 
-/// FMU-state serialisation: the dynamic state of the block (see `crate::snapshot`).
+/// FMU-state serialisation: the dynamic state of the block (see `crate::state_visit`).
 mod state_visit {
     use super::{Outputs, Pipeline, perceive};
-    use crate::snapshot::{StateVisitor, VisitState};
+    use crate::state_visit::{StateVisitor, VisitState};
     use crate::variables::names;
 
     impl VisitState for Outputs {
@@ -519,7 +519,7 @@ mod state_visit {
     #[cfg(test)]
     mod tests {
         use super::*;
-        use crate::snapshot::test_support::*;
+        use crate::state_visit::test_support::*;
         use nalgebra::Vector3;
 
         #[test]

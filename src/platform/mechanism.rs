@@ -5,7 +5,7 @@
 
 use crate::motion::{PlatformDemand, PlatformMotion};
 use crate::params::{ParamError, ParamSource};
-use crate::snapshot::{StateVisitor, VisitState};
+use crate::state_visit::{StateVisitor, VisitState};
 
 /// What one internal step of a mechanism commanded.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,7 +6,7 @@ use super::mechanism::{Mechanism, Stage};
 use crate::limits::{Envelope, OutputStage};
 use crate::motion::{PlatformDemand, PlatformMotion};
 use crate::params::{ParamError, ParamSource};
-use crate::snapshot::{StateVisitor, VisitState};
+use crate::state_visit::{StateVisitor, VisitState};
 
 /// The box of `platform.limit.*` (module documentation).
 #[derive(Clone, Debug)]

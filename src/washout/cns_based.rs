@@ -9,7 +9,7 @@ use super::adaptive::Adaptive;
 use super::{Commanded, StepContext, Washout};
 use crate::motion::{PlatformDemand, VehicleMotion};
 use crate::params::{ParamError, ParamSource};
-use crate::snapshot::{StateVisitor, VisitState};
+use crate::state_visit::{StateVisitor, VisitState};
 
 /// The adaptive washout on the CNS estimate (module documentation).
 #[derive(Clone, Debug)]

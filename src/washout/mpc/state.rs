@@ -1,8 +1,8 @@
-//! FMU-state serialisation: the dynamic state of the mpc (see `crate::snapshot`).
+//! FMU-state serialisation: the dynamic state of the mpc (see `crate::state_visit`).
 
 use super::problem::Group;
 use super::{Mpc, Stats};
-use crate::snapshot::{StateVisitor, VisitState};
+use crate::state_visit::{StateVisitor, VisitState};
 
 fn slice(xs: &mut [f64], v: &mut dyn StateVisitor) {
     for x in xs {
