@@ -2,6 +2,8 @@
 #![deny(unsafe_code)]
 
 // The pipeline, in the order a vehicle sample travels through it.
+#[allow(unsafe_code)]
+mod ffi;
 pub mod filters;
 pub mod fmi2;
 pub mod fmi3;
@@ -15,7 +17,7 @@ pub mod perception;
 pub mod pipeline;
 pub mod platform;
 pub mod preview;
-pub mod snapshot;
+pub mod state_visit;
 pub mod variables;
 pub mod vehicle;
 pub mod washout;
