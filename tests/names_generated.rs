@@ -3,25 +3,14 @@
 //! renamed variable fails to compile instead of failing at run time.
 //!
 //! The test reads every name of `modelDescription/variables/*.xml` (and the generated Integer
-//! aliases), then scans every string literal outside `#[cfg(test)]` items (and the
-//! files of `#[cfg(test)] mod x;`) and fails, listing
-//! file:line, on a literal that is a variable name, a dotted prefix of one with two segments or
-//! more (`"optimal.pitch"`), starts with a dotted prefix followed by `.` or `{`
+//! aliases), then scans every string literal outside `#[cfg(test)]` items (and the files of
+//! `#[cfg(test)] mod x;`) and fails, listing file:line, on a literal that is a variable name, a
+//! dotted prefix of one with two segments or more (`"optimal.pitch"`), starts with a dotted prefix followed by `.` or `{`
 //! (`"platform.limit.{axis}"`), or is a format template whose fixed segments match a name
-//! (`"{prefix}.canal.{s}"`); and on a use of the old flat constants
-//! (`names::VEHICLE_ACCELERATION_X`, where the modules give `names::vehicle::acceleration::X`).
+//! (`"{prefix}.canal.{s}"`).
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
-
-/// Files whose names are not converted yet (hand-written, or the flat constants), each being restructured elsewhere at the moment
-/// (path prefixes relative to the repository). The integrator removes an entry when its
-/// file is converted; the list must be empty before issue 19 closes.
-const NOT_YET_CONVERTED: &[&str] = &[
-    // The instance and the FMI 3.0 skin (flat constants): being split.
-    "src/instance/",
-    "src/fmi3/",
-];
 
 fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -221,29 +210,6 @@ fn matches(pieces: &[Option<&str>], segs: &[&str]) -> bool {
     }
 }
 
-/// The flat constant of a dotted name, as modeldesc wrote it: `vehicle.angularVelocity.x` →
-/// `VEHICLE_ANGULAR_VELOCITY_X`.
-fn const_name(name: &str) -> String {
-    let mut out = String::new();
-    let mut prev_lower = false;
-    for c in name.chars() {
-        if c == '.' {
-            out.push('_');
-            prev_lower = false;
-        } else if c.is_ascii_uppercase() {
-            if prev_lower {
-                out.push('_');
-            }
-            out.push(c);
-            prev_lower = false;
-        } else {
-            out.push(c.to_ascii_uppercase());
-            prev_lower = c.is_ascii_lowercase() || c.is_ascii_digit();
-        }
-    }
-    out
-}
-
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     for e in std::fs::read_dir(dir).unwrap() {
         let p = e.unwrap().path();
@@ -289,7 +255,7 @@ fn test_files(files: &[PathBuf]) -> BTreeSet<PathBuf> {
     out
 }
 
-fn findings(skip_listed: bool) -> Vec<String> {
+fn findings() -> Vec<String> {
     let names = variable_names();
     let mut prefixes = BTreeSet::new();
     for n in &names {
@@ -299,11 +265,6 @@ fn findings(skip_listed: bool) -> Vec<String> {
             }
         }
     }
-    let flat: BTreeSet<String> = names
-        .iter()
-        .filter(|n| n.contains('.'))
-        .map(|n| const_name(n))
-        .collect();
     let mut files = Vec::new();
     rust_files(&repo().join("src"), &mut files);
     rust_files(&repo().join("tools/src"), &mut files);
@@ -316,26 +277,10 @@ fn findings(skip_listed: bool) -> Vec<String> {
             .unwrap()
             .to_string_lossy()
             .replace('\\', "/");
-        if skip_listed && NOT_YET_CONVERTED.iter().any(|p| rel.starts_with(p)) {
-            continue;
-        }
         let text = std::fs::read_to_string(&f).unwrap();
         for (line, lit) in literals(&text) {
             if hand_written(&lit, &names, &prefixes) {
                 found.push(format!("{rel}:{line}: \"{lit}\""));
-            }
-        }
-        // The flat constants (`names::VEHICLE_ACCELERATION_X`) are the old style, kept only
-        // for the files not yet converted.
-        for (k, l) in text.lines().enumerate() {
-            for piece in l.split("names::").skip(1) {
-                let id: String = piece
-                    .chars()
-                    .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
-                    .collect();
-                if flat.contains(&id) {
-                    found.push(format!("{rel}:{}: names::{id}", k + 1));
-                }
             }
         }
     }
@@ -344,7 +289,7 @@ fn findings(skip_listed: bool) -> Vec<String> {
 
 #[test]
 fn no_variable_name_is_written_by_hand_in_production_code() {
-    let found = findings(true);
+    let found = findings();
     assert!(
         found.is_empty(),
         "hand-written variable names (use crate::variables::names):\n{}",
@@ -396,16 +341,4 @@ fn test_modules_in_their_own_files_are_test_code() {
     assert!(tests.contains(&mpc.join("tests.rs")), "{tests:?}");
     assert!(tests.contains(&mpc.join("explore.rs")), "{tests:?}");
     assert!(!tests.contains(&mpc.join("rows.rs")), "{tests:?}");
-}
-
-#[test]
-fn the_not_yet_converted_files_exist_and_still_hold_names() {
-    // An entry whose files hold no hand-written name any more is stale: remove it.
-    let all = findings(false);
-    for p in NOT_YET_CONVERTED {
-        assert!(
-            all.iter().any(|f| f.starts_with(p)),
-            "{p} holds no hand-written name nor flat constant: remove it from NOT_YET_CONVERTED"
-        );
-    }
 }

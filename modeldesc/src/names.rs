@@ -334,20 +334,6 @@ pub fn rust(d: &Description) -> String {
     );
     let _ = writeln!(r, "pub mod names {{");
     emit(&mut r, &root, &shared, 1);
-    // Transitional: the flat constants (`names::VEHICLE_ACCELERATION_X`) of the files not yet
-    // converted to the modules; a top-level name is the same constant in both.
-    let _ = writeln!(
-        r,
-        "    // The flat constants of the code not yet converted to the modules above."
-    );
-    for v in d.variables.iter().filter(|v| v.name.contains('.')) {
-        let _ = writeln!(
-            r,
-            "    #[doc(hidden)]\n    pub const {}: &str = {:?};",
-            const_name(&v.name),
-            v.name
-        );
-    }
     let _ = writeln!(r, "}}");
     r
 }

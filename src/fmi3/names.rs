@@ -123,7 +123,7 @@ mod tests {
     fn value_references_are_declaration_indices_typed_by_function() {
         let i = VARIABLES
             .iter()
-            .position(|v| v.name == names::VEHICLE_ACCELERATION_X)
+            .position(|v| v.name == names::vehicle::acceleration::X)
             .unwrap();
         let v = variable(Fmi3Type::Float64, i as u32).unwrap();
         assert_eq!(v.vr, real::VEHICLE_ACCELERATION_X);

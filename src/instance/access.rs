@@ -479,7 +479,7 @@ mod tests {
     fn the_array_is_set_and_read_whole_and_non_finite_elements_are_refused() {
         let (log, f) = logged();
         let mut i = Instance::new("a", true, vars::GUID, false, f).unwrap();
-        let v = vars::lookup(vars::names::MPC_PREVIEW_VEHICLE).unwrap();
+        let v = vars::lookup(vars::names::mpc::preview::VEHICLE).unwrap();
         let n = v.elements();
         let x: Vec<f64> = (0..n).map(|k| k as f64 * 0.01).collect();
         assert_eq!(i.set_array(v, &x), Status::Ok);

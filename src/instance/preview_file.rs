@@ -234,7 +234,7 @@ impl Instance {
     /// `Err` names the parameter and why.
     pub(super) fn load_preview(&mut self, p: &mut Pipeline) -> Result<Option<String>, String> {
         use crate::params::ParamSource;
-        use vars::names::{MPC_PREVIEW_FILE as FILE, MPC_PREVIEW_USE_ARRAY as USE_ARRAY};
+        use vars::names::mpc::preview::{FILE, USE_ARRAY};
         self.preview = None;
         let file = self.values.string[vars::string::MPC_PREVIEW_FILE as usize].clone();
         let use_array = self.values.boolean[vars::boolean::MPC_PREVIEW_USE_ARRAY as usize];

@@ -185,7 +185,7 @@ pub(crate) mod tests {
         unsafe {
             assert_eq!(fmi3_enter_initialization_mode(c, 0, 0.0, 0.0, 1, 1.0), 0);
             assert_eq!(fmi3_exit_initialization_mode(c), 0);
-            let ax = vr3(vars::names::VEHICLE_ACCELERATION_X);
+            let ax = vr3(vars::names::vehicle::acceleration::X);
             assert_eq!(fmi3_set_float64(c, &ax, 1, &2.0, 1), 0);
             let (mut e, mut term, mut early, mut last) = (1u8, 1u8, 1u8, -1.0);
             assert_eq!(
@@ -229,8 +229,8 @@ pub(crate) mod tests {
     fn the_preview_array_counts_every_element_and_strings_round_trip() {
         let c = instantiate(c"fmi3-array", GUID);
         unsafe {
-            let a = vr3(vars::names::MPC_PREVIEW_VEHICLE);
-            let ax = vr3(vars::names::VEHICLE_ACCELERATION_X);
+            let a = vr3(vars::names::mpc::preview::VEHICLE);
+            let ax = vr3(vars::names::vehicle::acceleration::X);
             let n = vars::N_ARRAY_ELEMENTS;
             let x: Vec<f64> = (0..n).map(|k| k as f64 - 100.0).collect();
             // nValues = the 408 elements of the array and 1 for the scalar, in order.
@@ -270,7 +270,7 @@ pub(crate) mod tests {
             assert_eq!(&out[..n], &x[..]);
             assert_eq!((out[n], out[n + 1]), (0.0, 3.0));
             // The String parameter through fmi3GetString / fmi3SetString.
-            let s = vr3(vars::names::MPC_PREVIEW_FILE);
+            let s = vr3(vars::names::mpc::preview::FILE);
             let text = c"/tmp/x.csv";
             assert_eq!(fmi3_set_string(c, &s, 1, &text.as_ptr(), 1), 0);
             let mut p: *const c_char = std::ptr::null();
@@ -291,7 +291,7 @@ pub(crate) mod tests {
     fn a_non_finite_input_is_refused_with_a_warning_naming_the_fmi3_function() {
         let c = instantiate(c"fmi3-nan", GUID);
         unsafe {
-            let ax = vr3(vars::names::VEHICLE_ACCELERATION_X);
+            let ax = vr3(vars::names::vehicle::acceleration::X);
             // An input keeps its last good value: fmi3Warning.
             assert_eq!(fmi3_set_float64(c, &ax, 1, &f64::NAN, 1), 1);
             fmi3_free_instance(c);
@@ -340,7 +340,7 @@ pub(crate) mod tests {
         let c = instantiate(c"fmi3-config", GUID);
         unsafe {
             assert_eq!(fmi3_enter_configuration_mode(c), 0);
-            let t = vr3(vars::names::TILT_RATE_LIMIT);
+            let t = vr3(vars::names::tilt::RATE_LIMIT);
             assert_eq!(fmi3_set_float64(c, &t, 1, &0.1, 1), 0);
             assert_eq!(fmi3_enter_initialization_mode(c, 0, 0.0, 0.0, 0, 0.0), 3);
             fmi3_free_instance(c);
@@ -363,7 +363,7 @@ pub(crate) mod tests {
             let mut n = 7usize;
             assert_eq!(fmi3_get_number_of_variable_dependencies(c, out, &mut n), 0);
             assert_eq!(n, 0);
-            let input = vr3(vars::names::VEHICLE_ACCELERATION_X);
+            let input = vr3(vars::names::vehicle::acceleration::X);
             assert_eq!(
                 fmi3_get_number_of_variable_dependencies(c, input, &mut n),
                 3
