@@ -16,6 +16,8 @@ pub mod pipeline;
 pub mod platform;
 pub mod preview;
 pub mod snapshot;
+#[cfg(test)]
+pub(crate) mod test_support;
 pub mod variables;
 pub mod vehicle;
 pub mod washout;

@@ -482,6 +482,7 @@ mod state_visit {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_support::Rng;
 
     fn env(l: f64, v: f64, a: f64) -> Envelope {
         Envelope {
@@ -510,17 +511,6 @@ mod tests {
             position: Vector3::new(p, 0.0, 0.0),
             velocity: Vector3::new(v, 0.0, 0.0),
             ..Default::default()
-        }
-    }
-
-    /// A tiny deterministic PRNG (xorshift64*) for property tests without a dependency.
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
         }
     }
 

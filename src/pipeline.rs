@@ -541,8 +541,8 @@ mod state_visit {
 mod preview_tests {
     use super::*;
     use crate::frames::GRAVITY;
-    use crate::params::test_support::Defaults;
     use crate::preview::{ARRAY_COLUMNS, ARRAY_LEN, ARRAY_ROWS};
+    use crate::test_support::Defaults;
     use std::alloc::{GlobalAlloc, Layout, System};
     use std::cell::Cell;
 
@@ -912,7 +912,7 @@ mod preview_tests {
 mod preview_measure {
     use super::*;
     use crate::frames::GRAVITY;
-    use crate::params::test_support::Defaults;
+    use crate::test_support::Defaults;
 
     fn read(path: &std::path::Path) -> Rows {
         let text = std::fs::read_to_string(path).unwrap();

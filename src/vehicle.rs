@@ -458,7 +458,7 @@ impl VisitState for Converter {
 mod tests {
     use super::*;
     use crate::frames::{Frame, body_to_inertial};
-    use crate::params::test_support::Defaults;
+    use crate::test_support::Defaults;
 
     const H: f64 = 1e-3;
 

@@ -13,31 +13,18 @@
 //! The histories come from a seeded PRNG (xorshift64*), so a failure names its case and
 //! reproduces. `ENVELOPE_CASES=n` runs n histories per configuration instead of the default.
 
+#[path = "../src/test_support/rng.rs"]
+mod rng;
 use motion_cueing::fmi2::instance::Values;
 use motion_cueing::motion::PlatformMotion;
 use motion_cueing::pipeline::{Inputs, Outputs, Pipeline};
 use motion_cueing::variables::enums::algorithm;
 use motion_cueing::variables::{self as vars, Causality, Kind, Slot, Variability};
 use nalgebra::Vector3;
+use rng::Rng;
 
 const AXES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 const FD301_AXES: [usize; 3] = [2, 3, 4];
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn sign(&mut self) -> f64 {
-        if self.next() < 0.5 { -1.0 } else { 1.0 }
-    }
-}
 
 /// The value of every item of the `algorithm` enumeration, from the generated variable table.
 fn algorithms() -> impl Iterator<Item = i32> {
@@ -175,23 +162,23 @@ fn change(v: &mut Values, rng: &mut Rng, tun: &[&'static vars::Variable]) {
                 continue;
             }
             if rng.next() < 0.5 {
-                set(v, &format!("{prefix}.limit.{axis}"), rng.range(0.02, 2.0));
+                set(v, &format!("{prefix}.limit.{axis}"), rng.uniform(0.02, 2.0));
                 set(
                     v,
                     &format!("{prefix}.limit.velocity.{axis}"),
-                    rng.range(0.02, 2.0),
+                    rng.uniform(0.02, 2.0),
                 );
                 set(
                     v,
                     &format!("{prefix}.limit.acceleration.{axis}"),
-                    rng.range(0.2, 20.0),
+                    rng.uniform(0.2, 20.0),
                 );
             }
         }
     }
     if rng.next() < 0.3 {
-        set(v, "platform.softZone", rng.range(0.01, 0.99));
-        set(v, "platform.trackingBandwidth", rng.range(0.1, 20.0));
+        set(v, "platform.softZone", rng.uniform(0.01, 0.99));
+        set(v, "platform.trackingBandwidth", rng.uniform(0.1, 20.0));
     }
     for _ in 0..3 {
         let var = tun[(rng.next() * tun.len() as f64) as usize % tun.len()];
@@ -200,9 +187,9 @@ fn change(v: &mut Values, rng: &mut Rng, tun: &[&'static vars::Variable]) {
         }
         let x = v.real[var.vr as usize];
         let y = if x == 0.0 {
-            rng.range(0.0, 1.0)
+            rng.uniform(0.0, 1.0)
         } else {
-            x * 3f64.powf(rng.range(-1.0, 1.0))
+            x * 3f64.powf(rng.uniform(-1.0, 1.0))
         };
         v.real[var.vr as usize] = y.clamp(var.min, var.max);
     }
@@ -246,7 +233,7 @@ fn run(case: &Case) -> usize {
     let mut recoveries = 0;
     let mut u = Inputs::default();
     let mut t = 0.0;
-    let (mut sweep_phase, sweep_rate) = (0.0, rng.range(0.5, 2.0));
+    let (mut sweep_phase, sweep_rate) = (0.0, rng.uniform(0.5, 2.0));
     // Parameter changes per second: none, occasional or frequent.
     let change_rate = [0.0, 0.5, 3.0][(rng.next() * 3.0) as usize % 3];
     while t < case.duration {
@@ -265,8 +252,8 @@ fn run(case: &Case) -> usize {
                     match k {
                         0..=2 => u.acceleration[k] = rng.sign() * 50.0 * amp,
                         3..=5 => u.angular_velocity[k - 3] = rng.sign() * 5.0 * amp,
-                        6 => u.roll = rng.range(-1.0, 1.0),
-                        _ => u.pitch = rng.range(-1.0, 1.0),
+                        6 => u.roll = rng.uniform(-1.0, 1.0),
+                        _ => u.pitch = rng.uniform(-1.0, 1.0),
                     }
                 }
             }
@@ -281,8 +268,8 @@ fn run(case: &Case) -> usize {
             }
             History::Noise => {
                 for k in 0..3 {
-                    u.acceleration[k] = rng.range(-50.0, 50.0);
-                    u.angular_velocity[k] = rng.range(-5.0, 5.0);
+                    u.acceleration[k] = rng.uniform(-50.0, 50.0);
+                    u.angular_velocity[k] = rng.uniform(-5.0, 5.0);
                 }
             }
             History::Sustained => {
@@ -632,7 +619,7 @@ fn refused_inputs_leave_every_output_finite_for_every_algorithm() {
                     0 => f64::NAN,
                     1 => f64::INFINITY,
                     2 => -1e300,
-                    _ => rng.range(0.9 * v.min, 0.9 * v.max),
+                    _ => rng.uniform(0.9 * v.min, 0.9 * v.max),
                 };
                 let s = i.set_real(&[v.vr], &[x]);
                 if k % 5 < 3 {

@@ -689,7 +689,8 @@ mod state_visit {
 mod tests {
     use super::*;
     use crate::frames::specific_force_at_rest;
-    use crate::params::test_support::Defaults;
+    use crate::test_support::Defaults;
+    use crate::test_support::Rng;
 
     const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -914,18 +915,6 @@ mod tests {
             "{last:?}"
         );
         assert!(last.tilt_pitch.abs() < 1e-9);
-    }
-
-    /// xorshift64*, for reproducible random inputs without a dependency.
-    struct Rng(u64);
-    impl Rng {
-        fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let u = (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64;
-            lo + (hi - lo) * u
-        }
     }
 
     #[test]

@@ -84,7 +84,7 @@ mod tests {
         GRAVITY, body_to_inertial, euler_rates_to_body_rates, specific_force_at_rest,
     };
     use crate::math;
-    use crate::params::test_support::Defaults;
+    use crate::test_support::Defaults;
 
     fn at_rest(attitude: Vector3<f64>) -> PlatformMotion {
         PlatformMotion {

@@ -139,7 +139,7 @@ mod tests {
     use super::*;
     use crate::limits::OutputStage;
     use crate::math;
-    use crate::params::test_support::Defaults;
+    use crate::test_support::Defaults;
 
     #[test]
     fn defaults_are_table_1_and_the_proposal_of_section_7() {

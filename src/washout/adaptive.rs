@@ -762,24 +762,15 @@ mod state_visit {
 mod tests {
     use super::*;
     use crate::frames::{GRAVITY, body_rates_to_euler_rates, body_to_inertial};
-    use crate::params::test_support::Defaults;
+    use crate::test_support::Defaults;
+    use crate::test_support::Rng;
 
     const DEG: f64 = std::f64::consts::PI / 180.0;
 
     /// [P]'s values (presets/paper.ssv) of the parameters whose defaults were tuned for the
     /// default envelope (docs/assessment.md): the tests below check [P]'s design.
     fn paper() -> Defaults {
-        Defaults::new()
-            .with("adaptive.x.initial.lambda", 1.0)
-            .with("adaptive.y.initial.lambda", 1.0)
-            .with("adaptive.x.initial.gamma", 2.0)
-            .with("adaptive.y.initial.gamma", 2.0)
-            .with("adaptive.z.initial.lambda", 1.0)
-            .with("adaptive.yaw.initial.delta", 1.0)
-            .with("adaptive.x.e", 1.0)
-            .with("adaptive.y.e", 1.0)
-            .with("adaptive.x.rho", 1.0)
-            .with("adaptive.y.rho", 1.0)
+        Defaults::paper()
     }
 
     /// One scalar of a demand.
@@ -949,7 +940,9 @@ mod tests {
     /// [P]'s coupling it reaches −0.81 m, Table 5), the tilt is that of the coupled run.
     #[test]
     fn the_tilt_does_not_drive_heave_by_default() {
-        let r = step4(&paper().with(names::tilt::RATE_LIMIT, 100.0), 1e-3);
+        // The paper's values (its preset couples the tilt into heave) with the default coupling.
+        let uncoupled = paper().with("adaptive.z.tiltCoupling", 0.0);
+        let r = step4(&uncoupled.with(names::tilt::RATE_LIMIT, 100.0), 1e-3);
         let heave = r.max(|d| d.position.z.abs());
         assert!(heave < 1e-9, "heave {heave}");
         let coupled = step4(&open(), 1e-3);
@@ -1109,32 +1102,6 @@ mod tests {
         }
     }
 
-    /// SplitMix64: a seeded, dependency-free PRNG for the property test.
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^ (z >> 31)
-        }
-        /// Uniform in [lo, hi).
-        fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-            lo + (hi - lo) * (self.next() >> 11) as f64 / (1u64 << 53) as f64
-        }
-        fn vec(&mut self, m: f64) -> Vector3<f64> {
-            Vector3::new(
-                self.uniform(-m, m),
-                self.uniform(-m, m),
-                self.uniform(-m, m),
-            )
-        }
-        fn pick(&mut self, n: u64) -> u64 {
-            self.next() % n
-        }
-    }
-
     /// Drives random violent inputs through the algorithm for `t_total` simulated seconds
     /// and checks, after every step, the bounds of every adaptive parameter and attitude and
     /// the finiteness of every state and output. Returns (γ range, λ range, max |state|).
@@ -1165,7 +1132,7 @@ mod tests {
             } else {
                 rest().specific_force
             };
-            let (f0, w0) = (rng.vec(50.0), rng.vec(5.0));
+            let (f0, w0) = (Vector3::from(rng.vec3(50.0)), Vector3::from(rng.vec3(5.0)));
             let n = ((dur / dt).ceil() as usize).max(1);
             for _ in 0..n {
                 let u = match kind {
@@ -1174,12 +1141,12 @@ mod tests {
                         angular_velocity: w0,
                     },
                     1 => VehicleMotion {
-                        specific_force: gravity + rng.vec(50.0),
-                        angular_velocity: rng.vec(5.0),
+                        specific_force: gravity + Vector3::from(rng.vec3(50.0)),
+                        angular_velocity: Vector3::from(rng.vec3(5.0)),
                     },
                     2 => VehicleMotion {
                         specific_force: f0,
-                        angular_velocity: rng.vec(5.0),
+                        angular_velocity: Vector3::from(rng.vec3(5.0)),
                     },
                     3 => rest(),
                     _ => {
@@ -1286,8 +1253,8 @@ mod tests {
                 0.0,
             );
             let u = VehicleMotion {
-                specific_force: f_hat + rng.vec(0.05),
-                angular_velocity: w_hat + rng.vec(0.002),
+                specific_force: f_hat + Vector3::from(rng.vec3(0.05)),
+                angular_velocity: w_hat + Vector3::from(rng.vec3(0.002)),
             };
             let d = a.step(&u, dt);
             assert!(

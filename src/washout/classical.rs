@@ -618,7 +618,7 @@ mod state_visit {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::test_support::Defaults;
+    use crate::test_support::Defaults;
 
     const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -633,27 +633,7 @@ mod tests {
     /// ω = 1 rad/s, no third-order term, no envelope fit, heave driven by the tilted specific
     /// force (the same as `PAPER` of tools/scenarios.py).
     fn paper() -> Defaults {
-        let mut d = Defaults::new();
-        for a in ["x", "y", "z"] {
-            d = d.with(&format!("classical.scaling.specificForce.{a}.gain"), 1.0);
-        }
-        for a in ["x", "y"] {
-            d = d.with(
-                &format!("classical.scaling.specificForce.{a}.limit"),
-                1000.0,
-            );
-        }
-        for a in ["roll", "pitch", "yaw"] {
-            d = d.with(&format!("classical.scaling.angularRate.{a}.gain"), 1.0);
-        }
-        d.with("classical.translation.zeta", 0.75)
-            .with("classical.translation.omega", 1.0)
-            .with("classical.translation.thirdOrder", 0.0)
-            .with("classical.tilt.zeta", 0.75)
-            .with("classical.tilt.omega", 1.0)
-            .with("classical.rotation.omega", 1.0)
-            .with("classical.fitToEnvelope", 0.0)
-            .with("classical.heave.tiltCoupling", 1.0)
+        Defaults::paper()
     }
 
     fn input(f: [f64; 3], w: [f64; 3]) -> VehicleMotion {

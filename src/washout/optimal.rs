@@ -859,7 +859,7 @@ mod state_visit {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::test_support::Defaults;
+    use crate::test_support::Defaults;
     use std::collections::HashMap;
 
     const DEG: f64 = 180.0 / std::f64::consts::PI;

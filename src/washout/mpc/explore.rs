@@ -2,7 +2,7 @@
 
 use super::*;
 use crate::math;
-use crate::params::test_support::Defaults;
+use crate::test_support::Defaults;
 
 /// A measurement, not a test (ignored; docs/performance.md quotes it): time per step and the
 /// share of capped and fallen-back solves on the benchmark's moving input (`MPC_ADV=1`: ×8),

@@ -4,7 +4,8 @@
 
 use super::*;
 use crate::math;
-use crate::params::test_support::Defaults;
+use crate::test_support::Defaults;
+use crate::test_support::Rng;
 use crate::washout::qp::LinearMap;
 use nalgebra::{DMatrix, SVector};
 use std::collections::HashMap;
@@ -27,17 +28,6 @@ fn step4(m: &mut Mpc, t_end: f64) -> Vec<PlatformDemand> {
             m.step(&input([fx, 0.0, -GRAVITY], [0.0; 3]), 1e-3)
         })
         .collect()
-}
-
-/// A small deterministic generator (xorshift) for the adversarial inputs.
-struct Rng(u64);
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 #[test]
