@@ -49,7 +49,7 @@ use super::mechanism::{Mechanism, Report, Stage};
 use crate::limits::{Envelope, OutputStage};
 use crate::motion::{PlatformDemand, PlatformMotion};
 use crate::params::{ParamError, ParamSource, non_negative};
-use crate::snapshot::{StateVisitor, VisitState};
+use crate::state_visit::{StateVisitor, VisitState};
 use crate::variables::names::fd301::limit;
 use nalgebra::Vector3;
 

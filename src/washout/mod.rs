@@ -30,7 +30,7 @@ use crate::motion::{PlatformDemand, PlatformMotion, VehicleMotion};
 use crate::params::{ParamError, ParamSource};
 use crate::perception::observer::Observer;
 use crate::preview::Table;
-use crate::snapshot::VisitState;
+use crate::state_visit::VisitState;
 use crate::variables::enums::algorithm;
 use crate::variables::names;
 
