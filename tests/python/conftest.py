@@ -39,6 +39,11 @@ def pytest_configure(config):
         "markers",
         "fmi2_only: the test is specific to FMI 2.0 (its calls, its description syntax) and runs on the FMI 2.0 FMU only",
     )
+    config.addinivalue_line(
+        "markers",
+        "heavy: a long study (many scenarios or the whole library per run); `cargo xtask test` leaves it out, "
+        "`cargo xtask test --all` (what .ci/run runs) includes it",
+    )
 
 
 #: Test modules whose tools speak FMI 2.0 only: the C runner of tools/assess (fmi2 calls on

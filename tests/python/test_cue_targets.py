@@ -179,6 +179,7 @@ def test_the_default_algorithm_has_no_listed_miss():
     assert not [k for k in SHORT if k[0] == DEFAULT_ALGORITHM]
 
 
+@pytest.mark.heavy  # the whole library x 4 algorithms x 3 envelopes: cargo xtask test --all
 @pytest.mark.parametrize("env", ENVELOPES)
 @pytest.mark.parametrize("name", SCENARIOS)
 @pytest.mark.parametrize("alg", ALGORITHMS)

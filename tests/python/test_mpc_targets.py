@@ -70,6 +70,7 @@ def summary(m):
             f"angularFalse {np.degrees(m['angularFalse']):.2f} °/s, limited {100 * m['limitedShare']:.2f} %")
 
 
+@pytest.mark.heavy  # the whole library x 6 columns x 2 envelopes: cargo xtask test --all
 @pytest.mark.parametrize("column", ["mpc", "mpc+preview"])
 @pytest.mark.parametrize("env", ENVELOPES)
 @pytest.mark.parametrize("name", SCENARIOS)
@@ -84,6 +85,7 @@ def mean_error(assessed, column, env):
     return float(np.mean([assessed[(column, n, env)]["perceivedForceRms"] for n in SCENARIOS]))
 
 
+@pytest.mark.heavy  # the whole library x 6 columns x 2 envelopes: cargo xtask test --all
 @pytest.mark.parametrize("env", ENVELOPES)
 def test_with_preview_the_perception_error_falls(assessed, env):
     """The preview is used, and pays: the mean perceived specific-force error over the
@@ -91,6 +93,7 @@ def test_with_preview_the_perception_error_falls(assessed, env):
     assert mean_error(assessed, "mpc+preview", env) < mean_error(assessed, "mpc", env)
 
 
+@pytest.mark.heavy  # the whole library x 6 columns x 2 envelopes: cargo xtask test --all
 @pytest.mark.parametrize("env", ENVELOPES)
 def test_mpc_has_the_lowest_perception_error_of_the_algorithms_meeting_the_targets(assessed, env):
     """Among the columns whose every run on this envelope meets the false-cue targets, mpc has
@@ -106,6 +109,7 @@ def test_mpc_has_the_lowest_perception_error_of_the_algorithms_meeting_the_targe
     assert min((c for c in mean if c != "mpc+preview"), key=mean.get) == "mpc", mean
 
 
+@pytest.mark.heavy  # the whole library x 6 columns x 2 envelopes: cargo xtask test --all
 @pytest.mark.parametrize("env", ENVELOPES)
 def test_mpc_cues_something(assessed, env):
     """The targets are not met by doing nothing: the cue follows the vehicle (the physical

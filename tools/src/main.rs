@@ -6,7 +6,8 @@
 //! - `fmu`  — release build, exported-symbol and GUID checks, then `target/fmu/MotionCueing.fmu`;
 //! - `examples` — the FMU, the example vehicle FMU and the co-simulations of `examples/`
 //!   (SSP for fmpy, OspSystemStructure.xml for libcosim) into `target/examples/`;
-//! - `test` — fmt, clippy, the Rust tests, the FMU and the examples, then the fmpy suite in `target/venv`;
+//! - `test` — fmt, clippy, the Rust tests, the FMU and the examples, then the fmpy suite in
+//!   `target/venv` (`--all`: with the tests marked `heavy`);
 //! - `demo` — the FMU, then the paper's scenarios through fmpy into `target/demo/`, and the
 //!   committed copy `docs/reproduction.md` (with `docs/figures/`);
 //! - `bench` — the FMU through its C API: time per step of every algorithm, the Python peer,
@@ -87,8 +88,12 @@ pub const TASKS: &[Task] = &[
     },
     Task {
         name: "test",
-        about: "fmt, clippy, the Rust tests, the FMU, then the fmpy suite in target/venv",
-        opts: &[],
+        about: "fmt, clippy, the Rust tests, the FMU, then the fmpy suite in target/venv (one pytest worker per CPU, the heavy studies left out)",
+        opts: &[Opt {
+            name: "--all",
+            metavar: None,
+            help: "the heavy studies too (tests marked `heavy`: what .ci/run runs)",
+        }],
         passthrough: Some("pytest (e.g. `cargo xtask test -- -k alias -x`)"),
         run: test,
     },
@@ -408,26 +413,49 @@ pub(crate) fn venv() -> Result<PathBuf, String> {
     Ok(python)
 }
 
+/// The pytest options of `cargo xtask test`: one worker per CPU (pytest-xdist), each test
+/// file on one worker (module fixtures computed once, module state as in one process), the
+/// ten slowest tests listed at the end.
+const PYTEST_OPTIONS: &[&str] = &["-n", "auto", "--dist", "loadfile", "--durations=10"];
+
+/// The tests `cargo xtask test` leaves out unless `--all` is given (registered in
+/// tests/python/conftest.py).
+const PYTEST_FAST: &[&str] = &["-m", "not heavy"];
+
 fn test(args: &Args) -> Result<(), String> {
     let pytest_args = &args.rest;
-    run(cargo().args(["fmt", "--all", "--check"]))?;
-    run(cargo().args([
-        "clippy",
-        "--workspace",
-        "--all-targets",
-        "--",
-        "-D",
-        "warnings",
-    ]))?;
-    run(cargo().args(["test", "--workspace"]))?;
-    let fmu = fmu::build()?;
-    let examples = examples::build()?;
-    let python = venv()?;
-    run(Command::new(python)
+    // pip downloads and installs while cargo compiles (it prints its own lines meanwhile).
+    let venv = std::thread::spawn(venv);
+    let built = (|| {
+        run(cargo().args(["fmt", "--all", "--check"]))?;
+        run(cargo().args([
+            "clippy",
+            "--workspace",
+            "--all-targets",
+            "--",
+            "-D",
+            "warnings",
+        ]))?;
+        run(cargo().args(["test", "--workspace"]))?;
+        let fmu = fmu::build()?;
+        let examples = examples::build()?;
+        Ok::<_, String>((fmu, examples))
+    })();
+    let venv = venv
+        .join()
+        .map_err(|_| "the venv set-up panicked".to_string())?;
+    let (fmu, examples) = built?;
+    let python = venv?;
+    let mut pytest = Command::new(python);
+    pytest
         .args(["-m", "pytest", "-q", "tests/python"])
+        .args(PYTEST_OPTIONS)
         .env("MOTION_CUEING_FMU", &fmu)
-        .env("MOTION_CUEING_EXAMPLES", &examples)
-        .args(pytest_args))
+        .env("MOTION_CUEING_EXAMPLES", &examples);
+    if !args.flag("--all") {
+        pytest.args(PYTEST_FAST);
+    }
+    run(pytest.args(pytest_args))
 }
 
 /// `cargo xtask test-platforms` (after `cargo xtask setup-cross`): the FMU with every
