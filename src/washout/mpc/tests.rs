@@ -4,40 +4,21 @@
 
 use super::*;
 use crate::math;
-use crate::params::test_support::Defaults;
+use crate::test_support::{self, Defaults, Rng, at_rest, input};
 use crate::washout::qp::LinearMap;
 use nalgebra::{DMatrix, SVector};
 use std::collections::HashMap;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
-fn input(f: [f64; 3], w: [f64; 3]) -> VehicleMotion {
-    VehicleMotion {
-        specific_force: Vector3::from(f),
-        angular_velocity: Vector3::from(w),
-    }
-}
-
 /// step4 (docs/interface.md): f_x = 4 m/s² on [1 s, 21 s), `t_end` s, dt = 1 ms.
 fn step4(m: &mut Mpc, t_end: f64) -> Vec<PlatformDemand> {
     (0..(t_end * 1e3).round() as usize)
         .map(|k| {
             let t = (k as f64 + 0.5) * 1e-3;
-            let fx = if (1.0..21.0).contains(&t) { 4.0 } else { 0.0 };
-            m.step(&input([fx, 0.0, -GRAVITY], [0.0; 3]), 1e-3)
+            m.step(&test_support::step4(t), 1e-3)
         })
         .collect()
-}
-
-/// A small deterministic generator (xorshift) for the adversarial inputs.
-struct Rng(u64);
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 #[test]
@@ -158,7 +139,7 @@ fn check_envelope(m: &Mpc, run: &[PlatformDemand]) -> f64 {
 
 fn adversarial(m: &mut Mpc, seed: u64, seconds: f64) -> Vec<PlatformDemand> {
     let mut rng = Rng(seed);
-    let mut u = input([0.0, 0.0, -GRAVITY], [0.0; 3]);
+    let mut u = at_rest();
     (0..(seconds * 1e3) as usize)
         .map(|k| {
             if k % 700 == 0 {
