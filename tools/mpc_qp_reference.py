@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Clarabel reference solution of one QP of the mpc washout (the golden test).
 
-Reads the problem that the Rust side writes (src/washout/mpc.rs, test `mpc_qp_matches_clarabel`)
+Reads the problem that the Rust side writes (src/washout/mpc/tests.rs, test `mpc_qp_matches_clarabel`)
 to tests/data/mpc_qp_problem.txt — the condensed surge+pitch QP of one solve of scenario step4 at
 t = 1.5 s, with active position, tilt-rate, planned-stop and terminal constraints:
 

@@ -21,7 +21,7 @@
         description="Vehicle pitch to the horizontal (road grade); adds gravity when vehicle.accelerationKind = kinematic"/>
   <!-- Parameters every user may set. -->
   <Enumeration name="algorithm" declaredType="Algorithm" causality="parameter" variability="fixed" start="1"
-        description="Motion-cueing algorithm: classical (1), adaptive (2), optimal (3), cnsBased (4), mpc (5)"/>
+        description="Motion-cueing algorithm: an item of the Algorithm type"/>
   <Enumeration name="frame" declaredType="Frame" causality="parameter" variability="fixed" start="1"
         description="Axes of every vector input and output: iso8855 (1, x forward, y left, z up) or aerospace (2, x forward, y right, z down)"/>
   <Enumeration name="vehicle.accelerationKind" declaredType="AccelerationKind" causality="parameter" variability="fixed" start="1"

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Model-predictive motion cueing, algorithm = mpc (src/washout/mpc.rs, whose module documentation gives the equations, frames, units and sources).
+<!-- Model-predictive motion cueing, algorithm = mpc (src/washout/mpc/; the equations, frames, units and sources are in docs/algorithms.md §12).
      The constraints come from the envelope in force (platform.limit.* or fd301.limit.*) and
      tilt.rateLimit; every mpc.* parameter is fixed (the condensed problem is built once, at
      initialisation). The cost is the mean over the horizon of the weighted squares below. -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{e6a52631-798a-7443-2a37-f3be9ff82886}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{74129bbf-3ccb-64ef-f59b-29cbf7ebfeb7}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -173,7 +173,7 @@
       <Real unit="rad" displayUnit="deg" start="0" min="-1.5" max="1.5"/>
     </ScalarVariable>
     <!-- 9 (00-interface.xml) -->
-    <ScalarVariable name="algorithm" valueReference="0" description="Motion-cueing algorithm: classical (1), adaptive (2), optimal (3), cnsBased (4), mpc (5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="algorithm" valueReference="0" description="Motion-cueing algorithm: an item of the Algorithm type" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Algorithm" start="1"/>
     </ScalarVariable>
     <!-- 10 (00-interface.xml) -->

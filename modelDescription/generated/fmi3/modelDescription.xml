@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MotionCueing" instantiationToken="{e6a52631-798a-7443-2a37-f3be9ff82886}" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" version="0.1.0" copyright="MotionCueing developers" license="MIT" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="MotionCueing" instantiationToken="{74129bbf-3ccb-64ef-f59b-29cbf7ebfeb7}" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" version="0.1.0" copyright="MotionCueing developers" license="MIT" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -143,7 +143,7 @@
     <!-- 8 (00-interface.xml) -->
     <Float64 name="vehicle.attitude.pitch" valueReference="7" description="Vehicle pitch to the horizontal (road grade); adds gravity when vehicle.accelerationKind = kinematic" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0" min="-1.5" max="1.5"/>
     <!-- 9 (00-interface.xml) -->
-    <Enumeration name="algorithm" valueReference="8" description="Motion-cueing algorithm: classical (1), adaptive (2), optimal (3), cnsBased (4), mpc (5)" causality="parameter" variability="fixed" initial="exact" declaredType="Algorithm" start="1"/>
+    <Enumeration name="algorithm" valueReference="8" description="Motion-cueing algorithm: an item of the Algorithm type" causality="parameter" variability="fixed" initial="exact" declaredType="Algorithm" start="1"/>
     <!-- 10 (00-interface.xml) -->
     <Int32 name="algorithmCode" valueReference="9" description="Integer alias of the Enumeration algorithm for importers without Enumeration support: 0 (default) leaves the choice to algorithm; 1 classical, 2 adaptive, 3 optimal, 4 cnsBased, 5 mpc choose and override it" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="5"/>
     <!-- 11 (00-interface.xml) -->
