@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The Force Dynamics 301 port (src/fd301.rs): its envelope, which replaces the 6-DOF one
+<!-- The Force Dynamics 301 port (src/platform/fd301.rs): its envelope, which replaces the 6-DOF one
      when fd301.enabled = true. fd301.enabled and the fd301.* outputs are in 00-interface.xml. -->
 <Variables>
   <Real name="fd301.limit.heave" causality="parameter" variability="tunable" unit="m" start="0.24384" min="0" max="1000"

@@ -1,4 +1,4 @@
-"""The Force Dynamics 301 port through the packed FMU (docs/interface.md, src/fd301.rs).
+"""The Force Dynamics 301 port through the packed FMU (docs/interface.md, src/platform/fd301.rs).
 
 The paper's experiment ([P] §6): scenario rampStepRamp2 with the algorithm parameters of the
 simulation (scenarios.experiment_settings, as the demo runs it: aerospace axes, no tilt-rate
