@@ -52,6 +52,13 @@ def pytest_configure(config):
 FMI2_ONLY_MODULES = {"test_assess", "test_omct", "test_presets", "test_scenarios"}
 
 
+#: Test modules whose FMI 3.0 copies run in the fast run (`cargo xtask test`) too: those of the
+#: FMI 3.0 skin and its description, FMU states and preview array, and the behaviour table. Of
+#: the other modules the FMI 3.0 copy is marked `heavy` (run by `.ci/run`, `cargo xtask test
+#: --all`): both FMUs step the same core, which test_bit_identical checks output by output.
+FMI3_IN_FAST_RUN = {"test_fmi3", "test_bit_identical", "test_preview", "test_robustness", "test_state", "test_interface", "test_fmu", "test_docs"}
+
+
 def pytest_generate_tests(metafunc):
     """Every test of the packed FMU runs against both FMUs (parameter `fmi`), except the
     FMI-2.0-specific ones: marked `fmi2_only`, in FMI2_ONLY_MODULES, or loading the binary
@@ -63,7 +70,13 @@ def pytest_generate_tests(metafunc):
         or "unzipdir" in metafunc.fixturenames
         or metafunc.module.__name__.rsplit(".", 1)[-1] in FMI2_ONLY_MODULES
     )
-    metafunc.parametrize("fmi", ["fmi2"] if fmi2_only else ["fmi2", "fmi3"], scope="session")
+    if fmi2_only:
+        versions = ["fmi2"]
+    elif metafunc.module.__name__.rsplit(".", 1)[-1] in FMI3_IN_FAST_RUN:
+        versions = ["fmi2", "fmi3"]
+    else:
+        versions = ["fmi2", pytest.param("fmi3", marks=pytest.mark.heavy)]
+    metafunc.parametrize("fmi", versions, scope="session")
 
 
 @pytest.fixture(scope="session")
