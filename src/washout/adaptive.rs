@@ -762,8 +762,8 @@ mod state_visit {
 mod tests {
     use super::*;
     use crate::frames::{GRAVITY, body_rates_to_euler_rates, body_to_inertial};
-    use crate::test_support::Defaults;
     use crate::test_support::Rng;
+    use crate::test_support::{Defaults, at_rest as rest};
 
     const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -782,14 +782,6 @@ mod tests {
         paper()
             .with(names::tilt::RATE_LIMIT, 100.0)
             .with("adaptive.z.tiltCoupling", 1.0)
-    }
-
-    /// Level and at rest: the "zero" vehicle motion.
-    fn rest() -> VehicleMotion {
-        VehicleMotion {
-            specific_force: Vector3::new(0.0, 0.0, -GRAVITY),
-            angular_velocity: Vector3::zeros(),
-        }
     }
 
     /// A run: the demand and the gains after every step; step k ends at t = (k+1)·dt.

@@ -618,7 +618,7 @@ mod state_visit {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_support::Defaults;
+    use crate::test_support::{self, Defaults, at_rest, input};
 
     const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -636,17 +636,6 @@ mod tests {
         Defaults::paper()
     }
 
-    fn input(f: [f64; 3], w: [f64; 3]) -> VehicleMotion {
-        VehicleMotion {
-            specific_force: Vector3::from(f),
-            angular_velocity: Vector3::from(w),
-        }
-    }
-
-    fn at_rest() -> VehicleMotion {
-        input([0.0, 0.0, -GRAVITY], [0.0; 3])
-    }
-
     /// Runs `n` steps of `dt` with a held input, returning the demand after each step.
     fn run_held(alg: &mut Classical, u: &VehicleMotion, dt: f64, n: usize) -> Vec<PlatformDemand> {
         (0..n).map(|_| alg.step(u, dt)).collect()
@@ -659,11 +648,7 @@ mod tests {
         let mut alg = Classical::new(src).unwrap();
         let n = (40.0 / dt).round() as usize;
         (0..n)
-            .map(|k| {
-                let t = (k as f64 + 0.5) * dt;
-                let fx = if (1.0..21.0).contains(&t) { 4.0 } else { 0.0 };
-                alg.step(&input([fx, 0.0, -GRAVITY], [0.0; 3]), dt)
-            })
+            .map(|k| alg.step(&test_support::step4((k as f64 + 0.5) * dt), dt))
             .collect()
     }
 

@@ -859,7 +859,7 @@ mod state_visit {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_support::Defaults;
+    use crate::test_support::{Defaults, at_rest as rest};
     use std::collections::HashMap;
 
     const DEG: f64 = 180.0 / std::f64::consts::PI;
@@ -878,13 +878,6 @@ mod tests {
                 ((k + 1) as f64 * dt, opt.step(&input(t), dt))
             })
             .collect()
-    }
-
-    fn rest() -> VehicleMotion {
-        VehicleMotion {
-            specific_force: Vector3::new(0.0, 0.0, -GRAVITY),
-            angular_velocity: Vector3::zeros(),
-        }
     }
 
     /// Scenario `step4` (docs/interface.md): f_x = +4 m/s² on [1 s, 21 s), at rest level otherwise.
