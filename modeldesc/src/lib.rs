@@ -17,6 +17,7 @@
 pub mod fmi2;
 pub mod fmi3;
 pub mod generate;
+pub mod ident;
 pub mod model;
 pub mod names;
 mod source;

@@ -32,7 +32,7 @@
 //! Two identifiers that come out the same in one module (say `a.fOmega` and `a.f_omega`, or a
 //! leaf `axes` beside an axis set) are an error of the description, reported by [`check`].
 
-use crate::generate::{const_name, module_name};
+use crate::ident::{const_name, module_name};
 use crate::model::Description;
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;

@@ -107,7 +107,7 @@ pub(crate) fn model_from(root: &Element, ctx: &str) -> Result<Model> {
             let value = i.req("value", &tctx)?;
             let item = i.req("name", &tctx)?;
             // The module `enums::<type>` holds one constant per item and `ALL`.
-            if crate::generate::const_name(item) == "ALL" {
+            if crate::ident::const_name(item) == "ALL" {
                 return Err(Error(format!(
                     "{tctx}: item {item:?} would be the generated list `ALL`; rename it"
                 )));

@@ -1,7 +1,6 @@
 //! The horizon (docs/algorithms.md §12.4, §12.6 and §12.7): the move-blocked intervals, the
 //! decay of the reference over them, and the preview looked up over the blocks at a solve.
 
-use super::problem::Group;
 use crate::math;
 use crate::motion::VehicleMotion;
 use crate::preview::Table;
@@ -125,27 +124,6 @@ impl Lookahead {
             let b = a + self.tau[k];
             self.mean[k] = table.mean_held(a, b, tr);
             self.end[k] = table.at_held(b, tr);
-        }
-    }
-}
-
-impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
-    /// Reference component `c` of the group at the end of block k (docs/algorithms.md §12.6
-    /// and §12.7), from the present references `r` and the preview if any: the present value
-    /// decaying as e^{−t/τ_r}, or with a preview its value there plus the decaying present
-    /// mismatch.
-    pub(super) fn reference_at_end(
-        &self,
-        r: &[f64],
-        preview: Option<&Lookahead>,
-        k: usize,
-        c: usize,
-    ) -> f64 {
-        match preview {
-            None => r[c] * self.decay_end[k],
-            Some(p) => {
-                (self.select)(&p.end[k])[c] + (r[c] - (self.select)(&p.now)[c]) * self.decay_end[k]
-            }
         }
     }
 }

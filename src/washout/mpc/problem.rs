@@ -2,8 +2,9 @@
 //! per block, the cost condensed to the inputs of all blocks and normalised (fixed at
 //! initialisation), and the accepted plan played out between solves.
 
+use super::horizon::Lookahead;
 use super::horizon::reference_decays;
-use super::rows::{ConstraintMap, DofLimits, PreviewBand};
+use super::rows::{ConstraintMap, DofLimits, PreviewBand, braking};
 use crate::filters::{Discrete, StateSpace};
 use crate::motion::VehicleMotion;
 use crate::washout::qp::{Admm, LinearMap, Settings};
@@ -207,6 +208,132 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
     pub(super) fn rebase_dof(&mut self, d: usize, position: f64, rate: f64) {
         self.z[2 * d] = position;
         self.z[2 * d + 1] = rate;
+    }
+}
+
+/// The bounds of the rows at every solve (the row families of `rows.rs`).
+impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
+    /// The bounds of every degree of freedom's rows: the planned limits less the free motion
+    /// from the current state, for the present references `r` and the preview if any.
+    pub(super) fn set_bounds(&mut self, r: &[f64], preview: Option<&Lookahead>) {
+        let nb = self.start.len();
+        let rpd = self.map.rows_per_dof();
+        for d in 0..self.nd {
+            let lim = self.limits[d];
+            let (q0, v0) = (self.z[2 * d], self.z[2 * d + 1]);
+            let o = d * rpd;
+            let (is, ps, vs) = (
+                self.map.input_scale[d],
+                self.map.position_scale[d],
+                self.map.velocity_scale[d],
+            );
+            for k in 0..nb {
+                let t_end = self.start[k] + self.map.tau[k];
+                let qf = q0 + v0 * t_end;
+                self.lo[o + k] = -lim.acceleration / is;
+                self.hi[o + k] = lim.acceleration / is;
+                self.lo[o + nb + k] = (-lim.position - qf) / ps;
+                self.hi[o + nb + k] = (lim.position - qf) / ps;
+                let (vlo, vhi) = self.velocity_bounds(d, k, r, preview);
+                self.lo[o + 2 * nb + k] = (vlo - v0) / vs;
+                self.hi[o + 2 * nb + k] = (vhi - v0) / vs;
+                // Planned stop |q + c_s·q̇| ≤ ℓL, widened to what braking at ℓA from the
+                // state now gives (never infeasible by itself, e.g. after a rebase).
+                let c = self.map.stop[d];
+                let free = qf + c * v0;
+                let (qb, vb) = braking(q0, v0, lim.acceleration, t_end);
+                let brake = qb + c * vb;
+                let (slo, shi) = (
+                    (-lim.stop_position).min(brake),
+                    lim.stop_position.max(brake),
+                );
+                let ss = self.map.stop_scale[d];
+                self.lo[o + 3 * nb + k] = (slo - free) / ss;
+                self.hi[o + 3 * nb + k] = (shi - free) / ss;
+            }
+            let qt = q0 + v0 * self.horizon + self.map.terminal[d] * v0;
+            self.lo[o + 4 * nb] = (-lim.position - qt) / ps;
+            self.hi[o + 4 * nb] = (lim.position - qt) / ps;
+        }
+    }
+
+    /// The bounds of dof d's velocity at the end of block k (physical, rad/s or m/s): the
+    /// planned limit; for the tilt relative to the reference's rate; for yaw with preview
+    /// within the false-cue band; the last two widened to what the platform can reach.
+    fn velocity_bounds(
+        &self,
+        d: usize,
+        k: usize,
+        r: &[f64],
+        preview: Option<&Lookahead>,
+    ) -> (f64, f64) {
+        let lim = self.limits[d];
+        let v0 = self.z[2 * d + 1];
+        let t_end = self.start[k] + self.map.tau[k];
+        let (mut vlo, mut vhi) = (-lim.velocity, lim.velocity);
+        if let Some(tilt_rate) = lim.tilt_rate {
+            // |q̇ − ω_ref(t)| ≤ tilt rate, widened to what the platform can reach
+            // from its rate now (the bound is never infeasible by itself).
+            let w = self.reference_at_end(r, preview, k, r.len() - 1);
+            let reach = lim.acceleration * t_end;
+            vlo = vlo.max((w - tilt_rate).min(v0 + reach));
+            vhi = vhi.min((w + tilt_rate).max(v0 - reach));
+            if vlo > vhi {
+                (vlo, vhi) = (-lim.velocity, lim.velocity);
+            }
+        }
+        if let (Some(margin), Some(_)) = (self.rate_band, preview) {
+            // With preview, yaw: the platform's rate between 0 and the vehicle's,
+            // within the margin, widened to what it can reach from its rate now.
+            let w = self.reference_at_end(r, preview, k, r.len() - 1);
+            let reach = lim.acceleration * t_end;
+            let blo = vlo.max((w.min(0.0) - margin).min(v0 + reach));
+            let bhi = vhi.min((w.max(0.0) + margin).max(v0 - reach));
+            if blo <= bhi {
+                (vlo, vhi) = (blo, bhi);
+            }
+        }
+        (vlo, vhi)
+    }
+
+    /// With preview and felt-force rows: their bounds, the felt force between 0 and the
+    /// vehicle's, within the margin (docs/algorithms.md §12.7, the false-cue bands).
+    pub(super) fn set_felt_bounds(&mut self, r: &[f64], preview: Option<&Lookahead>) {
+        let nb = self.start.len();
+        let rows = self.map.rows();
+        if let (Some(_), Some((fmap, _))) = (preview, self.felt.as_ref()) {
+            let (t0, w0) = (self.z[2], self.z[3]);
+            let (coupling, is0) = (fmap.felt, fmap.input_scale[0]);
+            for k in 0..nb {
+                let t_end = self.start[k] + self.map.tau[k];
+                let f = self.reference_at_end(r, preview, k, 0);
+                let free = coupling * (t0 + w0 * t_end);
+                self.lo[rows + k] = (f.min(0.0) - self.felt_margin - free) / is0;
+                self.hi[rows + k] = (f.max(0.0) + self.felt_margin - free) / is0;
+            }
+        }
+    }
+}
+
+/// The references over the horizon (`horizon.rs`).
+impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
+    /// Reference component `c` of the group at the end of block k (docs/algorithms.md §12.6
+    /// and §12.7), from the present references `r` and the preview if any: the present value
+    /// decaying as e^{−t/τ_r}, or with a preview its value there plus the decaying present
+    /// mismatch.
+    pub(super) fn reference_at_end(
+        &self,
+        r: &[f64],
+        preview: Option<&Lookahead>,
+        k: usize,
+        c: usize,
+    ) -> f64 {
+        match preview {
+            None => r[c] * self.decay_end[k],
+            Some(p) => {
+                (self.select)(&p.end[k])[c] + (r[c] - (self.select)(&p.now)[c]) * self.decay_end[k]
+            }
+        }
     }
 }
 
