@@ -27,8 +27,8 @@ pub fn write(header: &[&str], blocks: &[(&str, usize, usize, &[f64])]) -> String
     s
 }
 
-/// The blocks of a golden file by name, row-major.
-pub fn read(text: &str) -> HashMap<String, Vec<f64>> {
+/// The blocks of a golden file by name: (rows, cols, row-major data).
+pub fn read(text: &str) -> HashMap<String, (usize, usize, Vec<f64>)> {
     let mut out = HashMap::new();
     let mut lines = text
         .lines()
@@ -48,7 +48,7 @@ pub fn read(text: &str) -> HashMap<String, Vec<f64>> {
             );
         }
         assert_eq!(v.len(), r * c, "block {}", h[0]);
-        out.insert(h[0].to_string(), v);
+        out.insert(h[0].to_string(), (r, c, v));
     }
     out
 }
@@ -58,5 +58,5 @@ fn a_golden_file_reads_back_bit_for_bit() {
     let data = [1.0 / 3.0, 0.0, -2.5e-300, f64::MAX];
     let text = write(&["a comment"], &[("m", 2, 2, &data)]);
     assert!(text.starts_with("# a comment\n"));
-    assert_eq!(read(&text)["m"], data);
+    assert_eq!(read(&text)["m"], (2, 2, data.to_vec()));
 }

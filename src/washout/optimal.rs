@@ -859,7 +859,7 @@ mod state_visit {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_support::{Defaults, at_rest as rest};
+    use crate::test_support::{Defaults, at_rest as rest, golden};
     use std::collections::HashMap;
 
     const DEG: f64 = 180.0 / std::f64::consts::PI;
@@ -1158,51 +1158,39 @@ mod tests {
         "/tests/data/riccati_pitch_scipy.txt"
     );
 
+    /// The golden problem's file (crate::test_support::golden), matrices row-major.
     fn write_blocks(blocks: &[(&str, &DMatrix<f64>)]) -> String {
-        let mut s = String::from(
-            "# Default pitch/surge LQ problem of the optimal washout (src/washout/optimal.rs):\n\
-             # A^T P + P A - (P B + N) R^-1 (B^T P + N^T) + Q = 0. Blocks: a line `name rows cols`, then the rows.\n\
-             # Written by `MOTION_CUEING_WRITE_RICCATI=1 cargo test --lib optimal::tests::riccati`.\n",
-        );
-        for (name, m) in blocks {
-            s += &format!("{name} {} {}\n", m.nrows(), m.ncols());
-            for i in 0..m.nrows() {
-                let row: Vec<String> = (0..m.ncols())
-                    .map(|j| format!("{:.17e}", m[(i, j)]))
-                    .collect();
-                s += &row.join(" ");
-                s.push('\n');
-            }
-        }
-        s
+        let rows: Vec<(&str, usize, usize, Vec<f64>)> = blocks
+            .iter()
+            .map(|(name, m)| {
+                (
+                    *name,
+                    m.nrows(),
+                    m.ncols(),
+                    m.transpose().as_slice().to_vec(),
+                )
+            })
+            .collect();
+        let refs: Vec<(&str, usize, usize, &[f64])> = rows
+            .iter()
+            .map(|(n, r, c, d)| (*n, *r, *c, d.as_slice()))
+            .collect();
+        golden::write(
+            &[
+                "Default pitch/surge LQ problem of the optimal washout (src/washout/optimal.rs):",
+                "A^T P + P A - (P B + N) R^-1 (B^T P + N^T) + Q = 0. Blocks: a line `name rows cols`, then the rows.",
+                "Written by `MOTION_CUEING_WRITE_RICCATI=1 cargo test --lib optimal::tests::riccati`.",
+            ],
+            &refs,
+        )
     }
 
+    /// The matrices of a golden file by name.
     fn parse_blocks(text: &str) -> HashMap<String, DMatrix<f64>> {
-        let mut out = HashMap::new();
-        let mut lines = text
-            .lines()
-            .map(str::trim)
-            .filter(|l| !l.is_empty() && !l.starts_with('#'));
-        while let Some(head) = lines.next() {
-            let h: Vec<&str> = head.split_whitespace().collect();
-            assert_eq!(h.len(), 3, "bad block header {head:?}");
-            let (r, c): (usize, usize) = (h[1].parse().unwrap(), h[2].parse().unwrap());
-            let mut m = DMatrix::zeros(r, c);
-            for i in 0..r {
-                let row: Vec<f64> = lines
-                    .next()
-                    .unwrap()
-                    .split_whitespace()
-                    .map(|v| v.parse().unwrap())
-                    .collect();
-                assert_eq!(row.len(), c, "block {}", h[0]);
-                for j in 0..c {
-                    m[(i, j)] = row[j];
-                }
-            }
-            out.insert(h[0].to_string(), m);
-        }
-        out
+        golden::read(text)
+            .into_iter()
+            .map(|(name, (r, c, data))| (name, DMatrix::from_row_slice(r, c, &data)))
+            .collect()
     }
 
     fn rel(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {

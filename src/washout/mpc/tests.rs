@@ -4,6 +4,7 @@
 
 use super::*;
 use crate::math;
+use crate::test_support::golden;
 use crate::test_support::{self, Defaults, Rng, at_rest, input};
 use crate::washout::qp::LinearMap;
 use nalgebra::{DMatrix, SVector};
@@ -744,51 +745,24 @@ fn golden_source() -> Defaults {
         .with(mpc::solver::MAX_ITERATIONS, 100_000.0)
 }
 
+/// The golden problem's file: its comment lines and blocks (crate::test_support::golden).
 fn write_blocks(blocks: &[(&str, usize, usize, &[f64])]) -> String {
-    let mut s = String::from(
-        "# One surge+pitch QP of the mpc washout (src/washout/mpc/tests.rs, test mpc_qp_matches_clarabel), step4 at t = 1.5 s:\n\
-         # minimise 1/2 x'Px + q'x subject to l <= A x <= u; x_ours is the in-crate ADMM solution.\n\
-         # Blocks: a line `name rows cols`, then the rows. Written by `MOTION_CUEING_WRITE_MPC_QP=1 cargo test --lib mpc_qp`.\n",
-    );
-    for (name, r, c, data) in blocks {
-        s += &format!("{name} {r} {c}\n");
-        for i in 0..*r {
-            let row: Vec<String> = (0..*c)
-                .map(|j| match data[i * c + j] {
-                    0.0 => "0".to_string(),
-                    v => format!("{v:.17e}"),
-                })
-                .collect();
-            s += &row.join(" ");
-            s.push('\n');
-        }
-    }
-    s
+    golden::write(
+        &[
+            "One surge+pitch QP of the mpc washout (src/washout/mpc/tests.rs, test mpc_qp_matches_clarabel), step4 at t = 1.5 s:",
+            "minimise 1/2 x'Px + q'x subject to l <= A x <= u; x_ours is the in-crate ADMM solution.",
+            "Blocks: a line `name rows cols`, then the rows. Written by `MOTION_CUEING_WRITE_MPC_QP=1 cargo test --lib mpc_qp`.",
+        ],
+        blocks,
+    )
 }
 
+/// The blocks of a golden file by name, row-major.
 fn parse_blocks(text: &str) -> HashMap<String, Vec<f64>> {
-    let mut out = HashMap::new();
-    let mut lines = text
-        .lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty() && !l.starts_with('#'));
-    while let Some(head) = lines.next() {
-        let h: Vec<&str> = head.split_whitespace().collect();
-        let (r, c): (usize, usize) = (h[1].parse().unwrap(), h[2].parse().unwrap());
-        let mut v = Vec::with_capacity(r * c);
-        for _ in 0..r {
-            v.extend(
-                lines
-                    .next()
-                    .unwrap()
-                    .split_whitespace()
-                    .map(|x| x.parse::<f64>().unwrap()),
-            );
-        }
-        assert_eq!(v.len(), r * c, "block {}", h[0]);
-        out.insert(h[0].to_string(), v);
-    }
-    out
+    golden::read(text)
+        .into_iter()
+        .map(|(name, (_, _, data))| (name, data))
+        .collect()
 }
 
 #[test]
