@@ -420,6 +420,20 @@ SUMMARY_HEAD = (
 )
 
 
+def refresh_readme(path, table):
+    """Writes `table` between the generate:summary markers of the README at `path`."""
+    p = pathlib.Path(path)
+    new, count = re.subn(
+        r"(<!-- generate:summary begin[^\n]*-->\n).*?(<!-- generate:summary end -->)",
+        lambda m: m.group(1) + table + "\n" + m.group(2),
+        p.read_text(encoding="utf-8"),
+        flags=re.S,
+    )
+    if count != 1:
+        raise SystemExit(f"{p}: no generate:summary markers")
+    p.write_text(new, encoding="utf-8")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(HERE))
@@ -429,15 +443,7 @@ def main():
     table = SUMMARY_HEAD + "\n" + "\n".join(rows)
     print(table)
     if args.readme:
-        p = pathlib.Path(args.readme)
-        text = p.read_text()
-        new = re.sub(
-            r"(<!-- generate:summary begin[^\n]*-->\n).*?(<!-- generate:summary end -->)",
-            lambda m: m.group(1) + table + "\n" + m.group(2),
-            text,
-            flags=re.S,
-        )
-        p.write_text(new)
+        refresh_readme(args.readme, table)
     return 0
 
 

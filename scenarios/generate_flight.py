@@ -43,29 +43,16 @@ rule); the CSV files keep every 10th sample (100 Hz), as the car library.
 import argparse
 import math
 import pathlib
-import re
 import sys
 
 import numpy as np
 from scipy import signal
 
+from generate import COLUMNS, DECIMATE, DT, read_csv, refresh_readme, write_csv  # noqa: F401 (the table's format is the car library's)
+
 HERE = pathlib.Path(__file__).resolve().parent / "flight"
 
-DT = 0.001
-DECIMATE = 10
 G = 9.81
-
-COLUMNS = (
-    "time",
-    "vehicle.acceleration.x",
-    "vehicle.acceleration.y",
-    "vehicle.acceleration.z",
-    "vehicle.angularVelocity.x",
-    "vehicle.angularVelocity.y",
-    "vehicle.angularVelocity.z",
-    "vehicle.attitude.roll",
-    "vehicle.attitude.pitch",
-)
 
 # ---- the aeroplane (a four-seat single-engine aeroplane of the Cessna 172 class; the order
 # of magnitude of Roskam, "Airplane Flight Dynamics", Part I, Appendix B; our choice, not
@@ -329,16 +316,6 @@ SCENARIOS = {
 }
 
 
-def write_csv(path, table):
-    np.savetxt(path, table, delimiter=",", header=",".join(COLUMNS), comments="", fmt="%.7g")
-
-
-def read_csv(path):
-    """A scenario table: a dict column -> array (float64)."""
-    data = np.genfromtxt(path, delimiter=",", names=True, deletechars="")
-    return {name: np.asarray(data[name], dtype=float) for name in data.dtype.names}
-
-
 SUMMARY_HEAD = (
     "| scenario | s | airspeed (m/s) | a_x min / max (m/s²) | a_y min / max (m/s²) | a_z min / max (m/s²) "
     "| peak load factor | peak \\|roll\\| (°) | pitch min / max (°) | peak \\|p\\|, \\|q\\|, \\|r\\| (°/s) | heading change (°) | what |\n"
@@ -373,16 +350,7 @@ def main():
     table = SUMMARY_HEAD + "\n" + "\n".join(rows)
     print(table)
     if args.readme:
-        p = pathlib.Path(args.readme)
-        new, count = re.subn(
-            r"(<!-- generate:summary begin[^\n]*-->\n).*?(<!-- generate:summary end -->)",
-            lambda m: m.group(1) + table + "\n" + m.group(2),
-            p.read_text(encoding="utf-8"),
-            flags=re.S,
-        )
-        if count != 1:
-            raise SystemExit(f"{p}: no generate:summary markers")
-        p.write_text(new, encoding="utf-8")
+        refresh_readme(args.readme, table)
     return 0
 
 

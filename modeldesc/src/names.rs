@@ -20,6 +20,10 @@
 //!   module has one array per name below the axis, named by that path
 //!   (`names::classical::scaling::specific_force::GAIN: [&str; 3]`; `a.{x,y,z}.gain.k` gives
 //!   `a::GAIN_K`).
+//! - **Numbered families.** Child modules `stem1`…`stemN` (N ≥ 2, one stem, none missing, no
+//!   axis set beside them) count as axis modules too; the arrays are named with the stem first
+//!   (`hexapod.base.joint{1..6}.x` gives `names::hexapod::base::JOINT_X: [&str; 6]`,
+//!   `actuator{1..6}.length` gives `names::ACTUATOR_LENGTH`).
 //! - **Repeated sub-trees** (`optimal.{pitch,roll,yaw}.canal.*`, `adaptive.{x,y}.*`): modules
 //!   with the same names below them (same relative paths in the same order, at least two
 //!   names; not the axis modules of an array, not a plain axis set) share a generated struct
@@ -102,10 +106,48 @@ impl Node {
         let has = |s: &str| self.leaves.iter().any(|(l, _)| l == s);
         axis_set(has, self.leaves.iter().map(|(l, _)| l.as_str()))
     }
-    /// The axis set the child modules hold in full, in axis order.
+    /// The axis set the child modules hold in full, in axis order; else a numbered family
+    /// of them (`joint1`…`joint6`).
     fn module_axes(&self) -> Option<Vec<String>> {
         let has = |s: &str| self.module(s).is_some();
         axis_set(has, self.children.iter().map(|(c, _)| c.as_str()))
+            .or_else(|| self.family().map(|(_, members)| members))
+    }
+    /// The child modules `stem1`…`stemN` (N ≥ 2, none missing) if they are the only such
+    /// family and no axis set is held: (stem, their names in order). A lone numbered child
+    /// (`fd301`) is no family.
+    fn family(&self) -> Option<(String, Vec<String>)> {
+        let has = |s: &str| self.module(s).is_some();
+        if axis_set(has, self.children.iter().map(|(c, _)| c.as_str())).is_some() {
+            return None;
+        }
+        let mut stems: BTreeMap<&str, BTreeSet<u32>> = BTreeMap::new();
+        for (c, _) in &self.children {
+            let stem = c.trim_end_matches(|ch: char| ch.is_ascii_digit());
+            if let (false, Ok(k)) = (stem.is_empty(), c[stem.len()..].parse::<u32>()) {
+                stems.entry(stem).or_default().insert(k);
+            }
+        }
+        let mut families = stems.into_iter().filter(|(_, numbers)| {
+            let n = numbers.len() as u32;
+            n >= 2 && numbers.iter().copied().eq(1..=n)
+        });
+        let (stem, numbers) = families.next()?;
+        if families.next().is_some() {
+            return None;
+        }
+        Some((
+            stem.to_string(),
+            (1..=numbers.len()).map(|i| format!("{stem}{i}")).collect(),
+        ))
+    }
+    /// The name of the array across the axis modules of `rel`: `GAIN` for
+    /// `a.{x,y,z}.gain`, `JOINT_X` for `a.joint{1..6}.x` (the family's stem first).
+    fn module_array_name(&self, rel: &str) -> String {
+        match self.family() {
+            Some((stem, _)) => const_ident(&format!("{stem}.{rel}")),
+            None => const_ident(rel),
+        }
     }
     /// The arrays across the axis modules: (relative path, full name of each axis).
     fn module_arrays(&self) -> Vec<(String, Vec<String>)> {
@@ -290,7 +332,7 @@ pub fn check(d: &Description) -> Result<(), String> {
         for (rel, _) in n.module_arrays() {
             add(
                 &mut values,
-                const_ident(&rel),
+                n.module_array_name(&rel),
                 format!("the array of the axes' `{rel}`"),
             )?;
         }
@@ -380,7 +422,7 @@ fn emit(w: &mut String, n: &Node, shared: &[Shared], depth: usize) {
             let _ = writeln!(
                 w,
                 "{pad}pub const {}: [&str; {}] = [{}];",
-                const_ident(&rel),
+                n.module_array_name(&rel),
                 items.len(),
                 items.join(", ")
             );
@@ -467,6 +509,20 @@ mod tests {
         }
         // adaptive.{x,y,z} differ below the axis: no arrays across them.
         assert!(!r.contains("[x::W1, y::W1, z::W1]"));
+    }
+
+    #[test]
+    fn numbered_families_are_axis_modules() {
+        let r = rust(&description());
+        for line in [
+            "pub const JOINT_X: [&str; 6] = [joint1::X, joint2::X, joint3::X, joint4::X, joint5::X, joint6::X];",
+            "pub const JOINT_AZIMUTH: [&str; 6] = [joint1::AZIMUTH, joint2::AZIMUTH,",
+            "pub const ACTUATOR_CRANK_RATE: [&str; 6] = [actuator1::CRANK_RATE,",
+        ] {
+            assert!(r.contains(line), "{line}");
+        }
+        // The members of a family are axis modules, not a repeated sub-tree.
+        assert!(!r.contains("struct Actuator1Actuator2"));
     }
 
     #[test]

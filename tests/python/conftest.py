@@ -153,3 +153,14 @@ def vr(model_description, name):
 
 def peak(x):
     return float(np.max(np.abs(x)))
+
+
+def assert_same_table(committed, fresh, columns, name):
+    """A committed scenario table (dict column -> array) is what its generator gives today:
+    the same columns in order and values to the 7 significant digits the CSV keeps."""
+    assert list(committed) == list(columns)
+    for col in columns:
+        a, b = committed[col], fresh[col]
+        assert a.shape == b.shape, col
+        # 7 significant digits are written: allow a last-digit difference.
+        np.testing.assert_allclose(a, b, rtol=2e-6, atol=1e-9, err_msg=f"{name}: {col} drifted")

@@ -9,7 +9,7 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import ROOT
+from conftest import ROOT, assert_same_table
 
 sys.path.insert(0, str(ROOT / "scenarios"))
 
@@ -30,12 +30,7 @@ def regenerated(tmp_path_factory):
 def test_committed_csv_is_what_the_generator_gives(regenerated, name):
     committed = gf.read_csv(FLIGHT / f"{name}.csv")
     fresh = gf.read_csv(regenerated[0] / f"{name}.csv")
-    assert list(committed) == list(gf.COLUMNS)
-    for col in gf.COLUMNS:
-        a, b = committed[col], fresh[col]
-        assert a.shape == b.shape, col
-        # 7 significant digits are written: allow a last-digit difference.
-        np.testing.assert_allclose(a, b, rtol=2e-6, atol=1e-9, err_msg=f"{name}: {col} drifted")
+    assert_same_table(committed, fresh, gf.COLUMNS, name)
 
 
 def test_the_readme_summary_is_current(regenerated):

@@ -8,7 +8,7 @@ import sys
 import fmpy
 import numpy as np
 import pytest
-from conftest import ROOT
+from conftest import ROOT, assert_same_table
 
 sys.path.insert(0, str(ROOT / "scenarios"))
 sys.path.insert(0, str(ROOT / "tools" / "assess"))
@@ -31,12 +31,7 @@ def regenerated(tmp_path_factory):
 def test_committed_csv_is_what_the_generator_gives(regenerated, name):
     committed = generate.read_csv(ROOT / "scenarios" / f"{name}.csv")
     fresh = generate.read_csv(regenerated / f"{name}.csv")
-    assert list(committed) == list(generate.COLUMNS)
-    for col in generate.COLUMNS:
-        a, b = committed[col], fresh[col]
-        assert a.shape == b.shape, col
-        # 7 significant digits are written: allow a last-digit difference.
-        np.testing.assert_allclose(a, b, rtol=2e-6, atol=1e-9, err_msg=f"{name}: {col} drifted")
+    assert_same_table(committed, fresh, generate.COLUMNS, name)
 
 
 def test_every_scenario_is_described_in_the_readme(regenerated):

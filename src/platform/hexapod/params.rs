@@ -11,37 +11,28 @@ use nalgebra::Vector3;
 /// The names of the six joints' coordinates (x, y, z) of the base and of the platform.
 pub(crate) const BASE: [[&str; 3]; 6] = {
     use hexapod::base::*;
-    [
-        joint1::AXES,
-        joint2::AXES,
-        joint3::AXES,
-        joint4::AXES,
-        joint5::AXES,
-        joint6::AXES,
-    ]
+    joints(JOINT_X, JOINT_Y, JOINT_Z)
 };
 pub(crate) const PLATFORM: [[&str; 3]; 6] = {
     use hexapod::platform::*;
-    [
-        joint1::AXES,
-        joint2::AXES,
-        joint3::AXES,
-        joint4::AXES,
-        joint5::AXES,
-        joint6::AXES,
-    ]
+    joints(JOINT_X, JOINT_Y, JOINT_Z)
 };
-pub(crate) const AZIMUTH: [&str; 6] = {
-    use hexapod::crank::*;
-    [
-        joint1::AZIMUTH,
-        joint2::AZIMUTH,
-        joint3::AZIMUTH,
-        joint4::AZIMUTH,
-        joint5::AZIMUTH,
-        joint6::AZIMUTH,
-    ]
-};
+pub(crate) const AZIMUTH: [&str; 6] = hexapod::crank::JOINT_AZIMUTH;
+
+/// The six joints' (x, y, z) from the three generated per-coordinate arrays.
+const fn joints(
+    x: [&'static str; 6],
+    y: [&'static str; 6],
+    z: [&'static str; 6],
+) -> [[&'static str; 3]; 6] {
+    let mut out = [[x[0], y[0], z[0]]; 6];
+    let mut i = 1;
+    while i < 6 {
+        out[i] = [x[i], y[i], z[i]];
+        i += 1;
+    }
+    out
+}
 
 /// Joints closer than this are taken as coincident, m.
 const COINCIDENT: f64 = 1e-3;
