@@ -26,13 +26,26 @@
 //! gradients use the **filtered sensitivities** of §3.2 (MIT rule: the filters
 //! differentiated with the parameters frozen), integrated as states alongside the modes:
 //! - σ_λ = ∂S/∂λ: `σ̈_λ = a_I − d σ̇_λ − e σ_λ` (2 states per axis);
-//! - σ_γ = ∂θ_S/∂γ: `σ̇_γ = f_I^x` (roll: `−f_I^y`), and 0 while LIM saturates (1 state);
-//! - σ_δ = ∂θ_S/∂δ: `σ̇_δ = θ̇_A` (roll: φ̇_A) (1 state);
+//! - σ_γ = ∂θ_S/∂γ: `σ̇_γ = f_I^x − σ_γ/T_σ` (roll: `−f_I^y`), the forcing 0 while LIM
+//!   saturates (1 state);
+//! - σ_δ = ∂θ_S/∂δ: `σ̇_δ = θ̇_A − σ_δ/T_σ` (roll: φ̇_A) (1 state);
 //! - yaw σ = ∂ψ_S/∂δ_ψ, `σ̇ = ψ̇_A − k_ψ1 ∫σ − k_ψ2 σ` (2 states);
 //! - heave σ = ∂S_z/∂λ_z, `σ̈ = a_I^z − k_z1 ∫σ − k_z2 σ − k_z3 σ̇` (3 states).
 //!
 //! The plain-integral shortcut (σ_λ replaced by ∬a) diverges under a sustained input
 //! (§3.2) and is not used.
+//!
+//! **Forgetting** (issue 23; an inference, not in [P]): the tilt sensitivities of [P] are
+//! plain integrals, so they keep for ever what they once integrated, and an input that holds
+//! f_I^x away from 0 for long (the CNS estimate's slowly fading rate after a spin, which the
+//! δ term turns into a tilt the γ term must hold against) winds σ_γ up without bound; its
+//! W_5 term (ρ W_5 θ_S σ_γ) then drove γ_y to 0 — the tilt loop opened, f_I^y stayed, σ_γ grew
+//! further — and `cnsBased`, parked at 3° roll after a 1 s roll at −50 rad/s, went to 0.02°
+//! instead of back to 3° (tests/python/test_return.py). Both tilt sensitivities therefore
+//! forget with the time constant T_σ = [`SENSITIVITY_MEMORY`] = 30 s, the leak the exact
+//! sensitivity has through f_I(θ_S) (below) made slow enough that the paper's step4 keeps its
+//! published response (§9.0; measured: surge +0.1828/−0.1786 m against +0.1828/−0.1914 m
+//! without it, γ_x down to 0.679 against 0.660; `cargo test --release --lib step4_reproduces`).
 //!
 //! **Neglected coupling** (as §3.2 prescribes, and as is customary): a_I depends on β_S, so
 //! the specific-force error term of J_x also depends on γ and δ through θ_S; strictly
@@ -108,6 +121,10 @@ const LAMZ: usize = 28; // λ_z, 1
 const SGZ: usize = 29; // σ = ∂S_z/∂λ_z, m
 const SGZD: usize = 30; // σ̇, m/s
 const SGZ_I: usize = 31; // ∫σ dt, m·s
+
+/// Memory of the tilt sensitivities σ_γ, σ_δ, s: both forget what they integrated with this
+/// time constant (module docs, "Forgetting"; docs/algorithms.md §3.2).
+const SENSITIVITY_MEMORY: f64 = 30.0;
 
 /// Most sub-steps one call may take (bounds the cost of a step under violent inputs).
 pub const MAX_SUBSTEPS: usize = 8;
@@ -596,8 +613,8 @@ impl Adaptive {
             // Tilt (8) with LIM, and the tilt sensitivities.
             let (rate, d_sg, d_sd) = tilt(b, gam, del, acc, ang, ang_rate_a, sign);
             dx[o + ANG] = rate;
-            dx[o + SG] = d_sg;
-            dx[o + SD] = d_sd;
+            dx[o + SG] = d_sg - x[o + SG] / SENSITIVITY_MEMORY;
+            dx[o + SD] = d_sd - x[o + SD] / SENSITIVITY_MEMORY;
             // Gradients of J (9), docs/algorithms.md §3.2.
             let rate_err = ang_rate_a - rate;
             let g_lam = -(acc - s_acc) * sl_acc

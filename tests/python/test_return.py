@@ -59,16 +59,7 @@ FAST = [("vehicle.angularVelocity.y", "impulse", 1, False, False),
 
 #: Cases found failing and not fixed yet, with what was measured (strict: they fail the run
 #: once they pass, so the mark goes when the cause is fixed).
-KNOWN = {
-    ("cnsBased", "vehicle.angularVelocity.x", "step", -1, True, True):
-        "issue 23, open: after a 1 s roll at -50 rad/s the CNS model's perceived roll tilt returns "
-        "to the parked 3° (2.4° at 200 s, 3.0° at 600 s), but cnsBased's platform roll goes to 0.0° "
-        "(0.28° at 150 s, 0.02° at 600 s) instead of its steady +3.0°: the adaptive washout it drives "
-        "keeps what it adapted during the spin",
-    ("cnsBased", "vehicle.angularVelocity.x", "step", -1, False, True):
-        "issue 23, open: the same case on the 6-DOF envelope (found by the heavy sweep): after a 1 s "
-        "roll at -50 rad/s, parked, cnsBased's platform roll does not return to its steady +3°",
-}
+KNOWN = {}
 
 
 def cases():
