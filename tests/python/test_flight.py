@@ -4,11 +4,14 @@ Its targets (issue 23, "Done when"): every algorithm ends within 2° of the tilt
 vehicle's attitude asks for (−5° pitch, level roll: the sustained specific force of the attitude,
 cued by the same tilt) and never rests at a stop; the output stage shapes (`status.limited`) at
 most 25 % of the steps for every algorithm and at most 10 % for the default or the flight
-preset; every false-cue target met by the default on the flight scenarios. The default algorithm,
-classical, is checked with the flight preset `presets/flight.ssv` (its car-tuned defaults end at
--1.75° and shape 40.1 % of the eVTOL flight's steps: docs/assessment.md, Flight scenarios); the
-other algorithms with their defaults. Targets not met yet are marked strict xfail with what was
-measured (scenarios/flight/README.md), so that the mark must go when they are met.
+preset; every false-cue target met by the default on the flight scenarios. Issue 23 allows "a
+flight preset where one set cannot" serve a flight as well as a drive: every algorithm runs with
+its defaults, and the three the flight preset `presets/flight.ssv` sets parameters of run with
+it as well (`PRESET_ALGORITHMS`: classical, the default, tuned on the flight scenarios, and
+optimal's pitch input model, whose decay makes the LQ design cue a held specific force by half its
+tilt). Targets not
+met yet are marked strict xfail with what was measured (scenarios/flight/README.md), so that the
+mark must go when they are met.
 
 Runs use the fast C runner of the assessment (tools/assess/runner.py) at the FMU's 1 ms step.
 """
@@ -34,33 +37,37 @@ SHAPED_MAX = 0.25
 SHAPED_MAX_DEFAULT = 0.10
 DEFAULT = "classical"
 PRESET = ROOT / "presets" / "flight.ssv"
+#: The algorithms whose parameters the flight preset sets, run with it as "<algorithm>+flight.ssv".
+PRESET_ALGORITHMS = ("classical", "optimal")
 #: The default algorithm with the flight preset: the case that carries the default's targets.
-WITH_PRESET = "classical+flight.ssv"
-CASES = [a for a in scenarios.ALGORITHMS if a != DEFAULT] + [WITH_PRESET]
+WITH_PRESET = f"{DEFAULT}+flight.ssv"
+CASES = [a for a in scenarios.ALGORITHMS if a != DEFAULT] + [f"{a}+flight.ssv" for a in PRESET_ALGORITHMS]
 
 #: Targets not met yet: (algorithm, target) -> what was measured.
 KNOWN = {
-    ("optimal", "end"): "ends at -2.33° pitch: the LQ design cues a held specific force by about half its tilt "
-                        "(2.44° for a 5° park from the start; its input model decays at gamma = 0.3 1/s)",
-    ("adaptive", "shaped"): "26.2 % of the steps shaped",
+    ("optimal", "end"): "ends at -2.33° pitch with its defaults: the LQ design cues a held specific force by about half "
+                        "its tilt (its input model decays at gamma = 0.3 1/s; the flight preset's 0.03 ends at -4.69°)",
+    ("adaptive", "shaped"): "26.3 % of the steps shaped, most at the heave limit the eVTOL's ±190 m/s² spikes drive "
+                            "(adaptive.z.initial.lambda 0.35 instead of 0.54 shapes 19.8 %; with the flight preset as well, whose "
+                            "tilt.rateLimit of 0.6 °/s is shared with classical, adaptive ends at +8.09° and shapes 56.6 %)",
 }
-# The flight preset's false cues (classical, presets/flight.ssv), measured 2026-12-20. On the 6-DOF
-# takeoff and coordinated turn the angular one is on the pitch axis, where the vehicle's pitch rate
-# is near its 3.6 °/s threshold and the preset's pitch-rate gain (0.05) leaves it uncued
-# (spurious = |platform - vehicle|, docs/metrics.md).
+# The flight preset's false cues (classical, presets/flight.ssv), measured 2026-12-20. The angular
+# ones are on the pitch axis: the vehicle's pitch rate passes through 3.0–3.6 °/s, below its
+# 3.6 °/s threshold and above the 3 °/s target, where the metric counts |platform − vehicle|
+# (docs/metrics.md). After a sustained body pitch rate (the 45° turn: 7.2 °/s for 12 s; the
+# eVTOL's banked turns) a washout has taken it out, so at the roll-out the platform pitches the
+# other way while the vehicle's rate falls through that band: ≥ 3.6 °/s for any washout that
+# does not still cue the sustained rate there (docs/assessment.md, Flight).
 for case, measured in {
-    "6-DOF/takeoff": "angular false cue 3.49 °/s (pitch, at the rotation)",
-    "6-DOF/coordinatedTurn": "angular false cue 4.25 °/s (pitch, rolling out of the 45° turn)",
-    "6-DOF/evtol": "wrong-way 0.76 m/s², angular false cue 4.15 °/s",
-    "FD301/takeoff": "angular false cue 3.49 °/s",
-    "FD301/coordinatedTurn": "angular false cue 4.25 °/s",
-    "FD301/uncoordinatedTurn": "angular false cue 3.00 °/s (above the 3 °/s target in the third decimal)",
-    "FD301/evtol": "wrong-way 0.82 m/s², angular false cue 4.15 °/s",
-    "user/takeoff": "angular false cue 3.54 °/s",
-    "user/coordinatedTurn": "angular false cue 3.99 °/s",
-    "user/landing": "angular false cue 3.16 °/s",
-    "user/goAround": "angular false cue 3.01 °/s",
-    "user/evtol": "angular false cue 4.13 °/s",
+    "6-DOF/takeoff": "angular false cue 3.34 °/s (pitch, at the rotation)",
+    "6-DOF/coordinatedTurn": "angular false cue 4.15 °/s (pitch, rolling out of the 45° turn)",
+    "6-DOF/evtol": "wrong-way 0.78 m/s², angular false cue 4.09 °/s",
+    "FD301/takeoff": "angular false cue 3.34 °/s",
+    "FD301/coordinatedTurn": "angular false cue 4.16 °/s",
+    "FD301/evtol": "wrong-way 0.78 m/s², angular false cue 4.09 °/s",
+    "user/takeoff": "angular false cue 3.47 °/s",
+    "user/coordinatedTurn": "angular false cue 4.15 °/s",
+    "user/evtol": "angular false cue 4.14 °/s",
 }.items():
     KNOWN[(case, "cues")] = measured
 
@@ -79,7 +86,7 @@ def runs(tmp_path_factory):
     inputs = runner.resample(table(), 0.001)
     preset = ssp.read(PRESET)
     cases = [runner.Case(inputs=inputs, dt=0.001, label=a,
-                         params={**(preset if a == WITH_PRESET else {}), "algorithm": a.split("+")[0],
+                         params={**(preset if a.endswith("+flight.ssv") else {}), "algorithm": a.split("+")[0],
                                  "frame": "aerospace", "vehicle.accelerationKind": "kinematic"},
                          outputs=("platform.roll", "platform.pitch", "status.limited"))
              for a in CASES]
