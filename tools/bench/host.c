@@ -19,7 +19,9 @@
  * (fmi2SetInteger), fd=VR:VALUE (fmi2SetBoolean), cpu=N (pin to CPU N; -1: do not pin),
  * steps=, warmup=, batch=, reps=, logging=0|1 (alloc: fmi2SetDebugLogging on for all
  * categories, the positive control), raw=FILE (time: the per-batch ns per step, one a line),
- * parts=0 (time: skip timing each call alone).
+ * parts=0 (time: skip timing each call alone), set=FILE (further parameters, set after alg= and
+ * fd=: one a line, "r VR VALUE" fmi2SetReal, "i VR VALUE" fmi2SetInteger, "b VR VALUE"
+ * fmi2SetBoolean; read once at start, before any allocation is counted).
  *
  * Allocation counting: this executable defines malloc, calloc, realloc, free and the aligned
  * allocators, forwarding to glibc's __libc_* entry points. An executable's definitions come
@@ -234,7 +236,37 @@ static fmi2Component instantiate(int logging) {
     return c;
 }
 
-/* Setup, EnterInitializationMode and the parameters alg= and fd=. Returns the worst status. */
+/* The parameters of set=FILE (read_settings). */
+#define MAX_SET 256
+static struct {
+    char kind;
+    fmi2ValueReference vr;
+    double value;
+} settings[MAX_SET];
+static size_t n_settings;
+
+static void read_settings(void) {
+    const char *file = arg("set", NULL);
+    if (!file) return;
+    FILE *fp = fopen(file, "r");
+    if (!fp) die("cannot read set=");
+    char kind;
+    unsigned vr;
+    double value;
+    while (fscanf(fp, " %c %u %lf", &kind, &vr, &value) == 3) {
+        if (n_settings == MAX_SET) die("set=: too many parameters");
+        if (kind != 'r' && kind != 'i' && kind != 'b') die("set=: a line is not r, i or b");
+        settings[n_settings].kind = kind;
+        settings[n_settings].vr = vr;
+        settings[n_settings].value = value;
+        n_settings++;
+    }
+    if (!feof(fp)) die("set=: a line is not KIND VR VALUE");
+    fclose(fp);
+}
+
+/* Setup, EnterInitializationMode and the parameters alg=, fd= and set=. Returns the worst
+ * status. */
 static fmi2Status configure(fmi2Component c) {
     fmi2Status s = fmi.SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
     if (s > 1) return s;
@@ -244,6 +276,15 @@ static fmi2Status configure(fmi2Component c) {
     int v;
     if (vr_value("alg", &vr, &v) && (s = fmi.SetInteger(c, &vr, 1, &v)) > 1) return s;
     if (vr_value("fd", &vr, &v) && (s = fmi.SetBoolean(c, &vr, 1, &v)) > 1) return s;
+    for (size_t i = 0; i < n_settings; i++) {
+        fmi2ValueReference r = settings[i].vr;
+        double x = settings[i].value;
+        int k = (int)x;
+        s = settings[i].kind == 'r'   ? fmi.SetReal(c, &r, 1, &x)
+            : settings[i].kind == 'i' ? fmi.SetInteger(c, &r, 1, &k)
+                                      : fmi.SetBoolean(c, &r, 1, &k);
+        if (s > 1) return s;
+    }
     return 0;
 }
 
@@ -509,6 +550,7 @@ int main(int argc, char **argv) {
     verbose = (int)arg_long("verbose", 0);
     const char *mode = arg("mode", "time");
     if (strcmp(mode, "input") == 0) return mode_input();
+    read_settings();
     load();
     if (strcmp(mode, "time") == 0) return mode_time();
     if (strcmp(mode, "init") == 0) return mode_init();

@@ -5,6 +5,9 @@
 //! compiles the C host `tools/bench/host.c` with the system C compiler and drives the library
 //! through `dlopen` exactly as an importer does — nothing goes around the boundary. Host and
 //! peer are pinned to one CPU. The report goes to stdout and to `target/bench/report.md`.
+//! Besides the box (every algorithm, with and without the FD301 port) it times classical and
+//! mpc on the mid-size hexapod preset ([`HEXAPOD_PRESET`], its parameters set through the
+//! host's `set=` file): the targets of issue 20.
 //! Benchmarks report; they never fail on a missed target (tests check behaviour, not time).
 
 use crate::{root, run};
@@ -58,6 +61,13 @@ const RICCATI_TARGET_MS: f64 = 50.0;
 /// Targets of issue 13 (mpc): mean step cost with a solve every 10 ms, and the worst step.
 const MPC_TARGET_NS: f64 = 20_000.0;
 const MPC_WORST_TARGET_NS: f64 = 1_000_000.0;
+/// Targets of issue 20 (hexapods): a classical step at most this many times the box's, and
+/// mpc's mean step with the actuators' limits (the worst step as above).
+const HEXAPOD_CLASSICAL_RATIO: f64 = 2.0;
+const HEXAPOD_MPC_TARGET_NS: f64 = 40_000.0;
+/// The hexapod preset of `presets/` the hexapod rows run on, and the algorithms they time.
+const HEXAPOD_PRESET: &str = "hexapod-midsize.ssv";
+const HEXAPOD_ALGORITHMS: [&str; 2] = ["classical", "mpc"];
 const WARMUP: u64 = 10_000;
 
 /// One line of the host's output: `key=value` fields, `msg=` (if any) to the end.
@@ -110,6 +120,73 @@ fn vr_list(names: &[&str]) -> Result<String, String> {
         .map(|n| vr(n, Slot::Real).map(|v| v.to_string()))
         .collect();
     Ok(v?.join(","))
+}
+
+/// The values of an SSP parameter-value file (`presets/<file>`) as the lines of the host's
+/// `set=` file: `r VR VALUE`, `i VR VALUE` (Integer and Enumeration, an item by its value) or
+/// `b VR 0|1`.
+fn preset_settings(file: &str) -> Result<String, String> {
+    use quick_xml::events::Event;
+    let path = root().join("presets").join(file);
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut reader = quick_xml::Reader::from_str(&text);
+    let mut out = String::new();
+    let mut name: Option<String> = None;
+    loop {
+        let event = reader.read_event().map_err(|e| format!("{file}: {e}"))?;
+        let e = match event {
+            Event::Eof => break,
+            Event::Start(e) | Event::Empty(e) => e,
+            _ => continue,
+        };
+        let attr = |key: &str| {
+            e.attributes()
+                .flatten()
+                .find(|a| a.key.as_ref() == key)
+                .map(|a| a.value.into_owned())
+        };
+        let kind = e.local_name();
+        let kind: &str = kind.as_ref();
+        if kind == "Parameter" {
+            name = attr("name");
+            continue;
+        }
+        if !matches!(kind, "Real" | "Integer" | "Enumeration" | "Boolean") {
+            continue;
+        }
+        let (Some(n), Some(value)) = (name.take(), attr("value")) else {
+            return Err(format!("{file}: a value outside a named Parameter"));
+        };
+        let var = vars::lookup(&n).ok_or(format!("{file}: {n} is not declared"))?;
+        let line = match var.slot() {
+            Slot::Real => value
+                .parse::<f64>()
+                .ok()
+                .map(|x| format!("r {} {x:e}", var.vr)),
+            Slot::Integer => value
+                .parse::<i32>()
+                .ok()
+                .or_else(|| var.items.iter().find(|(i, _)| *i == value).map(|(_, c)| *c))
+                .map(|x| format!("i {} {x}", var.vr)),
+            Slot::Boolean => match value.as_str() {
+                "true" | "1" => Some(format!("b {} 1", var.vr)),
+                "false" | "0" => Some(format!("b {} 0", var.vr)),
+                _ => None,
+            },
+            _ => None,
+        };
+        let line = line.ok_or(format!("{file}: bad value {value:?} of {n}"))?;
+        let _ = writeln!(out, "{line}");
+    }
+    Ok(out)
+}
+
+/// A row's name in the report: the algorithm, and the preset it runs with if any.
+fn label(name: &str, preset: Option<&str>) -> String {
+    match preset {
+        Some(p) => format!("{name} ({})", p.trim_end_matches(".ssv")),
+        None => name.to_string(),
+    }
 }
 
 /// Unpacks the files the host needs from the packed FMU into `dir`.
@@ -285,6 +362,8 @@ struct Row {
     alg: i32,
     name: &'static str,
     fd: bool,
+    /// The preset of `presets/` the row runs with (`None`: the defaults, the box).
+    preset: Option<&'static str>,
     /// The refusal, if `fmi2ExitInitializationMode` refused the configuration.
     refused: Option<String>,
     /// ns per step of every batch of every round.
@@ -373,26 +452,38 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
 
     // 1. Rounds: the Python peer, then every configuration once, so that a burst of load on
     //    this shared machine hits one round and not one configuration.
+    let set_file = dir.join(HEXAPOD_PRESET.replace(".ssv", ".set"));
+    std::fs::write(&set_file, preset_settings(HEXAPOD_PRESET)?).map_err(|e| e.to_string())?;
+    let set_arg = |preset: Option<&str>| preset.map(|_| format!("set={}", set_file.display()));
+    let configurations = algorithms()
+        .iter()
+        .flat_map(|&(name, alg)| [(name, alg, false, None), (name, alg, true, None)])
+        .chain(
+            algorithms()
+                .iter()
+                .filter(|(name, _)| HEXAPOD_ALGORITHMS.contains(name))
+                .map(|&(name, alg)| (name, alg, false, Some(HEXAPOD_PRESET))),
+        )
+        .collect::<Vec<_>>();
     let mut rows: Vec<Row> = Vec::new();
-    for &(name, alg) in algorithms() {
-        for fd in [false, true] {
-            rows.push(Row {
-                alg,
-                name,
-                fd,
-                refused: None,
-                batches: Vec::new(),
-                single_p99: Vec::new(),
-                single_p9999: Vec::new(),
-                single_max: Vec::new(),
-                cpu_p9999: Vec::new(),
-                cpu_max: Vec::new(),
-                fd_abs_sum: 0.0,
-                final_y: Vec::new(),
-                clock_ns: f64::NAN,
-                calls: Default::default(),
-            });
-        }
+    for &(name, alg, fd, preset) in &configurations {
+        rows.push(Row {
+            alg,
+            name,
+            fd,
+            preset,
+            refused: None,
+            batches: Vec::new(),
+            single_p99: Vec::new(),
+            single_p9999: Vec::new(),
+            single_max: Vec::new(),
+            cpu_p9999: Vec::new(),
+            cpu_max: Vec::new(),
+            fd_abs_sum: 0.0,
+            final_y: Vec::new(),
+            clock_ns: f64::NAN,
+            calls: Default::default(),
+        });
     }
     let mut peer = Peer::default();
     for round in 0..rounds {
@@ -416,6 +507,7 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
             if row.fd {
                 a.push(format!("fdout={}", vr_list(&FD301_OUTPUTS)?));
             }
+            a.extend(set_arg(row.preset));
             let line = host.run(&a)?;
             if !line.available() {
                 row.refused = Some(line.str("msg").to_string());
@@ -455,27 +547,27 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
 
     // 2. fmi2ExitInitializationMode (the optimal algorithm solves its Riccati equations there).
     let mut init = Vec::new();
-    for &(name, alg) in algorithms() {
-        let line = host.run(&[
-            "mode=init".into(),
+    for &(name, alg, _, preset) in configurations.iter().filter(|c| !c.2) {
+        let mut a = vec![
+            "mode=init".to_string(),
             format!("alg={alg_vr}:{alg}"),
             "reps=21".into(),
-        ])?;
-        init.push((name, line));
+        ];
+        a.extend(set_arg(preset));
+        init.push((label(name, preset), host.run(&a)?));
     }
 
     // 3. Heap allocations in the step, and the control that the counter sees the library's.
     let mut allocs = Vec::new();
-    for &(name, alg) in algorithms() {
-        for fd in [false, true] {
-            let line = host.run(&[
-                "mode=alloc".into(),
-                format!("alg={alg_vr}:{alg}"),
-                format!("fd={fd_vr}:{}", i32::from(fd)),
-                "steps=2000".into(),
-            ])?;
-            allocs.push((name, fd, false, line));
-        }
+    for &(name, alg, fd, preset) in &configurations {
+        let mut a = vec![
+            "mode=alloc".to_string(),
+            format!("alg={alg_vr}:{alg}"),
+            format!("fd={fd_vr}:{}", i32::from(fd)),
+            "steps=2000".into(),
+        ];
+        a.extend(set_arg(preset));
+        allocs.push((label(name, preset), fd, false, host.run(&a)?));
     }
     let control = host.run(&[
         "mode=alloc".into(),
@@ -483,7 +575,7 @@ pub fn bench(args: &crate::Args) -> Result<(), String> {
         "steps=2000".into(),
         "logging=1".into(),
     ])?;
-    allocs.push(("classical", false, true, control));
+    allocs.push(("classical".into(), false, true, control));
 
     // 4. The in-crate kernels without the FMI layer, and a callgrind profile of each algorithm.
     let kernels = kernels(cpu)?;
@@ -534,7 +626,7 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
     let mut refusals: Vec<&str> = Vec::new();
     for row in rows {
         let port = if row.fd { "on" } else { "off" };
-        let name = row.name;
+        let name = label(row.name, row.preset);
         if let Some(m) = &row.refused {
             let _ = writeln!(
                 r,
@@ -546,13 +638,33 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
             continue;
         }
         let (med, p10, p90) = spread(&row.batches);
-        let target = match (row.alg, row.fd) {
-            (1, false) => format!(
+        let box_classical = rows
+            .iter()
+            .find(|r| r.alg == 1 && !r.fd && r.preset.is_none() && r.refused.is_none())
+            .map(|r| spread(&r.batches).0)
+            .unwrap_or(f64::NAN);
+        let target = match (row.alg, row.fd, row.preset.is_some()) {
+            (1, false, true) => format!(
+                "≤ {HEXAPOD_CLASSICAL_RATIO}× the box's classical ({} ns): {:.2}×, {}",
+                fmt_ns(box_classical),
+                med / box_classical,
+                verdict(med <= HEXAPOD_CLASSICAL_RATIO * box_classical)
+            ),
+            (5, _, true) => format!(
+                "mean {} ≤ {} ns: {}; worst ≤ {} ns: {} in CPU time, {} in wall time (robust)",
+                fmt_ns(mean(&row.batches)),
+                HEXAPOD_MPC_TARGET_NS,
+                verdict(mean(&row.batches) <= HEXAPOD_MPC_TARGET_NS),
+                MPC_WORST_TARGET_NS,
+                verdict(max_of(&row.cpu_max) <= MPC_WORST_TARGET_NS),
+                verdict(robust_worst(&row.single_max) <= MPC_WORST_TARGET_NS)
+            ),
+            (1, false, _) => format!(
                 "≤ {CLASSICAL_TARGET_NS} ns: {}",
                 verdict(med <= CLASSICAL_TARGET_NS)
             ),
-            (4, _) => format!("≤ {CNS_TARGET_NS} ns: {}", verdict(med <= CNS_TARGET_NS)),
-            (5, _) => format!(
+            (4, _, _) => format!("≤ {CNS_TARGET_NS} ns: {}", verdict(med <= CNS_TARGET_NS)),
+            (5, _, _) => format!(
                 "mean {} ≤ {} ns: {}; worst ≤ {} ns: {} in CPU time, {} in wall time (robust)",
                 fmt_ns(mean(&row.batches)),
                 MPC_TARGET_NS,
@@ -600,7 +712,7 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
         let _ = writeln!(
             r,
             "| {} | {} | {} | {} | {} |",
-            row.name,
+            label(row.name, row.preset),
             if row.fd { "on" } else { "off" },
             m(0),
             m(1),
@@ -618,7 +730,7 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
     let _ = writeln!(r, "### Python peer (tools/bench/classical_peer.py)\n");
     let Some(classical) = rows
         .iter()
-        .find(|r| r.alg == 1 && !r.fd && r.refused.is_none())
+        .find(|r| r.alg == 1 && !r.fd && r.preset.is_none() && r.refused.is_none())
     else {
         return;
     };
@@ -653,8 +765,8 @@ fn render(r: &mut String, steps: u64, rounds: u64, rows: &[Row], peer: &Peer) {
 
 fn render_init_allocs(
     r: &mut String,
-    init: &[(&str, HostLine)],
-    allocs: &[(&str, bool, bool, HostLine)],
+    init: &[(String, HostLine)],
+    allocs: &[(String, bool, bool, HostLine)],
 ) {
     let _ = writeln!(
         r,
@@ -666,7 +778,7 @@ fn render_init_allocs(
             continue;
         }
         let med = l.num("median_ms");
-        let target = if *name == "optimal" {
+        let target = if name == "optimal" {
             format!(
                 "Riccati design < {RICCATI_TARGET_MS} ms: {}",
                 verdict(med < RICCATI_TARGET_MS)
@@ -876,7 +988,27 @@ fn profiles(host: &Host, alg_vr: u32) -> Result<String, String> {
 
 #[cfg(test)]
 mod tests {
-    use super::{HostLine, robust_worst};
+    use super::{HEXAPOD_PRESET, HostLine, preset_settings, robust_worst};
+    use motion_cueing::variables::{self as vars, enums, names};
+
+    #[test]
+    fn the_hexapod_preset_becomes_the_hosts_settings() {
+        let text = preset_settings(HEXAPOD_PRESET).unwrap();
+        let vr = |n: &str| vars::lookup(n).unwrap().vr;
+        let kinematics = format!(
+            "i {} {}",
+            vr(names::platform::KINEMATICS),
+            enums::kinematics::HEXAPOD
+        );
+        assert!(text.lines().any(|l| l == kinematics), "{text}");
+        // Every line is KIND VR VALUE, the geometry's reals among them.
+        assert!(text.lines().all(|l| l.split(' ').count() == 3));
+        let height = vr(names::hexapod::NEUTRAL_HEIGHT).to_string();
+        assert!(
+            text.lines()
+                .any(|l| l.starts_with("r ") && l.split(' ').nth(1) == Some(&height))
+        );
+    }
 
     #[test]
     fn the_robust_worst_is_the_smallest_per_round_maximum() {
