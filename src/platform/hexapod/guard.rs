@@ -89,6 +89,9 @@ pub struct Guard {
     /// The Jacobian's condition number above which the stage steers the pose back towards
     /// neutral: [`SINGULAR_WARNING`] times that of the neutral pose (configuration).
     warning: f64,
+    /// σ_lim, the smallest singular value of the Jacobian the stage keeps: the neutral
+    /// pose's divided by [`SINGULAR_MARGIN`] (configuration).
+    sigma_limit: f64,
 }
 
 /// The angle kept from a crank's dead centre, rad (module documentation).
@@ -150,6 +153,7 @@ impl Guard {
             v: [0.0; 6],
             fallbacks: 0,
             warning: SINGULAR_WARNING * condition(&jac)?,
+            sigma_limit: jac.singular_values().min() / SINGULAR_MARGIN,
         })
     }
 
@@ -205,18 +209,21 @@ impl Guard {
             (lo[i], hi[i], plo[i], phi[i]) = speeds(self.q[i], self.v[i], ac, stops, &k, dt);
             target[i] = vc;
         }
-        if let Some(q) = qc
-            && (0..6).all(|i| {
-                let v = (q[i] - self.q[i]) / dt;
-                v >= plo[i] && v <= phi[i]
-            })
-        {
-            self.accept(q, dt);
-            self.motion = *wanted;
-            return None;
+        let jac = g
+            .inverse_with_jacobian(&previous)
+            .and_then(|(_, j)| Some((j, j.try_inverse()?)));
+        let stop = jac.and_then(|(j, inv)| self.singular_stop(g, &previous, &j, &inv, dt));
+        if let Some(q) = qc {
+            let s: [f64; 6] = std::array::from_fn(|i| (q[i] - self.q[i]) / dt);
+            if (0..6).all(|i| s[i] >= plo[i] && s[i] <= phi[i])
+                && stop.as_ref().is_none_or(|st| st.keeps(&s))
+            {
+                self.accept(q, dt);
+                self.motion = *wanted;
+                return None;
+            }
         }
-        let jac = g.inverse_with_jacobian(&previous).map(|(_, j)| j);
-        let speeds_new = match jac.and_then(|j| Some((j, j.try_inverse()?))) {
+        let speeds_new = match jac {
             Some((j, inv)) => {
                 let x0 = previous.to_vector();
                 // Beyond the box only as far as the last pose already is (a recovery); near a
@@ -233,6 +240,9 @@ impl Guard {
             }
             None => project(&target, &plo, &phi, None),
         };
+        let speeds_new = stop.map_or(speeds_new, |st| {
+            st.enforce(speeds_new, &self.v, &lo, &hi, dt)
+        });
         let q_new: [f64; 6] = std::array::from_fn(|i| self.q[i] + speeds_new[i] * dt);
         // From the last pose: the coordinates are one step away from its own.
         let reached = g
@@ -282,11 +292,109 @@ impl Guard {
         Some(motion)
     }
 
+    /// The planned stop before a singular pose at the last pose (module documentation), or
+    /// `None` where σ_min is well above σ_lim. `jac` and `inv` are the Jacobian there and its
+    /// inverse.
+    fn singular_stop(
+        &self,
+        g: &Geometry,
+        pose: &Pose,
+        jac: &Matrix6<f64>,
+        inv: &Matrix6<f64>,
+        dt: f64,
+    ) -> Option<SingularStop> {
+        // ‖J⁻¹‖_F ≥ 1/σ_min: every pose with σ_min below the watch is looked at.
+        if inv.norm() * SINGULAR_WATCH * self.sigma_limit < 1.0 {
+            return None;
+        }
+        let svd = jac.svd(true, true);
+        let k = svd.singular_values.imin();
+        let sigma = svd.singular_values[k];
+        let n = svd.u?.column(k).into_owned();
+        let m = svd.v_t?.row(k).transpose();
+        // ∂σ/∂x_j = nᵀ(∂J/∂x_j)m = (∂J/∂m)ᵀn (the Hessians are symmetric), by central
+        // differences along m; σ̇ = rᵀẋ = (J⁻ᵀr)·q̇.
+        let x0 = pose.to_vector();
+        let h = SINGULAR_STEP;
+        let jp = g
+            .inverse_with_jacobian(&Pose::from_vector(&(x0 + h * m)))?
+            .1;
+        let jm = g
+            .inverse_with_jacobian(&Pose::from_vector(&(x0 - h * m)))?
+            .1;
+        let r = (jp - jm).transpose() * n / (2.0 * h);
+        let grad = inv.transpose() * r;
+        let norm = grad.norm();
+        if !(norm > 0.0 && sigma.is_finite()) {
+            return None;
+        }
+        let direction = grad / norm;
+        // Near a fold σ² is linear in u = ĝ·q: σ_lim is `room` away along u.
+        let limit = self.sigma_limit;
+        let room = ((sigma * sigma - limit * limit) / (2.0 * sigma * norm)).max(0.0);
+        let rate = direction.dot(&Vector6::from_column_slice(&self.v));
+        let (a, plan) = (self.limits.acceleration, self.limits.planning);
+        let up = (plan * plan * dt * dt + 2.0 * plan * room).sqrt() - plan * dt;
+        Some(SingularStop {
+            direction: direction.into(),
+            bound: (-up).min(rate + a * dt),
+            acceleration: a,
+        })
+    }
+
     fn accept(&mut self, q: [f64; 6], dt: f64) {
         for ((v, q0), q) in self.v.iter_mut().zip(self.q.iter_mut()).zip(q) {
             *v = (q - *q0) / dt;
             *q0 = q;
         }
+    }
+}
+
+/// The planned stop before a singular pose (module documentation): the next coordinate
+/// speeds s keep ĝ·s ≥ `bound`, ĝ (`direction`, unit) the direction of actuator motion in
+/// which σ_min grows fastest.
+#[derive(Clone, Copy, Debug)]
+struct SingularStop {
+    direction: [f64; 6],
+    bound: f64,
+    /// The actuators' acceleration limit A.
+    acceleration: f64,
+}
+
+impl SingularStop {
+    fn rate(&self, s: &[f64; 6]) -> f64 {
+        (0..6).map(|i| self.direction[i] * s[i]).sum()
+    }
+
+    /// Whether speeds `s` keep the stop.
+    fn keeps(&self, s: &[f64; 6]) -> bool {
+        self.rate(s) >= self.bound
+    }
+
+    /// Speeds `s` (inside [lo, hi]) moved towards the brake along ĝ (the last speeds `v`
+    /// plus A·dt·ĝ, inside [lo, hi]) just far enough to keep the stop: a convex combination
+    /// of two points of the box, so still inside it.
+    fn enforce(
+        &self,
+        s: [f64; 6],
+        v: &[f64; 6],
+        lo: &[f64; 6],
+        hi: &[f64; 6],
+        dt: f64,
+    ) -> [f64; 6] {
+        let c = self.rate(&s);
+        if c >= self.bound {
+            return s;
+        }
+        let brake: [f64; 6] = std::array::from_fn(|i| {
+            (v[i] + self.acceleration * dt * self.direction[i]).clamp(lo[i], hi[i])
+        });
+        let b = self.rate(&brake);
+        if b <= c {
+            return s;
+        }
+        let lambda = ((b - self.bound) / (b - c)).clamp(0.0, 1.0);
+        std::array::from_fn(|i| brake[i] + lambda * (s[i] - brake[i]))
     }
 }
 
@@ -390,6 +498,16 @@ fn condition(jac: &Matrix6<f64>) -> Option<f64> {
 /// How much worse than at neutral the Jacobian's condition may grow before the stage steers
 /// the pose back towards neutral (module documentation).
 pub const SINGULAR_WARNING: f64 = 20.0;
+
+/// σ_lim, the smallest singular value of the Jacobian the stage keeps, is the neutral pose's
+/// divided by this (module documentation).
+pub const SINGULAR_MARGIN: f64 = 10.0;
+
+/// The planned stop before a singular pose is watched for below this multiple of σ_lim.
+const SINGULAR_WATCH: f64 = 3.0;
+
+/// The step of the central differences of σ_min's gradient (m, rad).
+const SINGULAR_STEP: f64 = 1e-6;
 
 /// Iterations of [`nearest`].
 const DYKSTRA: usize = 12;

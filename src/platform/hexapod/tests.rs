@@ -129,10 +129,7 @@ fn check_limits(kind: i32, steps: usize, seed: u64) {
     let (mut worst_v, mut worst_a): (f64, f64) = (0.0, 0.0);
     let mut shaped = 0;
     for n in 0..steps {
-        let fallbacks = m.guard.fallbacks;
         let stage = m.command(&demand(&mut rng, n as f64 * dt, &mut jump), dt);
-        // A held pose (near-singular, `guard.rs`): travel and speed kept, not acceleration.
-        let held = m.guard.fallbacks > fallbacks;
         shaped += usize::from(stage.limited);
         let q = coordinates(&g, stage.motion.position, stage.motion.attitude);
         for i in 0..6 {
@@ -148,13 +145,9 @@ fn check_limits(kind: i32, steps: usize, seed: u64) {
             let a = (v - v1[i]) / dt;
             worst_v = worst_v.max(v.abs() / k.velocity);
             assert!(v.abs() <= k.velocity * (1.0 + 1e-9), "step {n}: speed {v}");
-            worst_a = if held {
-                worst_a
-            } else {
-                worst_a.max(a.abs() / k.acceleration)
-            };
+            worst_a = worst_a.max(a.abs() / k.acceleration);
             assert!(
-                held || a.abs() <= k.acceleration * (1.0 + 1e-6),
+                a.abs() <= k.acceleration * (1.0 + 1e-6),
                 "step {n}: acceleration {a} of actuator {}",
                 i + 1
             );
@@ -162,13 +155,9 @@ fn check_limits(kind: i32, steps: usize, seed: u64) {
         }
         q1 = q;
     }
-    // At most HOLDS_PER_MILLION held steps (the 1 m box of the defaults in front: far
-    // wilder poses than a platform's own box lets through).
-    assert!(
-        m.guard.fallbacks as usize * 1_000_000 <= HOLDS_PER_MILLION * steps,
-        "{} held steps",
-        m.guard.fallbacks
-    );
+    // No held step (the 1 m box of the defaults in front: far wilder poses than a
+    // platform's own box lets through).
+    assert_eq!(m.guard.fallbacks, 0, "held steps");
     // The demands are wild enough to use the limits.
     assert!(worst_v > 0.5 && worst_a > 0.9, "{worst_v} {worst_a}");
     assert!(shaped > steps / 10, "{shaped}");
@@ -231,6 +220,64 @@ fn a_coordinate_brakes_before_its_end_of_travel() {
     assert!(k.max - last < 0.01, "{last}");
 }
 
+#[test]
+fn a_demand_into_a_singular_pose_stops_short_of_it() {
+    // A pose of the mid-size preset inside the box and the actuators' travel where the
+    // Jacobian is singular to 1e-4 of its neutral σ_min (found by the million-step study,
+    // where the stage used to hold the pose there), demanded along a smooth ramp from neutral
+    // and a little beyond.
+    let src = Defaults::preset("hexapod-midsize.ssv");
+    let mut m = Hexapod::new(&src, false).unwrap();
+    let (g, k) = (m.geometry, m.guard.limits());
+    let singular = [-0.2201, 0.2049, 0.1681, -0.3436, -0.1922, -0.1758];
+    let sigma = |position, attitude| {
+        let pose = super::kinematics::Pose { position, attitude };
+        g.inverse_with_jacobian(&pose)
+            .unwrap()
+            .1
+            .singular_values()
+            .min()
+    };
+    let neutral = sigma(Vector3::zeros(), Vector3::zeros());
+    let dt = 1e-3;
+    let (mut q1, mut v1) = (g.inverse(&Default::default()).unwrap(), [0.0; 6]);
+    let mut closest: f64 = 1.0;
+    for n in 0..4000 {
+        // 0 → 1.05 over 2 s (a smooth step), then held.
+        let t = (n as f64 * dt / 2.0).min(1.0);
+        let (r, dr) = (t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t) / 2.0);
+        let x = |i: usize| 1.05 * singular[i];
+        let d = PlatformDemand {
+            position: Vector3::new(x(0), x(1), x(2)) * r,
+            velocity: Vector3::new(x(0), x(1), x(2)) * dr,
+            attitude: Vector3::new(x(3), x(4), x(5)) * r,
+            attitude_rate: Vector3::new(x(3), x(4), x(5)) * dr,
+        };
+        let stage = m.command(&d, dt);
+        let (p, a) = (stage.motion.position, stage.motion.attitude);
+        closest = closest.min(sigma(p, a) / neutral);
+        let q = coordinates(&g, p, a);
+        for i in 0..6 {
+            let v = (q[i] - q1[i]) / dt;
+            let acc = (v - v1[i]) / dt;
+            assert!(q[i] >= k.min - 1e-9 && q[i] <= k.max + 1e-9, "step {n}");
+            assert!(v.abs() <= k.velocity * (1.0 + 1e-9), "step {n}: speed {v}");
+            assert!(
+                acc.abs() <= k.acceleration * (1.0 + 1e-6),
+                "step {n}: acceleration {acc} of actuator {}",
+                i + 1
+            );
+            v1[i] = v;
+        }
+        q1 = q;
+    }
+    assert_eq!(m.guard.fallbacks, 0);
+    // Kept from the singular pose: σ_min at least half of σ_lim (module documentation of
+    // `guard`) — and the ramp did press towards it (a third of neutral's or less).
+    let limit = 1.0 / super::guard::SINGULAR_MARGIN;
+    assert!(closest >= 0.5 * limit && closest < 0.34, "{closest}");
+}
+
 /// A made-up linear geometry from `seed`: pairs of joints on two circles at random radii,
 /// pair angles and height, the stroke centred on the neutral length.
 fn made_up(seed: u64) -> Defaults {
@@ -283,13 +330,19 @@ fn wild_input(rng: &mut Rng, t: f64, held: &mut [f64; 6]) -> crate::pipeline::In
 
 /// `steps` internal steps of wild inputs through the whole pipeline with `src`, every
 /// algorithm; every commanded pose's actuators checked with the independent kinematics:
-/// always inside their travel and speed; inside their acceleration but at most `holds` steps
-/// per million where the actuator stage held the last pose (a near-singular pose it could not
-/// leave within the limits, `guard.rs`; the pose then stands still: speed 0).
-fn pipeline_limits(src: &Defaults, steps: usize, holds: usize) {
+/// always inside their travel, speed and acceleration (no held step, `guard.rs`). Prints the
+/// closest approach to a singular pose: the least σ_min of the Jacobian over the commanded
+/// poses, as a fraction of the neutral pose's.
+fn pipeline_limits(src: &Defaults, steps: usize) {
     use crate::variables::enums::algorithm;
     let rotary = src.integer(names::platform::KINEMATICS) == kinematics::HEXAPOD_ROTARY;
     let (g, k) = super::params::read(src, rotary).unwrap();
+    let sigma = |position, attitude| {
+        let pose = super::kinematics::Pose { position, attitude };
+        g.inverse_with_jacobian(&pose)
+            .map_or(0.0, |(_, j)| j.singular_values().min())
+    };
+    let neutral = sigma(Vector3::zeros(), Vector3::zeros());
     for (name, code) in algorithm::ALL {
         // Outputs in the internal (aerospace) axes, the poses `coordinates` takes.
         let src = src.clone().with(names::ALGORITHM, f64::from(code)).with(
@@ -304,15 +357,13 @@ fn pipeline_limits(src: &Defaults, steps: usize, holds: usize) {
         let mut q1 = coordinates(&g, Vector3::zeros(), Vector3::zeros());
         let mut v1 = [0.0; 6];
         let mut limited = 0usize;
-        let mut held_steps = 0usize;
         let q0 = q1;
         let mut travel: f64 = 0.0;
+        let mut closest: f64 = 1.0;
         for n in 0..steps {
             let o = p.step(&wild_input(&mut rng, n as f64 * dt, &mut held), dt);
             limited += usize::from(o.limited);
             let q = coordinates(&g, o.platform.position, o.platform.attitude);
-            let hold = q == q1;
-            let moving = v1.iter().any(|v| *v != 0.0);
             for i in 0..6 {
                 let v = (q[i] - q1[i]) / dt;
                 let a = (v - v1[i]) / dt;
@@ -330,19 +381,16 @@ fn pipeline_limits(src: &Defaults, steps: usize, holds: usize) {
                     "{name}, step {n}: speed {v}"
                 );
                 assert!(
-                    hold || a.abs() <= k.acceleration * (1.0 + 1e-6),
-                    "{name}, step {n}: acceleration {a}"
+                    a.abs() <= k.acceleration * (1.0 + 1e-6),
+                    "{name}, step {n}: acceleration {a} of actuator {}",
+                    i + 1
                 );
                 v1[i] = v;
             }
-            held_steps += usize::from(hold && moving);
+            closest = closest.min(sigma(o.platform.position, o.platform.attitude) / neutral);
             q1 = q;
         }
-        eprintln!("{name}: {held_steps} held steps of {steps}");
-        assert!(
-            held_steps * 1_000_000 <= holds * steps,
-            "{name}: {held_steps} held steps of {steps}"
-        );
+        eprintln!("{name}: {steps} steps, closest approach σ_min/σ_min(neutral) = {closest:.3}");
         // The inputs move the actuators far, and (but for mpc, which plans inside them) meet
         // their limits.
         assert!(
@@ -358,13 +406,8 @@ fn pipeline_limits(src: &Defaults, steps: usize, holds: usize) {
 
 #[test]
 fn every_algorithm_keeps_the_actuators_inside_their_limits_on_a_made_up_geometry() {
-    pipeline_limits(&made_up(23), 3000, 0);
+    pipeline_limits(&made_up(23), 3000);
 }
-
-/// Held steps per million the study admits (docs/kinematics.md: near-singular poses).
-/// Measured 2026-12-20: at most 6 per algorithm on the presets, 76 (optimal) on the made-up
-/// geometry; mpc none.
-const HOLDS_PER_MILLION: usize = 100;
 
 /// The study: 10⁶ internal steps of wild inputs per algorithm on both presets and a
 /// made-up geometry. Minutes in release: `cargo xtask test --all` runs it
@@ -377,7 +420,7 @@ fn a_million_wild_steps_per_algorithm_per_preset_keep_every_actuator_inside() {
         Defaults::preset("hexapodRotary-hobby.ssv"),
         made_up(29),
     ] {
-        pipeline_limits(&src, 1_000_000, HOLDS_PER_MILLION);
+        pipeline_limits(&src, 1_000_000);
     }
 }
 
