@@ -38,15 +38,29 @@
 //! end is pulled back, so that the guarantee holds for the pose's exact coordinates.
 //!
 //! **Singular poses.** Inside the actuators' travel a hexapod can still come near a singular
-//! pose (the Jacobian's condition number grows without bound: the platform loses stiffness in
-//! some direction and Newton's method fails). Where the condition number exceeds
-//! [`SINGULAR_WARNING`] times the neutral pose's, the preferred pose box shrinks to the last
-//! pose's |x| on every axis: the stage steers the pose back towards neutral.
+//! pose: the Jacobian's smallest singular value σ_min falls to 0, the platform loses
+//! stiffness in one direction, the image of the inverse kinematics folds over there, and
+//! coordinates a step beyond the fold belong to no pose at all, so Newton's method fails.
+//! The stage keeps σ_min above σ_lim = σ_min(neutral)/[`SINGULAR_MARGIN`] with a planned
+//! stop, like a travel end's: below [`SINGULAR_WATCH`]·σ_lim (seen from ‖J⁻¹‖_F ≥ 1/σ_min) it
+//! takes σ_min's singular vectors (J·m = σ·n) and its gradient in the coordinates,
+//! ∂σ/∂q = J⁻ᵀ·(∂J/∂m)ᵀ·n (the perturbation of a simple singular value, by central
+//! differences along m), and treats u = ĝ·q, ĝ the unit direction of that gradient, as one
+//! more coordinate: near a fold σ² is linear in u, so σ_lim is (σ² − σ_lim²)/(2σ·|∂σ/∂q|)
+//! away along u, and the next speeds keep ĝ·s at or above the speed from which u stops there
+//! at A_p (or brake u at A: the last speeds plus A·dt·ĝ, inside the intervals). A pose whose
+//! speeds break that bound does not pass; otherwise the projected speeds are moved towards
+//! that brake just as far as the bound needs (a convex combination of two points of the
+//! intervals, so every actuator bound still holds). Besides, where the condition number
+//! exceeds [`SINGULAR_WARNING`] times the neutral pose's, the preferred pose box shrinks to
+//! the last pose's |x| on every axis: the stage steers the pose back towards neutral.
 //!
-//! If Newton fails (a pose the actuators cannot reach near a singularity, which a checked
-//! geometry keeps far away), the stage brakes every coordinate at A instead, or else coasts
-//! (the last pose moved on at its rates, if that keeps every coordinate in its interval), and
-//! if that fails too holds the last pose (inside the travel; `fallbacks` counts such steps).
+//! If Newton fails all the same, the stage brakes every coordinate at A instead, or else
+//! coasts (the last pose moved on at its rates, if that keeps every coordinate in its
+//! interval), and if that fails too holds the last pose (inside the travel, speed 0: the
+//! acceleration bound is broken on that step; `fallbacks` counts such steps). The
+//! million-step study (`cargo test --release --lib -- --ignored platform::hexapod`,
+//! docs/kinematics.md) checks that no step is held.
 
 use super::kinematics::{FORWARD_TOLERANCE, Geometry, Pose};
 use crate::motion::PlatformMotion;
@@ -99,12 +113,14 @@ pub const DEAD_CENTRE_MARGIN: f64 = 0.35;
 
 /// The interval [lo, hi] of next speeds of one coordinate, and the planned one [plo, phi]
 /// inside it (module documentation). `soft` is a pose-dependent pair of stops inside the
-/// travel (a crank's dead centres less the margin), planned at A.
+/// travel (a crank's dead centres less the margin), planned at A, and `soft_rate` their
+/// rates (the stops move with the pose).
 fn speeds(
     q: f64,
     v: f64,
     demand_a: f64,
     soft: (f64, f64),
+    soft_rate: (f64, f64),
     k: &Coordinates,
     dt: f64,
 ) -> (f64, f64, f64, f64) {
@@ -134,9 +150,12 @@ fn speeds(
     };
     let plan_up = (k.planning + (-demand_a).max(0.0)).min(amax);
     let plan_down = (k.planning + demand_a.max(0.0)).min(amax);
-    let phi = up(plan_up, qmax).min(up(amax, soft.1)).max(lo).min(hi);
+    let phi = up(plan_up, qmax)
+        .min(up(amax, soft.1) + soft_rate.1)
+        .max(lo)
+        .min(hi);
     let plo = down(plan_down, qmin)
-        .max(down(amax, soft.0))
+        .max(down(amax, soft.0) + soft_rate.0)
         .min(hi)
         .max(lo);
     (lo, hi, plo.min(phi), phi)
@@ -196,6 +215,32 @@ impl Guard {
         let soft = g
             .dead_centres(&previous)
             .map(|d| d.map(|(lo, hi)| (lo + DEAD_CENTRE_MARGIN, hi - DEAD_CENTRE_MARGIN)));
+        // The dead centres' rates: where they were a step ago on the last pose's rates.
+        let before = Pose {
+            position: previous.position - self.motion.velocity * dt,
+            attitude: previous.attitude - self.motion.attitude_rate * dt,
+        };
+        let soft_rate = soft.and_then(|now| {
+            let then = g.dead_centres(&before)?;
+            let rate = |a: f64, b: f64| {
+                let d = a - b;
+                let pi = std::f64::consts::PI;
+                let d = if d > pi {
+                    d - 2.0 * pi
+                } else if d < -pi {
+                    d + 2.0 * pi
+                } else {
+                    d
+                };
+                d / dt
+            };
+            Some(std::array::from_fn::<_, 6, _>(|i| {
+                (
+                    rate(now[i].0, then[i].0 + DEAD_CENTRE_MARGIN),
+                    rate(now[i].1, then[i].1 - DEAD_CENTRE_MARGIN),
+                )
+            }))
+        });
         let mut lo = [0.0; 6];
         let mut hi = [0.0; 6];
         let mut plo = [0.0; 6];
@@ -206,7 +251,8 @@ impl Guard {
             let vc = qc.map_or(self.v[i], |q| (q[i] - self.q[i]) / dt);
             let ac = (vc - self.v[i]) / dt;
             let stops = soft.map_or((f64::NEG_INFINITY, f64::INFINITY), |s| s[i]);
-            (lo[i], hi[i], plo[i], phi[i]) = speeds(self.q[i], self.v[i], ac, stops, &k, dt);
+            let rates = soft_rate.map_or((0.0, 0.0), |r| r[i]);
+            (lo[i], hi[i], plo[i], phi[i]) = speeds(self.q[i], self.v[i], ac, stops, rates, &k, dt);
             target[i] = vc;
         }
         let jac = g
@@ -504,7 +550,7 @@ pub const SINGULAR_WARNING: f64 = 20.0;
 pub const SINGULAR_MARGIN: f64 = 10.0;
 
 /// The planned stop before a singular pose is watched for below this multiple of σ_lim.
-const SINGULAR_WATCH: f64 = 3.0;
+pub const SINGULAR_WATCH: f64 = 3.0;
 
 /// The step of the central differences of σ_min's gradient (m, rad).
 const SINGULAR_STEP: f64 = 1e-6;
