@@ -212,7 +212,7 @@ VARIABLES = {
     "adaptive.z.w3": ("Real", "parameter", "tunable", 1.0, 0.0, None, "1", 156, 180),
     "adaptive.z.rho": ("Real", "parameter", "tunable", 1.0, 0.0, None, "1", 157, 181),
     "adaptive.z.gain.lambda": ("Real", "parameter", "tunable", 0.0, 0.0, None, "1", 158, 182),
-    "adaptive.z.initial.lambda": ("Real", "parameter", "fixed", 0.538796, 0.0, None, "1", 159, 183),
+    "adaptive.z.initial.lambda": ("Real", "parameter", "fixed", 0.35, 0.0, None, "1", 159, 183),
     "adaptive.bound.lambdaMax": ("Real", "parameter", "tunable", 2.0, 0.0, None, "1", 160, 184),
     "adaptive.bound.gammaMax": ("Real", "parameter", "tunable", 5.0, 0.0, None, "rad.s/m", 161, 185),
     "adaptive.bound.sweepTime": ("Real", "parameter", "tunable", 0.02, 0.0, None, "s", 162, 186),

@@ -161,9 +161,9 @@
   <Real name="adaptive.z.gain.lambda" causality="parameter" variability="tunable" unit="1" start="0.0" min="0"
         description="G_lambda_z: steepest-descent gain of the heave scale lambda_z, [P] Eq. 18 (0: lambda_z frozen at P_z)"
         source="docs/algorithms.md §3.3 and §9.2 (inference)"/>
-  <Real name="adaptive.z.initial.lambda" causality="parameter" variability="fixed" unit="1" start="0.538796" min="0"
+  <Real name="adaptive.z.initial.lambda" causality="parameter" variability="fixed" unit="1" start="0.35" min="0"
         description="P_z: initial value of lambda_z and its reference in J_z, [P] Eq. 17"
-        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)"/>
+        source="tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (0.538796; docs/assessment.md, How the defaults were obtained), then lowered to 0.35 for flight (issue 23: the eVTOL flight's heave shaped 26.3 % of its steps, 19.8 % at 0.35; the car library's mean perceived error 1.202 to 1.214 m/s², its false cues unchanged); was 1.0 ([P] values: presets/paper.ssv)"/>
   <!-- Bounds and guards of the adaptation (docs/algorithms.md 3.1 and 10: clamp all adaptive parameters). -->
   <Real name="adaptive.bound.lambdaMax" causality="parameter" variability="tunable" unit="1" start="2.0" min="0"
         description="Upper bound of the translational scales lambda_x, lambda_y, lambda_z (lower bound 0)"

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{15ad84f4-d425-647e-4679-1e73f0aad72d}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{5cbebb05-25a6-68b6-a26f-083b2fa5f38b}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -696,8 +696,8 @@
     <ScalarVariable name="adaptive.z.gain.lambda" valueReference="158" description="G_lambda_z: steepest-descent gain of the heave scale lambda_z, [P] Eq. 18 (0: lambda_z frozen at P_z) [source: docs/algorithms.md §3.3 and §9.2 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="adaptive.z.initial.lambda" valueReference="159" description="P_z: initial value of lambda_z and its reference in J_z, [P] Eq. 17 [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (docs/assessment.md, How the defaults were obtained); was 1.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.538796" min="0"/>
+    <ScalarVariable name="adaptive.z.initial.lambda" valueReference="159" description="P_z: initial value of lambda_z and its reference in J_z, [P] Eq. 17 [source: tuned: cargo xtask tune --algorithm adaptive --budget 840, then --preset (its result) --budget 330, default 6-DOF envelope, scenario library (0.538796; docs/assessment.md, How the defaults were obtained), then lowered to 0.35 for flight (issue 23: the eVTOL flight&apos;s heave shaped 26.3 % of its steps, 19.8 % at 0.35; the car library&apos;s mean perceived error 1.202 to 1.214 m/s², its false cues unchanged); was 1.0 ([P] values: presets/paper.ssv)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.35" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="adaptive.bound.lambdaMax" valueReference="160" description="Upper bound of the translational scales lambda_x, lambda_y, lambda_z (lower bound 0) [source: calibration, docs/algorithms.md §3.1 and §10 (inference)]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="2" min="0"/>
