@@ -47,9 +47,6 @@ CASES = [a for a in scenarios.ALGORITHMS if a != DEFAULT] + [f"{a}+flight.ssv" f
 KNOWN = {
     ("optimal", "end"): "ends at -2.33° pitch with its defaults: the LQ design cues a held specific force by about half "
                         "its tilt (its input model decays at gamma = 0.3 1/s; the flight preset's 0.03 ends at -4.69°)",
-    ("adaptive", "shaped"): "26.3 % of the steps shaped, most at the heave limit the eVTOL's ±190 m/s² spikes drive "
-                            "(adaptive.z.initial.lambda 0.35 instead of 0.54 shapes 19.8 %; with the flight preset as well, whose "
-                            "tilt.rateLimit of 0.6 °/s is shared with classical, adaptive ends at +8.09° and shapes 56.6 %)",
 }
 # The flight preset's false cues (classical, presets/flight.ssv), measured 2026-12-20. The angular
 # ones are on the pitch axis: the vehicle's pitch rate passes through 3.0–3.6 °/s, below its
