@@ -45,6 +45,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 
 import generate  # noqa: E402
 import generate_flight  # noqa: E402
+import hexapods  # noqa: E402
 import metrics  # noqa: E402
 import omct  # noqa: E402
 import ssp  # noqa: E402
@@ -660,6 +661,7 @@ def main(argv=None):
     ap.add_argument("--preset", help="an SSV parameter file applied to every run")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--no-omct", action="store_true", help="skip the OMCT")
+    ap.add_argument("--algorithms", help="only these columns, comma-separated (default: every algorithm and mpc+preview)")
     ap.add_argument("--flight-only", action="store_true",
                     help="run the flight scenarios alone: write OUT/flight.md and, with --docs, rewrite only the "
                          "flight section of DOCS/assessment.md")
@@ -670,11 +672,24 @@ def main(argv=None):
     fig_dir.mkdir(parents=True, exist_ok=True)
     fmu = Fmu(args.fmu, out / "work")
     algorithms = configurations(fmu)
-    envs = envelopes(fmu, args.envelope)
+    if args.algorithms:
+        wanted = [a.strip() for a in args.algorithms.split(",") if a.strip()]
+        unknown = [a for a in wanted if a not in algorithms]
+        if unknown:
+            raise SystemExit(f"--algorithms: no column {', '.join(unknown)} (the columns: {', '.join(algorithms)})")
+        algorithms = wanted
     base = ssp.read(args.preset) if args.preset else {}
+    user = parse_envelope(fmu, args.envelope)
+    command = "cargo xtask assess" + ("" if args.envelope == DEFAULT_USER_ENVELOPE else f" --envelope {shlex.quote(args.envelope)}")
+    if hexapods.is_hexapod(fmu, user) and not args.flight_only:
+        try:
+            return hexapods.run(fmu, algorithms, user, args.envelope, library(), args.workers, base, out, args.docs,
+                                command, run_library)
+        except RunError as e:
+            raise SystemExit(f"assess: the FMU refused a run: {e}")
+    envs = envelopes(fmu, args.envelope)
     print(f"assess: {len(algorithms)} algorithms ({', '.join(algorithms)}) × {len(envs)} envelopes, "
           f"{len(generate.SCENARIOS)} scenarios{'' if args.no_omct else ' and the OMCT'}, {args.workers} workers", flush=True)
-    command = "cargo xtask assess" + ("" if args.envelope == DEFAULT_USER_ENVELOPE else f" --envelope {shlex.quote(args.envelope)}")
     if args.flight_only:
         try:
             sets = run_flight(fmu, algorithms, envs, args.workers, base)

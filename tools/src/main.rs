@@ -130,7 +130,8 @@ pub const TASKS: &[Task] = &[
             Opt {
                 name: "--envelope",
                 metavar: Some("K=V,..."),
-                help: "the user envelope: parameter=value pairs, scale=F or preset=FILE.ssv (default scale=0.5)",
+                help: "the user envelope: parameter=value pairs, scale=F or preset=FILE.ssv (default scale=0.5); \
+                       a hexapod is assessed in three envelopes and written to its block of the Hexapods section",
             },
             Opt {
                 name: "--preset",
@@ -151,6 +152,11 @@ pub const TASKS: &[Task] = &[
                 name: "--flight-only",
                 metavar: None,
                 help: "run the flight scenarios alone and rewrite only their section of docs/assessment.md",
+            },
+            Opt {
+                name: "--algorithms",
+                metavar: Some("A,..."),
+                help: "only these columns (default: every algorithm and mpc+preview)",
             },
         ],
         passthrough: None,

@@ -80,13 +80,35 @@ pub fn inscribed(g: &Geometry, k: &Coordinates, env: &Envelope) -> Envelope {
     for (p, l) in out.position.iter_mut().zip(env.position) {
         *p = lo * l;
     }
+    rates(g, k, &out)
+}
+
+/// The fractions of the box whose poses [`rates`] takes: a pose beyond the travel drops out,
+/// those inside it on the way there stay.
+const RATE_SCALES: [f64; 4] = [0.25, 0.5, 0.75, 1.0];
+
+/// `env` with its speeds and accelerations shrunk by one factor each, so that any [`AT_ONCE`]
+/// axes at their speed (acceleration) limits together keep every actuator inside its speed
+/// limit (its acceleration limit's [`ACCELERATION_SHARE`]) at every pose of `env`'s box
+/// scaled by [`RATE_SCALES`] with at most [`AT_ONCE`] axes at their position limits that
+/// keeps every actuator inside its travel with the [`MARGIN`]; the positions as they are.
+/// mpc plans with this on a hexapod: its actuator rows keep the travel
+/// (`src/washout/mpc/legs.rs`).
+pub fn rates(g: &Geometry, k: &Coordinates, env: &Envelope) -> Envelope {
+    let mut out = *env;
     // The speeds and accelerations of AT_ONCE axes together, through the worst actuator of
     // the worst pose of the box.
     let (mut sv, mut sa): (f64, f64) = (1.0, 1.0);
-    for pose in grid(&out.position, 1.0) {
-        let Some((_, jac)) = g.inverse_with_jacobian(&pose) else {
+    let m = MARGIN * (k.max - k.min);
+    let poses = RATE_SCALES.iter().flat_map(|&s| grid(&env.position, s));
+    for pose in poses {
+        let Some((q, jac)) = g.inverse_with_jacobian(&pose) else {
             continue;
         };
+        // Poses beyond the travel less the margin are no plan's.
+        if q.iter().any(|&qi| qi < k.min + m || qi > k.max - m) {
+            continue;
+        }
         for i in 0..6 {
             let v = largest(std::array::from_fn(|j| jac[(i, j)].abs() * env.velocity[j]));
             let a = largest(std::array::from_fn(|j| {

@@ -13,6 +13,7 @@
 //! - `models`: the continuous prediction models (tilt, heave, yaw; the canal without its
 //!   adaptation);
 //! - `problem`: a group, its condensed QP set up at initialisation and its plan played out;
+//! - `legs`: on a hexapod, the actuator rows' model and their bounds from every group's plan;
 //! - `rows`: the constraint rows (planned limits, the linear map, the bounds of every solve);
 //! - `solve`: a re-plan (linear term, warm start, the ADMM with and without the band);
 //! - `horizon`: the blocks ([`block_lengths`]), the reference's decay and the preview over
@@ -22,6 +23,7 @@
 #[cfg(test)]
 mod explore;
 mod horizon;
+mod legs;
 mod models;
 mod problem;
 mod rows;
@@ -42,6 +44,7 @@ use crate::preview::Table;
 use crate::variables::names::{self, mpc};
 use crate::washout::qp::{Outcome, Settings};
 use horizon::Lookahead;
+use legs::{AXES, Legs};
 use nalgebra::Vector3;
 use problem::{Group, GroupWeights};
 use rows::{DofLimits, PreviewBand, planned_limits};
@@ -86,6 +89,8 @@ pub struct Mpc {
     demand: PlatformDemand,
     /// Workspace of the solves with preview (not state).
     lookahead: Lookahead,
+    /// On a hexapod, the actuator rows' model (`legs.rs`; not state).
+    legs: Option<Legs>,
 }
 
 /// ℓ = `mpc.limitFraction`, in (0, 1].
@@ -331,18 +336,38 @@ impl Mpc {
             .rsplit_once('.')
             .map_or("", |(p, _)| p);
         let err = |e: &str| ParamError::new(format!("{weights}.*"), e.to_string());
-        let surge_pitch = design
+        let mut surge_pitch = design
             .tilt(GRAVITY, [lim[0], lim[4]], |m| {
                 [m.specific_force.x, m.angular_velocity.y]
             })
             .map_err(err)?;
-        let sway_roll = design
+        let mut sway_roll = design
             .tilt(-GRAVITY, [lim[1], lim[3]], |m| {
                 [m.specific_force.y, m.angular_velocity.x]
             })
             .map_err(err)?;
-        let heave = design.heave(lim[2]).map_err(err)?;
-        let yaw = design.yaw(lim[5]).map_err(err)?;
+        let mut heave = design.heave(lim[2]).map_err(err)?;
+        let mut yaw = design.yaw(lim[5]).map_err(err)?;
+        let legs = if fd301 {
+            None
+        } else {
+            Legs::from_source(src, tau.len())?
+        };
+        if let Some(l) = &legs {
+            let s = l.scale();
+            surge_pitch = surge_pitch
+                .with_legs(l.coefficients(AXES[0]), s, settings)
+                .map_err(err)?;
+            sway_roll = sway_roll
+                .with_legs(l.coefficients(AXES[1]), s, settings)
+                .map_err(err)?;
+            heave = heave
+                .with_legs(l.coefficients(AXES[2]), s, settings)
+                .map_err(err)?;
+            yaw = yaw
+                .with_legs(l.coefficients(AXES[3]), s, settings)
+                .map_err(err)?;
+        }
         Ok(Mpc {
             surge_pitch,
             sway_roll,
@@ -357,6 +382,7 @@ impl Mpc {
             stats: Stats::default(),
             demand: PlatformDemand::default(),
             lookahead: Lookahead::new(&tau, tau_r),
+            legs,
         })
     }
 
@@ -441,15 +467,19 @@ impl Mpc {
             _ => None,
         };
         if due(self.since_solve[0]) {
+            groups!(self).leg_budget(0);
             outcomes[0] = Some(self.surge_pitch.solve(&refs.surge_pitch, ahead, it));
         }
         if due(self.since_solve[1]) {
+            groups!(self).leg_budget(1);
             outcomes[1] = Some(self.sway_roll.solve(&refs.sway_roll, ahead, it));
         }
         if due(self.since_solve[2]) {
+            groups!(self).leg_budget(2);
             outcomes[2] = Some(self.heave.solve(&refs.heave, ahead, it));
         }
         if due(self.since_solve[3]) {
+            groups!(self).leg_budget(3);
             outcomes[3] = Some(self.yaw.solve(&refs.yaw, ahead, it));
         }
         outcomes
@@ -533,6 +563,50 @@ impl Mpc {
     /// What the solver did so far.
     pub fn stats(&self) -> Stats {
         self.stats
+    }
+}
+
+/// The four groups and the actuator rows' model of an [`Mpc`], borrowed apart from its other
+/// fields (the preview's workspace stays borrowed meanwhile).
+macro_rules! groups {
+    ($m:expr) => {
+        Groups {
+            surge_pitch: &mut $m.surge_pitch,
+            sway_roll: &mut $m.sway_roll,
+            heave: &mut $m.heave,
+            yaw: &mut $m.yaw,
+            legs: $m.legs.as_mut(),
+        }
+    };
+}
+use groups;
+
+/// The four groups and the actuator rows' model, borrowed together.
+struct Groups<'a> {
+    surge_pitch: &'a mut Group<8, 4, 8>,
+    sway_roll: &'a mut Group<8, 4, 8>,
+    heave: &'a mut Group<4, 2, 4>,
+    yaw: &'a mut Group<4, 2, 4>,
+    legs: Option<&'a mut Legs>,
+}
+
+impl Groups<'_> {
+    /// On a hexapod, before group `g` re-plans: the pose of every group's current plan at
+    /// each block end, and from it the bounds of g's actuator rows (`legs.rs`).
+    fn leg_budget(self, g: usize) {
+        let Some(legs) = self.legs else {
+            return;
+        };
+        self.surge_pitch.predict(AXES[0], &mut legs.poses);
+        self.sway_roll.predict(AXES[1], &mut legs.poses);
+        self.heave.predict(AXES[2], &mut legs.poses);
+        self.yaw.predict(AXES[3], &mut legs.poses);
+        match g {
+            0 => self.surge_pitch.set_leg_budget(legs, AXES[0]),
+            1 => self.sway_roll.set_leg_budget(legs, AXES[1]),
+            2 => self.heave.set_leg_budget(legs, AXES[2]),
+            _ => self.yaw.set_leg_budget(legs, AXES[3]),
+        }
     }
 }
 

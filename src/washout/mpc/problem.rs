@@ -58,6 +58,9 @@ pub(super) struct Group<const NZ: usize, const NW: usize, const NY: usize> {
     pub(super) lo: Vec<f64>,
     pub(super) hi: Vec<f64>,
     pub(super) limits: [DofLimits; 2],
+    /// On a hexapod, the physical bounds of the actuator rows Σ_d J_{i,d}·q_{d,k}, the lower
+    /// ones (`k·6 + i`) then the upper ones, set before each solve (`legs.rs`); else empty.
+    pub(super) leg_bounds: Vec<f64>,
     // Dynamic state.
     pub(super) z: SVector<f64, NZ>,
     /// The accepted plan: physical input per block and dof, `plan[k·nd + d]`.
@@ -139,11 +142,42 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             lo: vec![0.0; m_rows],
             hi: vec![0.0; m_rows],
             limits,
+            leg_bounds: Vec::new(),
             z: SVector::zeros(),
             plan: vec![0.0; n],
             plan_age: 0.0,
             applied: [0.0; 2],
         })
+    }
+
+    /// On a hexapod: the actuator rows with the coefficients `legs` (per actuator, of this
+    /// group's degrees of freedom) and the scale `leg_scale` (`legs.rs`); the solvers set up
+    /// again for the map with them.
+    pub(super) fn with_legs(
+        mut self,
+        legs: Vec<[f64; 2]>,
+        leg_scale: f64,
+        settings: Settings,
+    ) -> Result<Self, &'static str> {
+        let nb = self.start.len();
+        self.leg_bounds = vec![0.0; 2 * legs.len() * nb];
+        self.map.legs = legs;
+        self.map.leg_scale = leg_scale;
+        let p = self.admm.p().to_vec();
+        let bad = |_| "the condensed cost is not positive definite";
+        self.admm = Admm::new(&p, &self.map, settings).map_err(bad)?;
+        if let Some((fmap, fadmm)) = self.felt.as_mut() {
+            fmap.legs = self.map.legs.clone();
+            fmap.leg_scale = leg_scale;
+            *fadmm = Admm::new(&p, fmap, settings).map_err(bad)?;
+        }
+        let rows = self
+            .felt
+            .as_ref()
+            .map_or(self.map.rows(), |(m, _)| m.rows());
+        self.lo = vec![0.0; rows];
+        self.hi = vec![0.0; rows];
+        Ok(self)
     }
 
     /// The planned input of dof d at time t after the plan was made (None past its end).
@@ -254,6 +288,31 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             let qt = q0 + v0 * self.horizon + self.map.terminal[d] * v0;
             self.lo[o + 4 * nb] = (-lim.position - qt) / ps;
             self.hi[o + 4 * nb] = (lim.position - qt) / ps;
+        }
+        self.set_leg_bounds();
+    }
+
+    /// The actuator rows' bounds: the budget of `leg_bounds` less the free motion from the
+    /// current state, widened to what braking at ℓA from the state now gives (never
+    /// infeasible by itself).
+    fn set_leg_bounds(&mut self) {
+        let (nb, nl) = (self.start.len(), self.map.legs.len());
+        let off = self.nd * self.map.rows_per_dof();
+        for k in 0..nb {
+            let t_end = self.start[k] + self.map.tau[k];
+            for i in 0..nl {
+                let (mut free, mut brake) = (0.0, 0.0);
+                for d in 0..self.nd {
+                    let (q0, v0) = (self.z[2 * d], self.z[2 * d + 1]);
+                    let c = self.map.legs[i][d];
+                    free += c * (q0 + v0 * t_end);
+                    brake += c * braking(q0, v0, self.limits[d].acceleration, t_end).0;
+                }
+                let lo = self.leg_bounds[k * nl + i].min(brake);
+                let hi = self.leg_bounds[(nb + k) * nl + i].max(brake);
+                self.lo[off + k * nl + i] = (lo - free) / self.map.leg_scale;
+                self.hi[off + k * nl + i] = (hi - free) / self.map.leg_scale;
+            }
         }
     }
 

@@ -58,7 +58,7 @@ pub(super) fn planned_limits(
 ) -> Result<[DofLimits; 6], ParamError> {
     let env = if fd301 {
         crate::fd301::envelope(src)?
-    } else if let Some(inscribed) = crate::platform::hexapod::planning_envelope(src)? {
+    } else if let Some(inscribed) = super::legs::planning_envelope(src)? {
         inscribed
     } else {
         Envelope::from_source(src)?
@@ -115,6 +115,13 @@ pub(super) struct ConstraintMap {
     /// f_k = u_{0,k} + c_g·q_{1,k} after all the degrees of freedom's rows (one per block);
     /// 0: no such rows.
     pub(super) felt: f64,
+    /// On a hexapod, the actuator rows (`legs.rs`): per actuator i the coefficients J_{i,d}
+    /// of the group's degrees of freedom in the neutral Jacobian (m/m, m/rad, rad/m or
+    /// rad/rad), one row Σ_d J_{i,d}·q_{d,k} per block and actuator after the degrees of
+    /// freedom's rows (`k·6 + i`); empty: no such rows.
+    pub(super) legs: Vec<[f64; 2]>,
+    /// The actuator rows' scale: the usable half-travel, m or rad.
+    pub(super) leg_scale: f64,
 }
 
 impl ConstraintMap {
@@ -159,6 +166,8 @@ impl ConstraintMap {
             stop,
             stop_scale,
             felt: 0.0,
+            legs: Vec::new(),
+            leg_scale: 1.0,
         }
     }
 
@@ -168,9 +177,16 @@ impl ConstraintMap {
     pub(super) fn rows_per_dof(&self) -> usize {
         4 * self.blocks() + 1
     }
+    /// The first actuator row.
+    fn leg_offset(&self) -> usize {
+        self.nd * self.rows_per_dof()
+    }
+    pub(super) fn leg_rows(&self) -> usize {
+        self.legs.len() * self.blocks()
+    }
     /// The first felt-force row.
     fn felt_offset(&self) -> usize {
-        self.nd * self.rows_per_dof()
+        self.leg_offset() + self.leg_rows()
     }
     fn felt_rows(&self) -> usize {
         if self.felt != 0.0 { self.blocks() } else { 0 }
@@ -182,7 +198,7 @@ impl LinearMap for ConstraintMap {
         self.nd * self.blocks()
     }
     fn rows(&self) -> usize {
-        self.nd * self.rows_per_dof() + self.felt_rows()
+        self.nd * self.rows_per_dof() + self.leg_rows() + self.felt_rows()
     }
     /// Forward: the double integrator from rest.
     fn apply(&self, x: &[f64], out: &mut [f64]) {
@@ -201,6 +217,19 @@ impl LinearMap for ConstraintMap {
                 o[3 * n + k] = (q + self.stop[d] * v) / self.stop_scale[d];
             }
             o[4 * n] = (q + self.terminal[d] * v) / self.position_scale[d];
+        }
+        if !self.legs.is_empty() {
+            // Σ_d J_{i,d}·q_{d,k}, from the position rows just written
+            let (off, rpd, nl) = (self.leg_offset(), self.rows_per_dof(), self.legs.len());
+            for k in 0..n {
+                for (i, c) in self.legs.iter().enumerate() {
+                    let mut s = 0.0;
+                    for (d, cd) in c.iter().enumerate().take(self.nd) {
+                        s += cd * out[d * rpd + n + k] * self.position_scale[d];
+                    }
+                    out[off + k * nl + i] = s / self.leg_scale;
+                }
+            }
         }
         if self.felt != 0.0 {
             // f_k = u_{0,k} + c_g·q_{1,k}, in units of the translation's input scale
@@ -232,6 +261,12 @@ impl LinearMap for ConstraintMap {
                 pq += yd[n + k] / self.position_scale[d] + yd[3 * n + k] / self.stop_scale[d];
                 if d == 1 && !felt.is_empty() {
                     pq += self.felt * felt[k] / self.input_scale[0];
+                }
+                if !self.legs.is_empty() {
+                    let nl = self.legs.len();
+                    let yl = &y[self.leg_offset() + k * nl..self.leg_offset() + (k + 1) * nl];
+                    let s: f64 = self.legs.iter().zip(yl).map(|(c, yi)| c[d] * yi).sum();
+                    pq += s / self.leg_scale;
                 }
                 pv += yd[2 * n + k] / self.velocity_scale[d]
                     + yd[3 * n + k] * self.stop[d] / self.stop_scale[d];

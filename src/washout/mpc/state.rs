@@ -35,6 +35,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> VisitState for Group<NZ,
             lo: _,
             hi: _,
             limits: _,
+            leg_bounds: _,
             z,
             plan,
             plan_age,
@@ -73,6 +74,7 @@ impl VisitState for Mpc {
             stats,
             demand,
             lookahead: _,
+            legs: _,
         } = self;
         surge_pitch.visit_state(v);
         sway_roll.visit_state(v);

@@ -1,0 +1,203 @@
+//! mpc on a hexapod (docs/algorithms.md §12.3, the actuator rows): every group plans with the
+//! six actuators' travel, split between the groups Gauss–Seidel fashion.
+//!
+//! For actuator i (coordinate q_i: a length in m, or a crank angle in rad) and block end k,
+//! with X_k the whole pose (surge, sway, heave, roll, pitch, yaw; m and rad, the internal
+//! aerospace axes) and J the Jacobian ∂q/∂X at neutral, the group g re-planning keeps
+//!
+//! ```text
+//! q_min + m ≤ q_i(X̄_k) + Σ_{j∈g} J_ij (x_j,k − x̄_j,k) ≤ q_max − m
+//! ```
+//!
+//! where X̄_k is the pose every group's current plan gives at the end of block k (g's own
+//! before this re-plan), q_i(X̄_k) its exact inverse kinematics and m = [`LEG_MARGIN`] of the
+//! travel. It is a row on g's own states only, Σ_{j∈g} J_ij x_j,k, with bounds from the
+//! others' plans: the other groups' share of the stroke is what their plans use, and since
+//! the groups re-plan one at a time (staggered, `SOLVE_PHASE`) each re-plan keeps every
+//! actuator inside given what the others do. The rows' matrix (J at neutral) is fixed, so
+//! the solver's factorisation stays the one made at initialisation; the pose dependence
+//! enters through q_i(X̄_k), exact along the plan, and what is left (the change of J over
+//! one re-plan's change of the plan) is inside the margin (measured in the tests).
+//! The speeds and accelerations are kept conservatively, by the planned limits per axis
+//! (`crate::platform::hexapod::workspace::rates`).
+
+use super::problem::Group;
+use super::rows::braking;
+use crate::limits::Envelope;
+use crate::params::{ParamError, ParamSource};
+use crate::platform::hexapod::kinematics::{Geometry, Pose};
+use crate::platform::hexapod::{params, workspace};
+use nalgebra::{Matrix6, Vector3};
+
+/// The margin the plan keeps from each end of an actuator's travel, as a fraction of the
+/// travel (docs/algorithms.md §12.3: the linearisation error measured on the presets' library
+/// runs is below it).
+pub const LEG_MARGIN: f64 = 0.05;
+
+/// The axes (surge 0, sway 1, heave 2, roll 3, pitch 4, yaw 5) of each group's degrees of
+/// freedom: surge + pitch, sway + roll, heave, yaw.
+pub(super) const AXES: [&[usize]; 4] = [&[0, 4], &[1, 3], &[2], &[5]];
+
+/// The planned envelope on a hexapod: `platform.limit.*` for the positions (the actuator
+/// rows keep the travel), the speeds and accelerations shrunk for two axes at once
+/// ([`workspace::rates`]); `None` for `platform.kinematics = box`.
+pub(super) fn planning_envelope(src: &dyn ParamSource) -> Result<Option<Envelope>, ParamError> {
+    let Some(rotary) = params::kinematics(src)? else {
+        return Ok(None);
+    };
+    let (geometry, limits) = params::read(src, rotary)?;
+    let env = Envelope::from_source(src)?;
+    Ok(Some(workspace::rates(&geometry, &limits, &env)))
+}
+
+/// The hexapod's model for the actuator rows and the workspace of their bounds.
+#[derive(Clone, Debug)]
+pub(super) struct Legs {
+    geometry: Geometry,
+    /// ∂q/∂X at neutral.
+    jacobian: Matrix6<f64>,
+    /// The coordinates at neutral.
+    neutral: [f64; 6],
+    /// The usable travel [q_min + m, q_max − m].
+    lo: f64,
+    hi: f64,
+    /// The pose X̄_k of every group's plan at each block end (workspace, not state).
+    pub(super) poses: Vec<[f64; 6]>,
+}
+
+impl Legs {
+    /// The geometry and travel of `platform.kinematics = hexapod | hexapodRotary` for a plan
+    /// of `blocks` blocks; `None` for the box.
+    pub(super) fn from_source(
+        src: &dyn ParamSource,
+        blocks: usize,
+    ) -> Result<Option<Self>, ParamError> {
+        let Some(rotary) = params::kinematics(src)? else {
+            return Ok(None);
+        };
+        let (geometry, limits) = params::read(src, rotary)?;
+        // `params::read` checked that the neutral pose is reachable.
+        let (neutral, jacobian) = geometry
+            .inverse_with_jacobian(&Pose::default())
+            .ok_or_else(|| {
+                ParamError::new(
+                    crate::variables::names::hexapod::NEUTRAL_HEIGHT,
+                    "the neutral pose is out of the actuators' reach",
+                )
+            })?;
+        let m = LEG_MARGIN * (limits.max - limits.min);
+        Ok(Some(Legs {
+            geometry,
+            jacobian,
+            neutral,
+            lo: limits.min + m,
+            hi: limits.max - m,
+            poses: vec![[0.0; 6]; blocks],
+        }))
+    }
+
+    /// The rows' coefficients J_{i,d} of the degrees of freedom on `axes`.
+    pub(super) fn coefficients(&self, axes: &[usize]) -> Vec<[f64; 2]> {
+        (0..6)
+            .map(|i| std::array::from_fn(|d| axes.get(d).map_or(0.0, |&j| self.jacobian[(i, j)])))
+            .collect()
+    }
+
+    /// The rows' scale: the usable half-travel.
+    pub(super) fn scale(&self) -> f64 {
+        0.5 * (self.hi - self.lo)
+    }
+
+    /// The coordinates at pose `x`: the exact inverse kinematics, or where it does not reach
+    /// the linear model at neutral.
+    fn coordinates(&self, x: &[f64; 6]) -> [f64; 6] {
+        let pose = Pose {
+            position: Vector3::new(x[0], x[1], x[2]),
+            attitude: Vector3::new(x[3], x[4], x[5]),
+        };
+        self.geometry.inverse(&pose).unwrap_or_else(|| {
+            std::array::from_fn(|i| {
+                self.neutral[i] + (0..6).map(|j| self.jacobian[(i, j)] * x[j]).sum::<f64>()
+            })
+        })
+    }
+}
+
+/// The actuator rows' bounds of a group (module documentation).
+impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
+    /// Writes the positions of this group's degrees of freedom (on `axes`) at every block end
+    /// into `poses`, as its plan plays out from the state now (braking past its end, as
+    /// [`Group::advance`] does).
+    pub(super) fn predict(&self, axes: &[usize], poses: &mut [[f64; 6]]) {
+        let nb = self.start.len();
+        let first = if self.plan_age < self.horizon - 1e-12 {
+            self.start
+                .iter()
+                .rposition(|&s| s <= self.plan_age + 1e-12)
+                .unwrap_or(0)
+        } else {
+            nb
+        };
+        for (d, &axis) in axes.iter().enumerate() {
+            let (mut q, mut v) = (self.z[2 * d], self.z[2 * d + 1]);
+            let (mut t, mut j) = (0.0, first);
+            for (k, pose) in poses.iter_mut().enumerate() {
+                let target = self.start[k] + self.map.tau[k];
+                while t < target - 1e-12 {
+                    if j < nb {
+                        let block_end = self.start[j] + self.map.tau[j] - self.plan_age;
+                        let end = block_end.min(target);
+                        let (h, u) = (end - t, self.plan[j * self.nd + d]);
+                        q += v * h + 0.5 * u * h * h;
+                        v += u * h;
+                        t = end;
+                        if end >= block_end - 1e-12 {
+                            j += 1;
+                        }
+                    } else {
+                        (q, v) = braking(q, v, self.limits[d].acceleration, target - t);
+                        t = target;
+                    }
+                }
+                pose[axis] = q;
+            }
+        }
+    }
+
+    /// The physical bounds of this group's actuator rows (on `axes`) from the poses of every
+    /// group's plan in `legs.poses` ([`Group::predict`]).
+    pub(super) fn set_leg_budget(&mut self, legs: &Legs, axes: &[usize]) {
+        let nl = self.map.legs.len();
+        let half = nl * self.start.len();
+        for (k, x) in legs.poses.iter().enumerate() {
+            let q = legs.coordinates(x);
+            for (i, c) in self.map.legs.iter().enumerate() {
+                let own: f64 = axes.iter().zip(c).map(|(&j, cj)| cj * x[j]).sum();
+                let rest = q[i] - own;
+                self.leg_bounds[k * nl + i] = legs.lo - rest;
+                self.leg_bounds[half + k * nl + i] = legs.hi - rest;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::test_support::Defaults;
+
+    #[test]
+    #[ignore]
+    fn print_planned_rates() {
+        for f in ["hexapod-midsize.ssv", "hexapodRotary-hobby.ssv"] {
+            let d = Defaults::preset(f);
+            let e = super::planning_envelope(&d).unwrap().unwrap();
+            let i = crate::platform::hexapod::planning_envelope(&d)
+                .unwrap()
+                .unwrap();
+            eprintln!(
+                "{f}\n new {:?} {:?}\n old {:?} {:?}",
+                e.velocity, e.acceleration, i.velocity, i.acceleration
+            );
+        }
+    }
+}
