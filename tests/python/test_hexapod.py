@@ -189,3 +189,49 @@ def test_bad_geometry_is_refused_naming_the_parameter(unzipdir, model_descriptio
     status, text = refused(unzipdir, model_description, values)
     assert status >= 3, text  # fmi2Error
     assert named in text, text
+
+
+# ---- the false-cue targets on the hexapods (issue 20; docs/assessment.md, Hexapods) ----------
+
+#: A few representative runs of the Hexapods section's 27 per preset and algorithm: (preset,
+#: envelope of tools/assess/hexapods.py, algorithm, scenario). mpc on the rotary rig's hard
+#: brake is the run that missed with the planning box (3.09 °/s).
+TARGET_CASES = [
+    ("hexapodRotary", "preset", "mpc", "hardBrake"),
+    ("hexapodRotary", "limits halved", "mpc", "corner"),
+    ("hexapod", "actuators halved", "mpc", "slalom"),
+    ("hexapod", "preset", "classical", "composite"),
+    ("hexapodRotary", "actuators halved", "classical", "corner"),
+]
+#: The measured misses of the section, pinned as strict expected failures.
+TARGET_MISSES = [
+    ("hexapod", "preset", "mpc", "composite"),
+    ("hexapodRotary", "actuators halved", "mpc", "hardBrake"),
+]
+
+
+@pytest.fixture(scope="module")
+def assess_fmu(fmu_path, tmp_path_factory):
+    sys.path.insert(0, str(ROOT / "tools" / "assess"))
+    import runner  # noqa: E402
+
+    return runner.Fmu(fmu_path, workdir=tmp_path_factory.mktemp("hexapod_targets"))
+
+
+@pytest.mark.parametrize("kind, env, algorithm, name", TARGET_CASES + [
+    pytest.param(*c, marks=pytest.mark.xfail(strict=True, reason="a measured miss (docs/assessment.md)"))
+    for c in TARGET_MISSES])
+def test_hexapod_runs_meet_the_false_cue_targets(assess_fmu, kind, env, algorithm, name):
+    import hexapods  # noqa: E402  (tools/assess, on the path of the fixture)
+    import metrics  # noqa: E402
+    import runner  # noqa: E402
+
+    fmu = assess_fmu
+    params = hexapods.envelopes(fmu, preset(kind))[env]
+    params["algorithm"] = fmu.enumeration("algorithm")[algorithm]
+    table = generate.read_csv(ROOT / "scenarios" / f"{name}.csv")
+    case = runner.Case(inputs=runner.resample(table, 1e-3), dt=1e-3, params=params, label=f"{kind}/{env}/{name}")
+    m = metrics.assess_run(case.inputs, fmu.run(case), 1e-3, metrics.envelope(params, fmu.start))
+    limits = {**metrics.TARGETS, "limitedShare": 0.01 if algorithm == "mpc" else metrics.TARGETS["limitedShare"]}
+    failed = {k: m[k] for k, limit in limits.items() if not m[k] <= limit}
+    assert not failed, failed

@@ -185,6 +185,63 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
 mod tests {
     use crate::test_support::Defaults;
 
+    /// The error of the rows' model q_i(X̄) + J(X − X̄) (J at neutral) against the exact
+    /// inverse kinematics at X, for X̄ random in the box (reachable inside the travel less
+    /// the margin) and X − X̄ a change of one group's degrees of freedom by up to `f` of the
+    /// box, as a fraction of the travel: the worst of 20 000 draws per group.
+    #[test]
+    #[ignore]
+    fn print_linearisation_error() {
+        use super::*;
+        use crate::test_support::Rng;
+        for file in ["hexapod-midsize.ssv", "hexapodRotary-hobby.ssv"] {
+            let d = Defaults::preset(file);
+            let legs = Legs::from_source(&d, 1).unwrap().unwrap();
+            let env = Envelope::from_source(&d).unwrap();
+            let travel = (legs.hi - legs.lo) / (1.0 - 2.0 * LEG_MARGIN);
+            let mut rng = Rng(3);
+            let inside = |q: &Option<[f64; 6]>| {
+                q.is_some_and(|q| q.iter().all(|&qi| qi >= legs.lo && qi <= legs.hi))
+            };
+            let pose = |x: &[f64; 6]| Pose {
+                position: Vector3::new(x[0], x[1], x[2]),
+                attitude: Vector3::new(x[3], x[4], x[5]),
+            };
+            for f in [0.05, 0.2, 1.0] {
+                let mut worst: f64 = 0.0;
+                for n in 0..80_000 {
+                    let axes = AXES[n % 4];
+                    let xb: [f64; 6] =
+                        std::array::from_fn(|j| env.position[j] * rng.uniform(-1.0, 1.0));
+                    let qb = legs.geometry.inverse(&pose(&xb));
+                    if !inside(&qb) {
+                        continue;
+                    }
+                    let mut x = xb;
+                    for &j in axes {
+                        x[j] += f * env.position[j] * rng.uniform(-1.0, 1.0);
+                    }
+                    let q = legs.geometry.inverse(&pose(&x));
+                    if !inside(&q) {
+                        continue;
+                    }
+                    let (q, qb) = (q.unwrap(), qb.unwrap());
+                    for i in 0..6 {
+                        let lin: f64 = qb[i]
+                            + axes
+                                .iter()
+                                .map(|&j| legs.jacobian[(i, j)] * (x[j] - xb[j]))
+                                .sum::<f64>();
+                        worst = worst.max((q[i] - lin).abs() / travel);
+                    }
+                }
+                eprintln!(
+                    "{file}: change up to {f} of the box: worst error {worst:.4} of the travel"
+                );
+            }
+        }
+    }
+
     #[test]
     #[ignore]
     fn print_planned_rates() {
