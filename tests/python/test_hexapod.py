@@ -211,11 +211,16 @@ TARGET_MISSES = [
 
 
 @pytest.fixture(scope="module")
-def assess_fmu(fmu_path, tmp_path_factory):
+def assess_fmu(tmp_path_factory):
+    """The FMI 2.0 FMU in the assessment's fast runner (tools/assess/runner.py)."""
+    from conftest import FMU
+
     sys.path.insert(0, str(ROOT / "tools" / "assess"))
     import runner  # noqa: E402
 
-    return runner.Fmu(fmu_path, workdir=tmp_path_factory.mktemp("hexapod_targets"))
+    if not FMU.exists():
+        pytest.fail(f"{FMU} does not exist: run `cargo xtask fmu` (cargo xtask test does)")
+    return runner.Fmu(FMU, workdir=tmp_path_factory.mktemp("hexapod_targets"))
 
 
 @pytest.mark.parametrize("kind, env, algorithm, name", TARGET_CASES + [
