@@ -242,6 +242,54 @@ mod tests {
         }
     }
 
+    /// The solver's work and the time of 20 s of the benchmark's moving input (benches/
+    /// kernels.rs) on the box and on each hexapod, in the same run (docs/algorithms.md §12.3,
+    /// the cost).
+    #[test]
+    #[ignore]
+    fn print_solver_work() {
+        use crate::math::sin;
+        use crate::variables::{enums, names};
+        use crate::washout::mpc::Mpc;
+        let hexapod = f64::from(enums::kinematics::HEXAPOD);
+        let sources = [
+            ("box", Defaults::new()),
+            (
+                "hexapod default",
+                Defaults::new().with(names::platform::KINEMATICS, hexapod),
+            ),
+            ("midsize", Defaults::preset("hexapod-midsize.ssv")),
+            ("rotary", Defaults::preset("hexapodRotary-hobby.ssv")),
+        ];
+        for (name, src) in sources {
+            let mut m = Mpc::new(&src).unwrap();
+            let t0 = std::time::Instant::now();
+            let n = 20_000;
+            for k in 0..n {
+                let ph = 2.0 * std::f64::consts::PI * k as f64 / 8192.0;
+                let f = [
+                    1.2 * sin(2.0 * ph),
+                    sin(3.0 * ph + 0.3),
+                    0.5 * sin(5.0 * ph + 0.6),
+                ];
+                let w = [0.08 * sin(4.0 * ph), 0.06 * sin(3.0 * ph), 0.15 * sin(ph)];
+                m.step(&crate::test_support::input(f, w), 1e-3);
+            }
+            let us = t0.elapsed().as_secs_f64() * 1e6 / n as f64;
+            let s = m.stats();
+            eprintln!(
+                "{name}: {us:.1} µs/step, solves {}, iterations {} ({:.1}/solve), capped {}, \
+                 fallbacks {}, max {}",
+                s.solves,
+                s.iterations,
+                s.iterations as f64 / s.solves as f64,
+                s.capped,
+                s.fallbacks,
+                s.max_iterations,
+            );
+        }
+    }
+
     #[test]
     #[ignore]
     fn print_planned_rates() {

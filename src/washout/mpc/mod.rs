@@ -60,6 +60,8 @@ pub struct Stats {
     pub capped: u64,
     /// Largest iteration count of one group solve.
     pub max_iterations: u32,
+    /// Iterations of every group solve together (a diagnostic: not in the FMU state).
+    pub iterations: u64,
     /// Largest iteration count of one internal step after the first (summed over the groups
     /// that solved in it; with the staggering one group).
     pub max_step_iterations: u32,
@@ -510,6 +512,7 @@ impl Mpc {
             self.stats.fallbacks += u64::from(!taken);
             self.stats.capped += u64::from(!o.converged);
             self.stats.max_iterations = self.stats.max_iterations.max(o.iterations);
+            self.stats.iterations += u64::from(o.iterations);
             step_iterations += o.iterations;
         }
         self.started = true;

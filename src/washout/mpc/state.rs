@@ -90,6 +90,7 @@ impl VisitState for Mpc {
             capped,
             max_iterations,
             max_step_iterations,
+            iterations: _,
         } = stats;
         for c in [solves, fallbacks, capped] {
             let mut lo = *c as u32;
