@@ -234,8 +234,14 @@ def rotary():
 UNITS = {"m": "m", "rad": "rad"}
 
 
-def entries(g, position, velocity, acceleration):
-    """The .ssv entries (name, type, value text, unit) of a preset."""
+#: mpc's plan on the mid-size preset: 0.6 of each planned limit (the default is 0.75). With 0.75 its
+#: composite run's wrong-way cue is 0.54 m/s² against the target 0.5 (the preset envelope of the
+#: Hexapods section of docs/assessment.md); with 0.6 all 27 runs meet every target (docs/kinematics.md).
+MIDSIZE_MPC = [("mpc.limitFraction", "Real", "0.6", None)]
+
+
+def entries(g, position, velocity, acceleration, extra=()):
+    """The .ssv entries (name, type, value text, unit) of a preset, `extra` last."""
     params = hx.to_parameters(g)
     out = [("platform.kinematics", "Enumeration", params.pop("platform.kinematics"), None)]
     for name, value in params.items():
@@ -259,7 +265,7 @@ def entries(g, position, velocity, acceleration):
         out.append((f"platform.limit.velocity.{a}", "Real", ssp.format_real(velocity[k]), "rad/s" if k >= 3 else "m/s"))
     for k, a in enumerate(hx.AXES):
         out.append((f"platform.limit.acceleration.{a}", "Real", ssp.format_real(acceleration[k]), "rad/s2" if k >= 3 else "m/s2"))
-    return out
+    return out + list(extra)
 
 
 MIDSIZE_DESCRIPTION = (
@@ -267,8 +273,8 @@ MIDSIZE_DESCRIPTION = (
     "platform's published ones (0.259 m surge and sway, 0.178 m heave, 21 deg roll, 22 deg pitch and yaw), "
     "with actuators fast enough at neutral for its published 0.5 m/s (0.3 m/s heave), 30 deg/s roll and pitch, "
     "40 deg/s yaw and 0.6 g. The geometry is fitted, not the vendor's: tools/hexapod_fit.py (its docstring and "
-    "docs/kinematics.md say how). platform.limit.* is the box of those excursions and rates. "
-    "Written by python tools/hexapod_fit.py presets."
+    "docs/kinematics.md say how). platform.limit.* is the box of those excursions and rates; "
+    "mpc.limitFraction 0.6 (docs/kinematics.md). Written by python tools/hexapod_fit.py presets."
 )
 ROTARY_DESCRIPTION = (
     "A rotary (crank and rod) hobby hexapod: the published defaults of the open 6-DOF rotary Stewart "
@@ -284,11 +290,11 @@ ROTARY_DESCRIPTION = (
 def preset_texts():
     """{path: text} of both presets."""
     out = {}
-    for path, name, desc, (g, pos, vel, acc) in (
-        (MIDSIZE_PATH, "hexapod-midsize", MIDSIZE_DESCRIPTION, midsize()),
-        (ROTARY_PATH, "hexapodRotary-hobby", ROTARY_DESCRIPTION, rotary()),
+    for path, name, desc, (g, pos, vel, acc), extra in (
+        (MIDSIZE_PATH, "hexapod-midsize", MIDSIZE_DESCRIPTION, midsize(), MIDSIZE_MPC),
+        (ROTARY_PATH, "hexapodRotary-hobby", ROTARY_DESCRIPTION, rotary(), ()),
     ):
-        out[path] = ssp.write(path, name, desc, entries(g, pos, vel, acc))
+        out[path] = ssp.write(path, name, desc, entries(g, pos, vel, acc, extra))
     return out
 
 

@@ -198,14 +198,20 @@ def test_bad_geometry_is_refused_naming_the_parameter(unzipdir, model_descriptio
 #: brake is the run that missed with the planning box (3.09 °/s).
 TARGET_CASES = [
     ("hexapodRotary", "preset", "mpc", "hardBrake"),
+    # missed (0.54 m/s² wrong-way) before the preset's mpc.limitFraction 0.6 (docs/kinematics.md)
+    ("hexapod", "preset", "mpc", "composite"),
     ("hexapodRotary", "limits halved", "mpc", "corner"),
     ("hexapod", "actuators halved", "mpc", "slalom"),
     ("hexapod", "preset", "classical", "composite"),
     ("hexapodRotary", "actuators halved", "classical", "corner"),
 ]
-#: The measured misses of the section, pinned as strict expected failures.
+#: The measured misses of the section, pinned as strict expected failures. The rotary rig's hard
+#: brake with its actuators halved: angular false cue 3.98 °/s (target 3), about pitch at the
+#: brake's release (5.4 s), where mpc follows the vehicle's pitch rate within the tilt-rate band:
+#: its planned pitch acceleration, halved with the actuators (22.7 °/s² against 45.4), lets the
+#: platform reach the vehicle's rate only late (peak −6.6 °/s at 5.6 s against −8.9 °/s at 5.55 s
+#: with the preset): the lag of the platform's rotation behind the vehicle's is the false cue.
 TARGET_MISSES = [
-    ("hexapod", "preset", "mpc", "composite"),
     ("hexapodRotary", "actuators halved", "mpc", "hardBrake"),
 ]
 
