@@ -50,7 +50,7 @@ use horizon::Lookahead;
 use legs::{AXES, Legs};
 use nalgebra::Vector3;
 use problem::{Group, GroupWeights};
-use rows::{DofLimits, PreviewBand, planned_limits};
+use rows::{DofLimits, PreviewBand, TiltRule, planned_limits};
 
 /// What the solver did, for tests and the benchmark.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -99,6 +99,8 @@ pub struct Planner<const TZ: usize, const TY: usize, const HY: usize> {
     lookahead: Lookahead,
     /// On a hexapod, the actuator rows' model (`legs.rs`; not state).
     legs: Option<Legs>,
+    /// How the tilt is bounded (the mpc's rule, or the cnsMpc's).
+    tilt: TiltRule,
 }
 
 /// `algorithm = mpc`: the groups' models of docs/algorithms.md §12.1.
@@ -117,6 +119,10 @@ struct Models<const TZ: usize, const TY: usize, const HY: usize> {
     yaw: StateSpace<4, 2, 4>,
     /// Weights of p_f (s⁴/m²) and p_ω (s²/rad²).
     perceived: [f64; 2],
+    /// How the tilt is bounded.
+    tilt: TiltRule,
+    /// The parameter of the reference's time constant τ_r (§12.6).
+    reference_time_constant: &'static str,
 }
 
 /// ℓ = `mpc.limitFraction`, in (0, 1].
@@ -373,6 +379,8 @@ impl Mpc {
                 heave: models::heave_model(&Otolith::HEAVE).expect(valid),
                 yaw: models::yaw_model(&Canal::YAW).expect(valid),
                 perceived: [0.0; 2],
+                tilt: TiltRule::MPC,
+                reference_time_constant: mpc::reference::TIME_CONSTANT,
             },
         )
     }
@@ -380,10 +388,16 @@ impl Mpc {
 
 impl CnsMpc {
     /// [`Mpc::new`] with the linearised CNS of the `cns.*` parameters in the groups' models
-    /// (docs/algorithms.md §12.8; its canals without their adaptation, as the mpc's organs)
-    /// and the weights `cnsMpc.weight.*` on its perceived errors.
+    /// (docs/algorithms.md §12.8; its canals without their adaptation, as the mpc's organs),
+    /// the weights `cnsMpc.weight.*` on its perceived errors, its own tilt rule (the bound with
+    /// the translation's masking, the rate band: `cnsMpc.tilt.*`) and reference time constant.
     /// The CNS must have its otolith low-pass off (the linearisation does not cover it).
     pub fn new(src: &dyn ParamSource) -> Result<Self, ParamError> {
+        Planner::build(src, Self::models(src)?)
+    }
+
+    /// The models, weights and rules of [`CnsMpc::new`].
+    fn models(src: &dyn ParamSource) -> Result<Models<13, 10, 5>, ParamError> {
         let gains = Observer::new(src)?.gains().without_canal_adaptation();
         let no_low_pass = || {
             ParamError::new(
@@ -393,22 +407,33 @@ impl CnsMpc {
         };
         let (oto, canal) = (&Otolith::SURGE_SWAY, &Canal::PITCH_ROLL);
         let tilt = |p| models::tilt_model_cns(p, &gains, oto, canal).ok_or_else(no_low_pass);
-        Planner::build(
-            src,
-            Models {
-                surge_pitch: tilt(Plane::SurgePitch)?,
-                sway_roll: tilt(Plane::SwayRoll)?,
-                heave: models::heave_model_cns(&gains, &Otolith::HEAVE).ok_or_else(no_low_pass)?,
-                // Not yaw_model_cns: its slow internal-model mode (τ̂(1 + K_ω) = 23 s) keeps
-                // the after-effect of a yaw the platform could not follow, and the plan
-                // chases it instead of returning (docs/algorithms.md §12.9).
-                yaw: models::yaw_model(&Canal::YAW).expect("valid organ constants"),
-                perceived: [
-                    non_negative(src, names::cns_mpc::weight::PERCEIVED_SPECIFIC_FORCE)?,
-                    non_negative(src, names::cns_mpc::weight::PERCEIVED_ANGULAR_VELOCITY)?,
-                ],
-            },
-        )
+        Ok(Models {
+            surge_pitch: tilt(Plane::SurgePitch)?,
+            sway_roll: tilt(Plane::SwayRoll)?,
+            heave: models::heave_model_cns(&gains, &Otolith::HEAVE).ok_or_else(no_low_pass)?,
+            // Not yaw_model_cns: its slow internal-model mode (τ̂(1 + K_ω) = 23 s) keeps
+            // the after-effect of a yaw the platform could not follow, and the plan
+            // chases it instead of returning (docs/algorithms.md §12.9).
+            yaw: models::yaw_model(&Canal::YAW).expect("valid organ constants"),
+            perceived: [
+                non_negative(src, names::cns_mpc::weight::PERCEIVED_SPECIFIC_FORCE)?,
+                non_negative(src, names::cns_mpc::weight::PERCEIVED_ANGULAR_VELOCITY)?,
+            ],
+            tilt: TiltRule::CNS_MPC,
+            reference_time_constant: names::cns_mpc::reference::TIME_CONSTANT,
+        })
+    }
+
+    /// cnsMpc's models with the mpc's tilt rule and reference time constant (a test's
+    /// comparison with the mpc).
+    #[cfg(test)]
+    fn with_mpc_rules(src: &dyn ParamSource) -> Result<Self, ParamError> {
+        let models = Models {
+            tilt: TiltRule::MPC,
+            reference_time_constant: mpc::reference::TIME_CONSTANT,
+            ..Self::models(src)?
+        };
+        Planner::build(src, models)
     }
 }
 
@@ -418,12 +443,12 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
     /// at rest.
     fn build(src: &dyn ParamSource, models: Models<TZ, TY, HY>) -> Result<Self, ParamError> {
         let (ts, horizon, blocks) = horizon_parameters(src)?;
-        let tau_r = positive(src, mpc::reference::TIME_CONSTANT)?;
+        let tau_r = positive(src, models.reference_time_constant)?;
         let weights = Weights::from_source(src)?;
         let (max_iterations, settings) = solver_parameters(src)?;
         let fraction = fraction(src)?;
         let fd301 = src.boolean(names::fd301::ENABLED);
-        let lim = planned_limits(src, fd301, fraction)?;
+        let lim = planned_limits(src, fd301, fraction, models.tilt)?;
         let tau = block_lengths(ts, horizon, blocks as usize);
         let design = Design {
             tau: &tau,
@@ -487,13 +512,14 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
             demand: PlatformDemand::default(),
             lookahead: Lookahead::new(&tau, tau_r),
             legs,
+            tilt: models.tilt,
         })
     }
 
     /// Applies changed tunable parameters (the envelope and `tilt.rateLimit`; the `mpc.*`
     /// parameters are fixed), keeping the state. On error nothing changes.
     pub fn retune(&mut self, src: &dyn ParamSource) -> Result<(), ParamError> {
-        let lim = planned_limits(src, self.fd301, self.fraction)?;
+        let lim = planned_limits(src, self.fd301, self.fraction, self.tilt)?;
         self.surge_pitch.set_limits([lim[0], lim[4]]);
         self.sway_roll.set_limits([lim[1], lim[3]]);
         self.heave.set_limits([lim[2], DofLimits::default()]);

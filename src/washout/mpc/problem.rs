@@ -272,13 +272,28 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 self.map.position_scale[d],
                 self.map.velocity_scale[d],
             );
+            let position = if preview.is_some() {
+                lim.position_preview
+            } else {
+                lim.position
+            };
+            // cnsMpc: widened to what braking at ℓA from the state now gives (the bound
+            // changes when a preview starts or ends); mpc: the bound as it is.
+            let widen = |qb: f64| {
+                if lim.tilt_band {
+                    ((-position).min(qb), position.max(qb))
+                } else {
+                    (-position, position)
+                }
+            };
             for k in 0..nb {
                 let t_end = self.start[k] + self.map.tau[k];
                 let qf = q0 + v0 * t_end;
                 self.lo[o + k] = -lim.acceleration / is;
                 self.hi[o + k] = lim.acceleration / is;
-                self.lo[o + nb + k] = (-lim.position - qf) / ps;
-                self.hi[o + nb + k] = (lim.position - qf) / ps;
+                let (plo, phi) = widen(braking(q0, v0, lim.acceleration, t_end).0);
+                self.lo[o + nb + k] = (plo - qf) / ps;
+                self.hi[o + nb + k] = (phi - qf) / ps;
                 let (vlo, vhi) = self.velocity_bounds(d, k, r, preview);
                 self.lo[o + 2 * nb + k] = (vlo - v0) / vs;
                 self.hi[o + 2 * nb + k] = (vhi - v0) / vs;
@@ -297,8 +312,10 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 self.hi[o + 3 * nb + k] = (shi - free) / ss;
             }
             let qt = q0 + v0 * self.horizon + self.map.terminal[d] * v0;
-            self.lo[o + 4 * nb] = (-lim.position - qt) / ps;
-            self.hi[o + 4 * nb] = (lim.position - qt) / ps;
+            let (qb, vb) = braking(q0, v0, lim.acceleration, self.horizon);
+            let (tlo, thi) = widen(qb + self.map.terminal[d] * vb);
+            self.lo[o + 4 * nb] = (tlo - qt) / ps;
+            self.hi[o + 4 * nb] = (thi - qt) / ps;
         }
         self.set_leg_bounds();
     }
@@ -348,7 +365,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
     /// The bounds of dof d's velocity at the end of block k (physical, rad/s or m/s): the
     /// planned limit; for the tilt relative to the reference's rate; for yaw with preview
     /// within the false-cue band; the last two widened to what the platform can reach.
-    fn velocity_bounds(
+    pub(super) fn velocity_bounds(
         &self,
         d: usize,
         k: usize,
@@ -364,8 +381,13 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             // from its rate now (the bound is never infeasible by itself).
             let w = self.reference_at_end(r, preview, k, r.len() - 1);
             let reach = lim.acceleration * t_end;
-            vlo = vlo.max((w - tilt_rate).min(v0 + reach));
-            vhi = vhi.min((w + tilt_rate).max(v0 - reach));
+            let (wlo, whi) = if lim.tilt_band {
+                (w.min(0.0), w.max(0.0))
+            } else {
+                (w, w)
+            };
+            vlo = vlo.max((wlo - tilt_rate).min(v0 + reach));
+            vhi = vhi.min((whi + tilt_rate).max(v0 - reach));
             if vlo > vhi {
                 (vlo, vhi) = (-lim.velocity, lim.velocity);
             }

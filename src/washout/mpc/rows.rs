@@ -39,6 +39,13 @@ pub(super) struct DofLimits {
     /// Roll and pitch: the largest rate of the platform beyond the vehicle's own angular
     /// velocity (the tilt's rate, kept below the canal threshold), rad/s.
     pub(super) tilt_rate: Option<f64>,
+    /// Roll and pitch: how the tilt rate is bounded ([`TiltRule::band`]); with it the
+    /// position rows are widened, as the planned-stop rows are, to what braking at ℓA from the
+    /// present state gives (the bound changes with the preview).
+    pub(super) tilt_band: bool,
+    /// The position limit while a preview is in force (roll and pitch: with
+    /// [`TiltRule::max_specific_force_preview`]), else `position`.
+    pub(super) position_preview: f64,
     /// The output stage's planned braking bound as a linear row at every block end,
     /// |q + c_s·q̇| ≤ `stop_position` (docs/algorithms.md §12.3, planned stop): c_s, s.
     pub(super) stop: f64,
@@ -46,30 +53,92 @@ pub(super) struct DofLimits {
     pub(super) stop_position: f64,
 }
 
+/// How a planner bounds its tilt (roll and pitch): the parameter of its largest specific
+/// force, how much of the translation's masking it adds, and the form of its rate bound.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct TiltRule {
+    /// The parameter of F_t (m/s²): `mpc.tilt.maxSpecificForce`, or for `cnsMpc` the base
+    /// `cnsMpc.tilt.maxSpecificForce` that a tilt alone keeps.
+    pub(super) max_specific_force: &'static str,
+    /// `cnsMpc`: the parameters of the masking factors m (without preview) and m_p (while a
+    /// preview is in force): the tilt bound is F_t + m·e, e the force the group's translation
+    /// can mask while the extra tilt returns ([`masking`]).
+    pub(super) masking: Option<(&'static str, &'static str)>,
+    /// false (`mpc`): |q̇ − ω_ref| ≤ rate, the rate about the vehicle's own;
+    /// true (`cnsMpc`): min(0, ω_ref) − rate ≤ q̇ ≤ max(0, ω_ref) + rate, the rate between 0 and
+    /// the vehicle's within the rate — the false-cue test of docs/metrics.md itself (never
+    /// the other way, never beyond the vehicle, by more than the rate), which also lets the
+    /// tilt return while the vehicle rotates the other way slowly.
+    pub(super) band: bool,
+}
+
+impl TiltRule {
+    /// `mpc`'s rule (docs/algorithms.md §12.3).
+    pub(super) const MPC: TiltRule = TiltRule {
+        max_specific_force: mpc::tilt::MAX_SPECIFIC_FORCE,
+        masking: None,
+        band: false,
+    };
+
+    /// `cnsMpc`'s rule (docs/algorithms.md §12.9).
+    pub(super) const CNS_MPC: TiltRule = TiltRule {
+        max_specific_force: names::cns_mpc::tilt::MAX_SPECIFIC_FORCE,
+        masking: Some((
+            names::cns_mpc::tilt::MASKING,
+            names::cns_mpc::tilt::PREVIEW_MASKING,
+        )),
+        band: true,
+    };
+}
+
+/// e (m/s²), the extra tilt force a translation of planned half-travel `travel` (m) can mask
+/// while that extra returns at the tilt rate `rate` (rad/s): the extra e returns in
+/// T = e/(g·rate); holding a translational acceleration e for T from one planned end towards
+/// the other takes ½·e·T² ≤ 2·travel, so e = (4·travel·(g·rate)²)^(1/3). 0 for a locked
+/// translation (the FD301's surge and sway): nothing masks a tilt alone.
+pub(super) fn masking(travel: f64, rate: f64) -> f64 {
+    let gr = GRAVITY * rate;
+    if travel > 0.0 {
+        math::cbrt(4.0 * travel * gr * gr)
+    } else {
+        0.0
+    }
+}
+
 /// The planned limits of every axis (surge, sway, heave, roll, pitch, yaw) from the
 /// envelope in force, ℓ, the tilt-rate limit and the tilt's largest specific force
-/// F_t = `mpc.tilt.maxSpecificForce`: |θ|, |φ| ≤ asin(F_t/g), so that a tilt cue the
+/// F_t (`rule`'s parameter): |θ|, |φ| ≤ asin(F_t/g), so that a tilt cue the
 /// vehicle stops giving returns to neutral at the tilt-rate limit within F_t/(g·rate)
 /// and is never felt as more than F_t the wrong way or spuriously.
 pub(super) fn planned_limits(
     src: &dyn ParamSource,
     fd301: bool,
     fraction: f64,
+    rule: TiltRule,
 ) -> Result<[DofLimits; 6], ParamError> {
-    let env = if fd301 {
-        crate::fd301::envelope(src)?
+    let (env, hexapod) = if fd301 {
+        (crate::fd301::envelope(src)?, false)
     } else if let Some(inscribed) = super::legs::planning_envelope(src)? {
-        inscribed
+        (inscribed, true)
     } else {
-        Envelope::from_source(src)?
+        (Envelope::from_source(src)?, false)
     };
     let tilt_rate = fraction * non_negative(src, names::tilt::RATE_LIMIT)?;
-    let tilt_force = non_negative(src, mpc::tilt::MAX_SPECIFIC_FORCE)?;
+    let tilt_force = non_negative(src, rule.max_specific_force)?;
+    // On a hexapod the translation that would mask the tilt's return moves the same
+    // actuators as the tilt (their rows bind first, measured: docs/algorithms.md §12.9): no
+    // masking is counted there.
+    let (m, m_preview) = match rule.masking {
+        Some((m, mp)) if !hexapod => (non_negative(src, m)?, non_negative(src, mp)?),
+        _ => (0.0, 0.0),
+    };
     // F_t ≥ g: no bound on the tilt but the envelope.
-    let tilt_angle = if tilt_force >= GRAVITY {
-        f64::INFINITY
-    } else {
-        math::asin(tilt_force / GRAVITY)
+    let angle = |f: f64| {
+        if f >= GRAVITY {
+            f64::INFINITY
+        } else {
+            math::asin(f / GRAVITY)
+        }
     };
     let mut out = [DofLimits::default(); 6];
     for (i, o) in out.iter_mut().enumerate() {
@@ -78,6 +147,8 @@ pub(super) fn planned_limits(
             velocity: fraction * env.velocity[i],
             acceleration: fraction * env.acceleration[i],
             tilt_rate: None,
+            tilt_band: false,
+            position_preview: fraction * env.position[i],
             // The stage's planned bound |q̇| ≤ √(2 A_p (L − |q|)) (crate::limits) holds on
             // [0, ℓL] if it holds at both ends of the row's line: c_s = ℓ √(L / (2 A_p)).
             stop: fraction * (env.position[i] / (2.0 * env.planning_acceleration[i / 3])).sqrt(),
@@ -85,7 +156,12 @@ pub(super) fn planned_limits(
         };
         if i == 3 || i == 4 {
             o.tilt_rate = Some(tilt_rate.min(o.velocity));
-            o.position = o.position.min(tilt_angle);
+            o.tilt_band = rule.band;
+            // Roll goes with sway (1), pitch with surge (0); mpc: m = m_p = 0, F_t alone.
+            let e = masking(fraction * env.position[4 - i], o.tilt_rate.unwrap_or(0.0));
+            let (f, fp) = (tilt_force + m * e, tilt_force + m_preview * e);
+            o.position = o.position.min(angle(f));
+            o.position_preview = o.position_preview.min(angle(fp));
         }
     }
     Ok(out)

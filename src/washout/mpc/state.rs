@@ -75,6 +75,7 @@ impl<const TZ: usize, const TY: usize, const HY: usize> VisitState for Planner<T
             demand,
             lookahead: _,
             legs: _,
+            tilt: _,
         } = self;
         surge_pitch.visit_state(v);
         sway_roll.visit_state(v);

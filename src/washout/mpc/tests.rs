@@ -906,6 +906,10 @@ fn cns_golden_source() -> Defaults {
         .with(mpc::solver::MAX_ITERATIONS, 40.0)
         .with(cns_mpc::weight::PERCEIVED_SPECIFIC_FORCE, 40.0)
         .with(cns_mpc::weight::PERCEIVED_ANGULAR_VELOCITY, 1000.0)
+        .with(cns_mpc::reference::TIME_CONSTANT, 0.6)
+        .with(cns_mpc::tilt::MAX_SPECIFIC_FORCE, 0.55)
+        .with(cns_mpc::tilt::MASKING, 0.7)
+        .with(cns_mpc::tilt::PREVIEW_MASKING, 1.5)
         .with(cns::canal::TIME_CONSTANT, 5.7)
         .with(cns::canal::ADAPTATION_TIME_CONSTANT, 80.0)
         .with(cns::canal::INTERNAL_TIME_CONSTANT, 5.7)
@@ -1062,8 +1066,9 @@ fn parallel_actuators_share_a_row() {
     }
 }
 
-/// `cnsMpc` with the weights of its perceived errors at zero: the mpc's cost on models that
-/// only have more states and outputs, so the plans are the mpc's (to rounding).
+/// `cnsMpc` with the weights of its perceived errors at zero and the mpc's tilt rule and
+/// reference time constant: the mpc's cost on models that only have more states and outputs,
+/// so the plans are the mpc's (to rounding).
 #[test]
 fn cns_mpc_without_its_weights_plans_as_mpc() {
     use crate::variables::names::cns_mpc::weight;
@@ -1071,7 +1076,7 @@ fn cns_mpc_without_its_weights_plans_as_mpc() {
         .with(weight::PERCEIVED_SPECIFIC_FORCE, 0.0)
         .with(weight::PERCEIVED_ANGULAR_VELOCITY, 0.0);
     let mut a = Mpc::new(&src).unwrap();
-    let mut b = CnsMpc::new(&src).unwrap();
+    let mut b = CnsMpc::with_mpc_rules(&src).unwrap();
     let mut worst = 0.0f64;
     for k in 0..8000 {
         let t = (k as f64 + 0.5) * 1e-3;
@@ -1107,4 +1112,78 @@ fn cns_mpc_names_the_otolith_low_pass_it_cannot_model() {
             .name,
         w
     );
+}
+
+/// cnsMpc's tilt bound (docs/algorithms.md §12.9): F_t + m·e with e³ = 4·ℓL·(g·ω_t)², the
+/// translation's masking, without and with preview; a tilt alone (the FD301) and a hexapod
+/// keep F_t; the mpc's rule is F_t everywhere.
+#[test]
+fn cns_mpc_tilt_bound_adds_the_translations_masking() {
+    use super::rows::{TiltRule, masking, planned_limits};
+    use crate::variables::{enums, names::cns_mpc::tilt};
+    let rate = 0.75 * 3f64.to_radians();
+    let gr = GRAVITY * rate;
+    let e = masking(0.75, rate);
+    assert!((e * e * e - 3.0 * gr * gr).abs() < 1e-12, "{e}");
+    assert!((e - 0.7636).abs() < 1e-4, "{e}");
+    assert_eq!(masking(0.0, rate), 0.0);
+    let src = Defaults::new()
+        .with(crate::variables::names::tilt::RATE_LIMIT, 3f64.to_radians())
+        .with(names::platform::limit::SURGE, 1.0)
+        .with(names::platform::limit::SWAY, 0.5)
+        .with(tilt::MAX_SPECIFIC_FORCE, 0.55)
+        .with(tilt::MASKING, 0.7)
+        .with(tilt::PREVIEW_MASKING, 1.5);
+    let angle = |f: f64| math::asin(f / GRAVITY);
+    let l = planned_limits(&src, false, 0.75, TiltRule::CNS_MPC).unwrap();
+    let (e_pitch, e_roll) = (masking(0.75, rate), masking(0.375, rate));
+    for (lim, e) in [(l[4], e_pitch), (l[3], e_roll)] {
+        assert!((lim.position - angle(0.55 + 0.7 * e)).abs() < 1e-15);
+        assert!((lim.position_preview - angle(0.55 + 1.5 * e)).abs() < 1e-15);
+        assert!(lim.tilt_band);
+    }
+    assert!(l[3].position < l[4].position, "half the sway, less masking");
+    let fd = planned_limits(
+        &src.clone().with(names::fd301::ENABLED, 1.0),
+        true,
+        0.75,
+        TiltRule::CNS_MPC,
+    )
+    .unwrap();
+    let hex = src.clone().with(
+        names::platform::KINEMATICS,
+        f64::from(enums::kinematics::HEXAPOD),
+    );
+    let hex = planned_limits(&hex, false, 0.75, TiltRule::CNS_MPC).unwrap();
+    let m = planned_limits(&src, false, 0.75, TiltRule::MPC).unwrap();
+    for lim in [fd[3], fd[4], hex[3], hex[4], m[3], m[4]] {
+        let bound = angle(0.55).min(lim.stop_position);
+        assert!((lim.position - bound).abs() < 1e-15, "{lim:?}");
+        assert_eq!(lim.position_preview, lim.position);
+    }
+    assert!(!m[4].tilt_band);
+}
+
+/// cnsMpc's tilt rate keeps between 0 and the vehicle's rate within the tilt rate (the false-cue
+/// test of docs/metrics.md); the mpc's keeps within the tilt rate about the vehicle's.
+#[test]
+fn cns_mpc_tilt_rate_keeps_between_zero_and_the_vehicles() {
+    let src = Defaults::new();
+    let (a, b) = (Mpc::new(&src).unwrap(), CnsMpc::new(&src).unwrap());
+    let rate = 0.75 * src.real(crate::variables::names::tilt::RATE_LIMIT);
+    for w0 in [0.03, -0.03] {
+        let r = [0.0, w0];
+        for k in 0..a.surge_pitch.start.len() {
+            let w = w0 * a.surge_pitch.decay_end[k];
+            let (lo, hi) = a.surge_pitch.velocity_bounds(1, k, &r, None);
+            assert!((lo - (w - rate)).abs() < 1e-15 && (hi - (w + rate)).abs() < 1e-15);
+            let w = w0 * b.surge_pitch.decay_end[k];
+            let (lo, hi) = b.surge_pitch.velocity_bounds(1, k, &r, None);
+            let (elo, ehi) = (w.min(0.0) - rate, w.max(0.0) + rate);
+            assert!(
+                (lo - elo).abs() < 1e-15 && (hi - ehi).abs() < 1e-15,
+                "{k}: {lo} {hi}"
+            );
+        }
+    }
 }
