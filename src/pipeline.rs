@@ -852,6 +852,48 @@ mod preview_tests {
         }
     }
 
+    /// cnsMpc on the FD301 (surge locked: a tilt alone, no felt rows) with a surge step known
+    /// exactly: the preview's band, through the tilt's position rows, lets the tilt go past the
+    /// bound it keeps without preview (cnsMpc.tilt.maxSpecificForce, 0.55 m/s²) while the
+    /// vehicle brakes and brings it back to the band's margin (0.3 m/s², plus the solver's
+    /// tolerance and the discretisation) before the step ends; without the band (a margin of
+    /// 100: the bound the envelope's) it is still tilted after the end.
+    #[test]
+    fn with_preview_a_tilt_alone_keeps_to_its_band() {
+        use crate::variables::{enums, names};
+        let run = |margin: f64| {
+            let src = Defaults::new()
+                .with(names::ALGORITHM, f64::from(enums::algorithm::CNS_MPC))
+                .with(names::FRAME, 2.0)
+                .with(names::fd301::ENABLED, 1.0)
+                .with(names::mpc::preview::FORCE_MARGIN, margin);
+            let mut p = Pipeline::new(&src).unwrap();
+            p.initialise(&surge_step(0.0));
+            let h = 0.01;
+            p.set_preview(&rows(surge_step, h, 10.0)).unwrap();
+            let (mut during, mut after) = (0.0f64, 0.0f64);
+            for k in 0..800 {
+                let t = k as f64 * h;
+                p.advance_at(&surge_step(t), h, t, None);
+                let felt = GRAVITY * crate::math::sin(p.outputs().platform.attitude.y);
+                if (2.0..6.0).contains(&t) {
+                    during = during.max(felt);
+                } else if t >= 6.0 {
+                    after = after.max(felt.abs());
+                }
+            }
+            (during, after)
+        };
+        let ((during, after), (_, unbanded)) = (run(0.3), run(100.0));
+        println!(
+            "tilt alone with preview: largest felt force during the step {during:.3}, after it \
+             {after:.3} m/s² (band 0.3); without the band {unbanded:.3} after it"
+        );
+        assert!(during > 0.55 + 0.1, "{during}");
+        assert!(after <= 0.36, "{after}");
+        assert!(unbanded > after + 0.1, "{unbanded} vs {after}");
+    }
+
     #[test]
     fn an_exact_preview_anticipates_a_surge_step_and_lowers_the_errors() {
         let (b0, phys0, perc0) = run_surge_step(None);

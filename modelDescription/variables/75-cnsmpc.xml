@@ -10,17 +10,17 @@
   <Real name="cnsMpc.weight.perceivedSpecificForce" causality="parameter" variability="fixed" unit="s4/m2" start="40" min="0"
         description="Weight of the squared perceived specific-force error of the linearised CNS observer (simulator minus vehicle, m/s2), beside the mpc.weight.* terms"
         source="our choice, measured on the scenario library, docs/algorithms.md §12.9"/>
-  <Real name="cnsMpc.weight.perceivedAngularVelocity" causality="parameter" variability="fixed" unit="s2/rad2" start="1000" min="0"
+  <Real name="cnsMpc.weight.perceivedAngularVelocity" causality="parameter" variability="fixed" unit="s2/rad2" start="10000" min="0"
         description="Weight of the squared perceived angular-velocity error of the linearised CNS observer (simulator minus vehicle, rad/s) in the roll and pitch groups (yaw plans as mpc), beside the mpc.weight.* terms"
         source="our choice, measured on the scenario library, docs/algorithms.md §12.9"/>
   <Real name="cnsMpc.tilt.maxSpecificForce" causality="parameter" variability="fixed" unit="m/s2" start="0.55" min="0" max="9.81"
         description="Base of the largest specific force of the platform's tilt (roll, pitch), g·sin(angle), in the cnsMpc's plan, its own value of mpc.tilt.maxSpecificForce: what a tilt keeps alone (the FD301's, its translation locked); the translation's masking adds to it"
         source="mpc.tilt.maxSpecificForce's value; docs/algorithms.md §12.9"/>
-  <Real name="cnsMpc.tilt.masking" causality="parameter" variability="fixed" unit="1" start="0.7" min="0"
+  <Real name="cnsMpc.tilt.masking" causality="parameter" variability="fixed" unit="1" start="0.8" min="0"
         description="Without preview the tilt bound is cnsMpc.tilt.maxSpecificForce + masking·e, e = (4·L·(g·ω)²)^(1/3) the extra force that the group's translation (planned half-travel L) can mask while that extra returns at the tilt rate ω"
         source="our choice, measured on the scenario library, docs/algorithms.md §12.9"/>
-  <Real name="cnsMpc.tilt.previewMasking" causality="parameter" variability="fixed" unit="1" start="1.5" min="0"
-        description="cnsMpc.tilt.masking while a preview is in force (mpc.preview.file or the FMI 3.0 array): the preview's false-cue bands then keep the tilt from being felt the wrong way"
+  <Real name="cnsMpc.tilt.previewMasking" causality="parameter" variability="fixed" unit="1" start="1.6" min="0"
+        description="cnsMpc.tilt.masking while a preview is in force (mpc.preview.file or the FMI 3.0 array): the preview's false-cue bands then keep the tilt from being felt the wrong way; a tilt whose translation is locked (the FD301) keeps its felt force to the band and may tilt to mpc.preview.forceMargin + g·ω·mpc.horizon"
         source="our choice, measured on the scenario library, docs/algorithms.md §12.9"/>
   <Real name="cnsMpc.reference.timeConstant" causality="parameter" variability="fixed" unit="s" start="0.6" min="0.001" max="1000000"
         description="Time constant of the vehicle's assumed future in the cnsMpc's plan (its own mpc.reference.timeConstant): without preview the present vehicle motion decays as exp(-t/T)"

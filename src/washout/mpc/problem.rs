@@ -5,7 +5,14 @@
 use super::horizon::Lookahead;
 use super::horizon::reference_decays;
 use super::legs::LEG_RHO;
-use super::rows::{ConstraintMap, DofLimits, PreviewBand, braking, leg_rows};
+use super::rows::{ConstraintMap, DofLimits, PreviewBand, braking, leg_rows, reach};
+
+/// cnsMpc, a tilt alone with a preview: its felt force at a block end keeps to the band of the
+/// vehicle's force there and this long after, s (our choice, measured on the library's FD301
+/// runs with preview, docs/algorithms.md §12.9: 0.1 s left two wrong-way cues of 0.57 and 0.53
+/// m/s², 0.2 none; 0.3 a larger error) — so the tilt is back before the vehicle's force turns,
+/// not only at the turn.
+pub(super) const ANTICIPATION: f64 = 0.2;
 use crate::filters::{Discrete, StateSpace};
 use crate::motion::VehicleMotion;
 use crate::washout::qp::{Admm, LinearMap, Settings};
@@ -38,6 +45,10 @@ pub(super) struct Group<const NZ: usize, const NW: usize, const NY: usize> {
     pub(super) select: fn(&VehicleMotion) -> [f64; 2],
     /// δ of the felt-force rows, m/s².
     pub(super) felt_margin: f64,
+    /// cnsMpc, a tilt group whose translation is locked (the FD301): the coupling c_g of its
+    /// felt force c_g·angle, which keeps to the false-cue band with a preview through the tilt's
+    /// position rows (there are no felt rows).
+    pub(super) alone_band: Option<f64>,
     /// Yaw: with preview the rate rows keep the platform's rate between 0 and the vehicle's
     /// within this margin, rad/s.
     pub(super) rate_band: Option<f64>,
@@ -127,6 +138,14 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             felt_margin: match band {
                 PreviewBand::Felt { margin, .. } => margin,
                 _ => 0.0,
+            },
+            alone_band: match band {
+                PreviewBand::Felt { coupling, .. }
+                    if nd == 2 && limits[0].acceleration == 0.0 && limits[1].tilt_band =>
+                {
+                    Some(coupling)
+                }
+                _ => None,
             },
             rate_band: match band {
                 PreviewBand::Rate { margin } if nd == 1 => Some(margin),
@@ -291,7 +310,39 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 let qf = q0 + v0 * t_end;
                 self.lo[o + k] = -lim.acceleration / is;
                 self.hi[o + k] = lim.acceleration / is;
-                let (plo, phi) = widen(braking(q0, v0, lim.acceleration, t_end).0);
+                let qb = braking(q0, v0, lim.acceleration, t_end).0;
+                let (plo, phi) = match (self.alone_band, preview) {
+                    (Some(c), Some(_)) if d == 1 => {
+                        // A tilt alone with a preview: its felt force c_g·angle between 0
+                        // and the vehicle's within δ_f (the felt rows' band) and inside the
+                        // bound, widened to the nearest the tilt can come at ℓA and the tilt
+                        // rate (never infeasible by itself).
+                        // and the band [`ANTICIPATION`] later.
+                        let k2 = (k..nb)
+                            .find(|&j| self.start[j] + self.map.tau[j] >= t_end + ANTICIPATION)
+                            .unwrap_or(k);
+                        let (f, f2) = (
+                            self.reference_at_end(r, preview, k, 0),
+                            self.reference_at_end(r, preview, k2, 0),
+                        );
+                        let (flo, fhi) = (
+                            f.min(0.0).max(f2.min(0.0)) - self.felt_margin,
+                            f.max(0.0).min(f2.max(0.0)) + self.felt_margin,
+                        );
+                        let (alo, ahi) = if c > 0.0 {
+                            (flo / c, fhi / c)
+                        } else {
+                            (fhi / c, flo / c)
+                        };
+                        let (lo, hi) = ((-position).max(alo), position.min(ahi));
+                        let (a, v) = (lim.acceleration, lim.tilt_rate.unwrap_or(lim.velocity));
+                        (
+                            lo.min(reach(q0, v0, a, v, t_end)),
+                            hi.max(reach(q0, v0, a, -v, t_end)),
+                        )
+                    }
+                    _ => widen(qb),
+                };
                 self.lo[o + nb + k] = (plo - qf) / ps;
                 self.hi[o + nb + k] = (phi - qf) / ps;
                 let (vlo, vhi) = self.velocity_bounds(d, k, r, preview);

@@ -128,6 +128,16 @@ pub(super) fn planned_limits(
     // On a hexapod the translation that would mask the tilt's return moves the same
     // actuators as the tilt (their rows bind first, measured: docs/algorithms.md §12.9): no
     // masking is counted there.
+    // cnsMpc with a preview: the felt-force band's margin δ_f and the horizon, s.
+    let alone_band = rule.band && !hexapod;
+    let (margin, horizon) = if alone_band {
+        (
+            non_negative(src, mpc::preview::FORCE_MARGIN)?,
+            non_negative(src, mpc::HORIZON)?,
+        )
+    } else {
+        (0.0, 0.0)
+    };
     let (m, m_preview) = match rule.masking {
         Some((m, mp)) if !hexapod => (non_negative(src, m)?, non_negative(src, mp)?),
         _ => (0.0, 0.0),
@@ -159,7 +169,13 @@ pub(super) fn planned_limits(
             o.tilt_band = rule.band;
             // Roll goes with sway (1), pitch with surge (0); mpc: m = m_p = 0, F_t alone.
             let e = masking(fraction * env.position[4 - i], o.tilt_rate.unwrap_or(0.0));
-            let (f, fp) = (tilt_force + m * e, tilt_force + m_preview * e);
+            let (f, mut fp) = (tilt_force + m * e, tilt_force + m_preview * e);
+            if alone_band && env.position[4 - i] == 0.0 {
+                // cnsMpc, a tilt alone with a preview: the band of its felt force holds it
+                // (problem.rs); the bound is as large as returns to the band's margin δ_f at
+                // the tilt rate within the horizon, δ_f + g·ω_t·T_h.
+                fp = fp.max(margin + GRAVITY * o.tilt_rate.unwrap_or(0.0) * horizon);
+            }
             o.position = o.position.min(angle(f));
             o.position_preview = o.position_preview.min(angle(fp));
         }
@@ -519,6 +535,23 @@ impl LinearMap for ConstraintMap {
                 self.apply_t_dof(d, y, legs_y, out);
             }
         }
+    }
+}
+
+/// The position after `t` seconds from (q0, v0) of changing the velocity at `a` (> 0) to
+/// `v_target` and holding it there: the farthest a degree of freedom gets towards the side of
+/// `v_target` at that acceleration and speed.
+pub(super) fn reach(q0: f64, v0: f64, a: f64, v_target: f64, t: f64) -> f64 {
+    if a <= 0.0 {
+        return q0 + v0 * t;
+    }
+    let dv = v_target - v0;
+    let u = dv.signum() * a;
+    let t_r = dv.abs() / a;
+    if t <= t_r {
+        q0 + v0 * t + 0.5 * u * t * t
+    } else {
+        q0 + v0 * t_r + 0.5 * u * t_r * t_r + v_target * (t - t_r)
     }
 }
 

@@ -905,11 +905,11 @@ fn cns_golden_source() -> Defaults {
         .with(mpc::solver::TOLERANCE, 1e-3)
         .with(mpc::solver::MAX_ITERATIONS, 40.0)
         .with(cns_mpc::weight::PERCEIVED_SPECIFIC_FORCE, 40.0)
-        .with(cns_mpc::weight::PERCEIVED_ANGULAR_VELOCITY, 1000.0)
+        .with(cns_mpc::weight::PERCEIVED_ANGULAR_VELOCITY, 10_000.0)
         .with(cns_mpc::reference::TIME_CONSTANT, 0.6)
         .with(cns_mpc::tilt::MAX_SPECIFIC_FORCE, 0.55)
-        .with(cns_mpc::tilt::MASKING, 0.7)
-        .with(cns_mpc::tilt::PREVIEW_MASKING, 1.5)
+        .with(cns_mpc::tilt::MASKING, 0.8)
+        .with(cns_mpc::tilt::PREVIEW_MASKING, 1.6)
         .with(cns::canal::TIME_CONSTANT, 5.7)
         .with(cns::canal::ADAPTATION_TIME_CONSTANT, 80.0)
         .with(cns::canal::INTERNAL_TIME_CONSTANT, 5.7)
@@ -934,7 +934,7 @@ fn cns_mpc_qp_matches_clarabel() {
     let src = cns_golden_source();
     let mut m = CnsMpc::new(&src).unwrap();
     // The CNS cost is in this problem: without cnsMpc's weights its P differs (measured
-    // 5.6 % in norm when written).
+    // 1.3 % in norm when written).
     let p0 = CnsMpc::new(
         &src.clone()
             .with(weight::PERCEIVED_SPECIFIC_FORCE, 0.0)
@@ -953,7 +953,7 @@ fn cns_mpc_qp_matches_clarabel() {
     let p = g.admm_p();
     let share = relative(&p0, &p);
     println!("cnsMpc golden QP: |P(no perceived weights) - P| / |P| = {share:.3}");
-    assert!(share > 0.02, "{share}");
+    assert!(share > 0.005, "{share}");
     let (_, tight) = solver_parameters(&src.with(mpc::solver::TOLERANCE, 1e-13)).unwrap();
     let mut admm = Admm::new(&p, &g.map, tight).unwrap();
     let o = admm.solve(&g.map, &g.q, &g.lo[..rows], &g.hi[..rows], 100_000);
@@ -1020,7 +1020,7 @@ fn cns_mpc_qp_matches_clarabel() {
          {rel_production:.3e} (production)"
     );
     assert!(rel < 1e-8, "{rel}");
-    // The production solve stops at its tolerance (measured 2.6e-2 when written).
+    // The production solve stops at its tolerance (measured 2.5e-2 when written).
     assert!(rel_production < 0.05, "{rel_production}");
 }
 
@@ -1159,7 +1159,19 @@ fn cns_mpc_tilt_bound_adds_the_translations_masking() {
     for lim in [fd[3], fd[4], hex[3], hex[4], m[3], m[4]] {
         let bound = angle(0.55).min(lim.stop_position);
         assert!((lim.position - bound).abs() < 1e-15, "{lim:?}");
+    }
+    for lim in [hex[3], hex[4], m[3], m[4]] {
         assert_eq!(lim.position_preview, lim.position);
+    }
+    // The FD301 with a preview: its tilt alone keeps to the band, bounded by what returns to
+    // the band's margin within the horizon, δ_f + g·ω_t·T_h.
+    let (margin, horizon) = (
+        src.real(names::mpc::preview::FORCE_MARGIN),
+        src.real(names::mpc::HORIZON),
+    );
+    for lim in [fd[3], fd[4]] {
+        let bound = angle(margin + GRAVITY * rate * horizon).min(lim.stop_position);
+        assert!((lim.position_preview - bound).abs() < 1e-15, "{lim:?}");
     }
     assert!(!m[4].tilt_band);
 }
