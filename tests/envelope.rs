@@ -486,6 +486,10 @@ fn the_platform_returns_to_neutral_inside_its_limits_when_the_input_stops() {
                     }
                 }
             }
+            let largest = worst.iter().fold(0.0f64, |a, b| a.max(*b));
+            println!(
+                "algorithm {algorithm} fd301 {fd301}: last second at most {largest:.4} of a limit"
+            );
             // the last second, as a fraction of each limit (2 %: the optimal washout's yaw,
             // re-based on a platform held at its limits, decays with its canal model's
             // time constants, 0.45° after 60 s)

@@ -339,7 +339,7 @@ VARIABLES = {
     "mpc.preview.useArray": ("Boolean", "parameter", "fixed", False, None, None, None, 8, 307),
     "mpc.preview.vehicle": ("Real", "input", "continuous", 0.0, None, None, None, None, 308),
     "cnsMpc.weight.perceivedSpecificForce": ("Real", "parameter", "fixed", 40.0, 0.0, None, "s4/m2", 279, 309),
-    "cnsMpc.weight.perceivedAngularVelocity": ("Real", "parameter", "fixed", 10000.0, 0.0, None, "s2/rad2", 280, 310),
+    "cnsMpc.weight.perceivedAngularVelocity": ("Real", "parameter", "fixed", 7000.0, 0.0, None, "s2/rad2", 280, 310),
     "cnsMpc.tilt.maxSpecificForce": ("Real", "parameter", "fixed", 0.55, 0.0, 9.81, "m/s2", 281, 311),
     "cnsMpc.tilt.masking": ("Real", "parameter", "fixed", 0.8, 0.0, None, "1", 282, 312),
     "cnsMpc.tilt.previewMasking": ("Real", "parameter", "fixed", 1.6, 0.0, None, "1", 283, 313),

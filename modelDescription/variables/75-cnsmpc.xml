@@ -10,7 +10,7 @@
   <Real name="cnsMpc.weight.perceivedSpecificForce" causality="parameter" variability="fixed" unit="s4/m2" start="40" min="0"
         description="Weight of the squared perceived specific-force error of the linearised CNS observer (simulator minus vehicle, m/s2), beside the mpc.weight.* terms"
         source="our choice, measured on the scenario library, docs/algorithms.md §12.9"/>
-  <Real name="cnsMpc.weight.perceivedAngularVelocity" causality="parameter" variability="fixed" unit="s2/rad2" start="10000" min="0"
+  <Real name="cnsMpc.weight.perceivedAngularVelocity" causality="parameter" variability="fixed" unit="s2/rad2" start="7000" min="0"
         description="Weight of the squared perceived angular-velocity error of the linearised CNS observer (simulator minus vehicle, rad/s) in the roll and pitch groups (yaw plans as mpc), beside the mpc.weight.* terms"
         source="our choice, measured on the scenario library, docs/algorithms.md §12.9"/>
   <Real name="cnsMpc.tilt.maxSpecificForce" causality="parameter" variability="fixed" unit="m/s2" start="0.55" min="0" max="9.81"

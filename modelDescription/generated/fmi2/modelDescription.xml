@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{9e0a8f11-819d-a32c-2f2e-9b68b35e1d14}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionCueing" description="Motion-cueing (washout) algorithms - classical, adaptive, optimal and CNS-based - with a model of the driver&apos;s central nervous system and vestibulo-ocular reflex, for 6-DOF platforms and the Force Dynamics 301." author="MotionCueing developers" copyright="MotionCueing developers" license="MIT" guid="{96fdadd0-e72a-8982-830e-c699534f6c06}" version="0.1.0" generationTool="MotionCueing modeldesc (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="MotionCueing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -1076,7 +1076,7 @@
       <Real unit="s4/m2" start="40" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="cnsMpc.weight.perceivedAngularVelocity" valueReference="280" description="Weight of the squared perceived angular-velocity error of the linearised CNS observer (simulator minus vehicle, rad/s) in the roll and pitch groups (yaw plans as mpc), beside the mpc.weight.* terms [source: our choice, measured on the scenario library, docs/algorithms.md §12.9]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" start="10000" min="0"/>
+      <Real unit="s2/rad2" start="7000" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="cnsMpc.tilt.maxSpecificForce" valueReference="281" description="Base of the largest specific force of the platform&apos;s tilt (roll, pitch), g·sin(angle), in the cnsMpc&apos;s plan, its own value of mpc.tilt.maxSpecificForce: what a tilt keeps alone (the FD301&apos;s, its translation locked); the translation&apos;s masking adds to it [source: mpc.tilt.maxSpecificForce&apos;s value; docs/algorithms.md §12.9]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="0.55" min="0" max="9.81"/>

@@ -905,7 +905,7 @@ fn cns_golden_source() -> Defaults {
         .with(mpc::solver::TOLERANCE, 1e-3)
         .with(mpc::solver::MAX_ITERATIONS, 40.0)
         .with(cns_mpc::weight::PERCEIVED_SPECIFIC_FORCE, 40.0)
-        .with(cns_mpc::weight::PERCEIVED_ANGULAR_VELOCITY, 10_000.0)
+        .with(cns_mpc::weight::PERCEIVED_ANGULAR_VELOCITY, 7_000.0)
         .with(cns_mpc::reference::TIME_CONSTANT, 0.6)
         .with(cns_mpc::tilt::MAX_SPECIFIC_FORCE, 0.55)
         .with(cns_mpc::tilt::MASKING, 0.8)
@@ -934,7 +934,7 @@ fn cns_mpc_qp_matches_clarabel() {
     let src = cns_golden_source();
     let mut m = CnsMpc::new(&src).unwrap();
     // The CNS cost is in this problem: without cnsMpc's weights its P differs (measured
-    // 1.3 % in norm when written).
+    // 2.4 % in norm when written).
     let p0 = CnsMpc::new(
         &src.clone()
             .with(weight::PERCEIVED_SPECIFIC_FORCE, 0.0)
