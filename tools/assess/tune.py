@@ -94,6 +94,16 @@ TUNED = {
     },
 }
 TUNED["cnsBased"] = dict(TUNED["adaptive"])
+#: cnsMpc's own parameters (75-cnsmpc.xml; its mpc.* are shared with mpc and stay out). The
+#: perceived angular weight stops at 7 000: above, the return test (tests/envelope.rs) leaves the
+#: platform more than 2 % of a limit off neutral (docs/algorithms.md §12.9), which no library
+#: run measures.
+TUNED["cnsMpc"] = {
+    "cnsMpc.weight.perceivedSpecificForce": (4.0, 400.0),
+    "cnsMpc.weight.perceivedAngularVelocity": (700.0, 7000.0),
+    "cnsMpc.tilt.masking": (0.3, 1.2),
+    "cnsMpc.reference.timeConstant": (0.3, 1.5),
+}
 
 
 def objective_terms(results):
