@@ -122,3 +122,17 @@ def test_the_flight_section_is_spliced_in_place_of_the_old_one(tmp_path):
     second = assess.FLIGHT_BEGIN + "\nsecond\n" + assess.FLIGHT_END
     text = assess.splice_flight(md, second)
     assert "first" not in text and text.count(assess.FLIGHT_BEGIN) == 1 and "bode" in text and "intro" in text
+
+
+def test_every_default_search_space_names_real_parameters_around_their_start(fmu):
+    # TUNED's names are the FMU's tunable-at-initialisation parameters (a typo would only show
+    # when someone tunes), each range positive and ordered; cnsMpc's contains its defaults, so
+    # that its search starts from the shipped values.
+    variables = {v.name: v for v in fmu.md.modelVariables}
+    for algorithm, space in tune.TUNED.items():
+        assert algorithm in fmu.enumeration("algorithm"), algorithm
+        for name, (lo, hi) in space.items():
+            assert name in variables and variables[name].causality == "parameter", (algorithm, name)
+            assert 0 < lo < hi, (algorithm, name)
+    for name, (lo, hi) in tune.TUNED["cnsMpc"].items():
+        assert lo <= fmu.start(name) <= hi, name
