@@ -852,30 +852,38 @@ mod preview_tests {
         }
     }
 
-    /// cnsMpc on the FD301 (surge locked: a tilt alone, no felt rows) with a surge step known
-    /// exactly: the preview's band, through the tilt's position rows, lets the tilt go past the
-    /// bound it keeps without preview (cnsMpc.tilt.maxSpecificForce, 0.55 m/s²) while the
-    /// vehicle brakes and brings it back to the band's margin (0.3 m/s², plus the solver's
-    /// tolerance and the discretisation) before the step ends; without the band (a margin of
-    /// 100: the bound the envelope's) it is still tilted after the end.
+    /// cnsMpc on the FD301 (surge and sway locked: a tilt alone, no felt rows) with a surge
+    /// and a sway step known exactly: the preview's band, through the tilt's position rows,
+    /// lets the tilt go past the bound it keeps without preview (cnsMpc.tilt.maxSpecificForce,
+    /// 0.55 m/s²) while the vehicle accelerates and brings it back to the band's margin (0.3
+    /// m/s², plus the solver's tolerance and the discretisation) when the step ends; without the
+    /// band (a margin of 100: the bound the envelope's) it is still tilted after the end. Both
+    /// groups, so the sign of each tilt coupling (+g pitch, −g roll) is pinned.
     #[test]
     fn with_preview_a_tilt_alone_keeps_to_its_band() {
         use crate::variables::{enums, names};
-        let run = |margin: f64| {
+        let run = |step: fn(f64) -> Inputs, margin: f64| {
             let src = Defaults::new()
                 .with(names::ALGORITHM, f64::from(enums::algorithm::CNS_MPC))
                 .with(names::FRAME, 2.0)
                 .with(names::fd301::ENABLED, 1.0)
                 .with(names::mpc::preview::FORCE_MARGIN, margin);
             let mut p = Pipeline::new(&src).unwrap();
-            p.initialise(&surge_step(0.0));
+            p.initialise(&step(0.0));
             let h = 0.01;
-            p.set_preview(&rows(surge_step, h, 10.0)).unwrap();
+            p.set_preview(&rows(step, h, 10.0)).unwrap();
+            let lateral = step(3.0).acceleration.y != 0.0;
             let (mut during, mut after) = (0.0f64, 0.0f64);
             for k in 0..800 {
                 let t = k as f64 * h;
-                p.advance_at(&surge_step(t), h, t, None);
-                let felt = GRAVITY * crate::math::sin(p.outputs().platform.attitude.y);
+                p.advance_at(&step(t), h, t, None);
+                // the felt force of the tilt in the step's direction (aerospace axes)
+                let a = p.outputs().platform.attitude;
+                let felt = if lateral {
+                    -GRAVITY * crate::math::sin(a.x)
+                } else {
+                    GRAVITY * crate::math::sin(a.y)
+                };
                 if (2.0..6.0).contains(&t) {
                     during = during.max(felt);
                 } else if t >= 6.0 {
@@ -884,14 +892,19 @@ mod preview_tests {
             }
             (during, after)
         };
-        let ((during, after), (_, unbanded)) = (run(0.3), run(100.0));
-        println!(
-            "tilt alone with preview: largest felt force during the step {during:.3}, after it \
-             {after:.3} m/s² (band 0.3); without the band {unbanded:.3} after it"
-        );
-        assert!(during > 0.55 + 0.1, "{during}");
-        assert!(after <= 0.36, "{after}");
-        assert!(unbanded > after + 0.1, "{unbanded} vs {after}");
+        for (axis, step) in [
+            ("surge", surge_step as fn(f64) -> Inputs),
+            ("sway", sway_step),
+        ] {
+            let ((during, after), (_, unbanded)) = (run(step, 0.3), run(step, 100.0));
+            println!(
+                "{axis}, tilt alone with preview: largest felt force during the step {during:.3}, \
+                 after it {after:.3} m/s² (band 0.3); without the band {unbanded:.3} after it"
+            );
+            assert!(during > 0.55 + 0.1, "{axis}: {during}");
+            assert!(after <= 0.36, "{axis}: {after}");
+            assert!(unbanded > after + 0.1, "{axis}: {unbanded} vs {after}");
+        }
     }
 
     #[test]

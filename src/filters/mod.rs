@@ -33,6 +33,16 @@ pub struct Discrete<const N: usize, const M: usize, const P: usize> {
 }
 
 impl<const N: usize, const M: usize, const P: usize> StateSpace<N, M, P> {
+    /// The block with every matrix zero (to be filled in).
+    pub fn zeros() -> Self {
+        StateSpace {
+            a: SMatrix::zeros(),
+            b: SMatrix::zeros(),
+            c: SMatrix::zeros(),
+            d: SMatrix::zeros(),
+        }
+    }
+
     /// Exact ZOH discretisation for sample time `h > 0`.
     ///
     /// `Φ = e^{Ah}` and `Ψ = ∫₀ʰ e^{As} ds` are computed together by a Taylor series on

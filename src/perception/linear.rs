@@ -88,12 +88,7 @@ pub fn tilt_plane(g: &Gains, plane: Plane) -> Option<StateSpace<5, 2, 2>> {
     // E = e_s·δs − e_b·β.
     let (e_s, e_b) = (1.0 / (c * one_minus_ka), 1.0 / one_minus_ka);
     let cc = &g.canal;
-    let mut s = StateSpace::<5, 2, 2> {
-        a: SMatrix::zeros(),
-        b: SMatrix::zeros(),
-        c: SMatrix::zeros(),
-        d: SMatrix::zeros(),
-    };
+    let mut s = StateSpace::<5, 2, 2>::zeros();
     // The ω̂ row of C and D: c_ω(C_c z_c + x̂/τ̂) − c_fω e_b β + c_fω e_s δs + c_ω D_c ω.
     let mut w_row = SMatrix::<f64, 1, 5>::zeros();
     for i in 0..3 {
@@ -143,12 +138,7 @@ pub fn yaw(g: &Gains) -> Option<StateSpace<4, 1, 1>> {
     let cw = g.k_omega / (1.0 + g.k_omega);
     let inv_tau = 1.0 / g.tau_hat;
     let cc = &g.canal;
-    let mut s = StateSpace::<4, 1, 1> {
-        a: SMatrix::zeros(),
-        b: SMatrix::zeros(),
-        c: SMatrix::zeros(),
-        d: SMatrix::zeros(),
-    };
+    let mut s = StateSpace::<4, 1, 1>::zeros();
     for i in 0..3 {
         for j in 0..3 {
             s.a[(i, j)] = cc.a[(i, j)];

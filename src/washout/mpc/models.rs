@@ -37,12 +37,7 @@ pub(super) fn tilt_model(
 ) -> Option<StateSpace<8, 4, 8>> {
     let o = oto.state_space()?;
     let c = canal_without_adaptation(canal)?;
-    let mut s = StateSpace::<8, 4, 8> {
-        a: SMatrix::zeros(),
-        b: SMatrix::zeros(),
-        c: SMatrix::zeros(),
-        d: SMatrix::zeros(),
-    };
+    let mut s = StateSpace::<8, 4, 8>::zeros();
     s.a[(0, 1)] = 1.0;
     s.a[(2, 3)] = 1.0;
     s.b[(1, 0)] = 1.0;
@@ -86,12 +81,7 @@ pub(super) fn tilt_model(
 /// y = [ê_f, e_f, q, q̇], e_f = q̈ − f_ref.
 pub(super) fn heave_model(oto: &Otolith) -> Option<StateSpace<4, 2, 4>> {
     let o = oto.state_space()?;
-    let mut s = StateSpace::<4, 2, 4> {
-        a: SMatrix::zeros(),
-        b: SMatrix::zeros(),
-        c: SMatrix::zeros(),
-        d: SMatrix::zeros(),
-    };
+    let mut s = StateSpace::<4, 2, 4>::zeros();
     s.a[(0, 1)] = 1.0;
     s.b[(1, 0)] = 1.0;
     for i in 0..2 {
@@ -115,12 +105,7 @@ pub(super) fn heave_model(oto: &Otolith) -> Option<StateSpace<4, 2, 4>> {
 /// y = [ê_ω, e_ω, ψ, ψ̇], e_ω = ψ̇ − ω_ref.
 pub(super) fn yaw_model(canal: &Canal) -> Option<StateSpace<4, 2, 4>> {
     let c = canal_without_adaptation(canal)?;
-    let mut s = StateSpace::<4, 2, 4> {
-        a: SMatrix::zeros(),
-        b: SMatrix::zeros(),
-        c: SMatrix::zeros(),
-        d: SMatrix::zeros(),
-    };
+    let mut s = StateSpace::<4, 2, 4>::zeros();
     s.a[(0, 1)] = 1.0;
     s.b[(1, 0)] = 1.0;
     for i in 0..2 {
@@ -172,12 +157,7 @@ fn with_cns<
         ce.set_row(i, &base.c.row(r));
         de.set_row(i, &base.d.row(r));
     }
-    let mut s = StateSpace::<NT, M, PT> {
-        a: SMatrix::zeros(),
-        b: SMatrix::zeros(),
-        c: SMatrix::zeros(),
-        d: SMatrix::zeros(),
-    };
+    let mut s = StateSpace::<NT, M, PT>::zeros();
     s.a.fixed_view_mut::<N, N>(0, 0).copy_from(&base.a);
     s.a.fixed_view_mut::<K, N>(N, 0).copy_from(&(cns.b * ce));
     s.a.fixed_view_mut::<K, K>(N, N).copy_from(&cns.a);

@@ -9,7 +9,7 @@ use super::rows::{ConstraintMap, DofLimits, PreviewBand, braking, leg_rows, reac
 
 /// cnsMpc, a tilt alone with a preview: its felt force at a block end keeps to the band of the
 /// vehicle's force there and this long after, s (our choice, measured on the library's FD301
-/// runs with preview, docs/algorithms.md §12.9: 0.1 s left two wrong-way cues of 0.57 and 0.53
+/// runs with preview, docs/algorithms.md §12.9: 0.1 s left two wrong-way cues of 0.74 and 0.55
 /// m/s², 0.2 none; 0.3 a larger error) — so the tilt is back before the vehicle's force turns,
 /// not only at the turn.
 pub(super) const ANTICIPATION: f64 = 0.2;
@@ -310,14 +310,13 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 let qf = q0 + v0 * t_end;
                 self.lo[o + k] = -lim.acceleration / is;
                 self.hi[o + k] = lim.acceleration / is;
-                let qb = braking(q0, v0, lim.acceleration, t_end).0;
+                let (qb, vb) = braking(q0, v0, lim.acceleration, t_end);
                 let (plo, phi) = match (self.alone_band, preview) {
                     (Some(c), Some(_)) if d == 1 => {
                         // A tilt alone with a preview: its felt force c_g·angle between 0
-                        // and the vehicle's within δ_f (the felt rows' band) and inside the
-                        // bound, widened to the nearest the tilt can come at ℓA and the tilt
-                        // rate (never infeasible by itself).
-                        // and the band [`ANTICIPATION`] later.
+                        // and the vehicle's within δ_f (the felt rows' band), there and
+                        // [`ANTICIPATION`] later, and inside the bound; widened to the nearest
+                        // the tilt can come at ℓA and the tilt rate (never infeasible by itself).
                         let k2 = (k..nb)
                             .find(|&j| self.start[j] + self.map.tau[j] >= t_end + ANTICIPATION)
                             .unwrap_or(k);
@@ -352,7 +351,6 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                 // state now gives (never infeasible by itself, e.g. after a rebase).
                 let c = self.map.stop[d];
                 let free = qf + c * v0;
-                let (qb, vb) = braking(q0, v0, lim.acceleration, t_end);
                 let brake = qb + c * vb;
                 let (slo, shi) = (
                     (-lim.stop_position).min(brake),

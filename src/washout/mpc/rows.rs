@@ -109,7 +109,9 @@ pub(super) fn masking(travel: f64, rate: f64) -> f64 {
 /// envelope in force, ℓ, the tilt-rate limit and the tilt's largest specific force
 /// F_t (`rule`'s parameter): |θ|, |φ| ≤ asin(F_t/g), so that a tilt cue the
 /// vehicle stops giving returns to neutral at the tilt-rate limit within F_t/(g·rate)
-/// and is never felt as more than F_t the wrong way or spuriously.
+/// and is never felt as more than F_t the wrong way or spuriously. With cnsMpc's rule
+/// F_t + m·e ([`masking`]; with a preview m_p, and a tilt alone δ_f + g·ω_t·T_h at least),
+/// docs/algorithms.md §12.9.
 pub(super) fn planned_limits(
     src: &dyn ParamSource,
     fd301: bool,
@@ -125,10 +127,8 @@ pub(super) fn planned_limits(
     };
     let tilt_rate = fraction * non_negative(src, names::tilt::RATE_LIMIT)?;
     let tilt_force = non_negative(src, rule.max_specific_force)?;
-    // On a hexapod the translation that would mask the tilt's return moves the same
-    // actuators as the tilt (their rows bind first, measured: docs/algorithms.md §12.9): no
-    // masking is counted there.
-    // cnsMpc with a preview: the felt-force band's margin δ_f and the horizon, s.
+    // cnsMpc, a tilt alone with a preview (its translation locked, not a hexapod): the
+    // felt-force band's margin δ_f and the horizon, s, set its bound.
     let alone_band = rule.band && !hexapod;
     let (margin, horizon) = if alone_band {
         (
@@ -138,6 +138,9 @@ pub(super) fn planned_limits(
     } else {
         (0.0, 0.0)
     };
+    // On a hexapod the translation that would mask the tilt's return moves the same
+    // actuators as the tilt (their rows bind first, measured: docs/algorithms.md §12.9): no
+    // masking is counted there.
     let (m, m_preview) = match rule.masking {
         Some((m, mp)) if !hexapod => (non_negative(src, m)?, non_negative(src, mp)?),
         _ => (0.0, 0.0),

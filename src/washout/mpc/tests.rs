@@ -875,33 +875,17 @@ const CNS_REFERENCE: &str = concat!(
     "/tests/data/cnsmpc_qp_clarabel.txt"
 );
 
-/// The configuration of cnsMpc's golden problem: the declared defaults of the mpc, of the
-/// CNS and of cnsMpc's weights at the time of writing, every one given (so that a change of
-/// the defaults does not invalidate the data), the solver at its production settings
-/// (tolerance 1e-3, 40 iterations).
+/// The configuration of cnsMpc's golden problem: the mpc's golden configuration with the
+/// declared defaults of the mpc's weights, of the CNS and of cnsMpc's own parameters at the time
+/// of writing, every one given (so that a change of the defaults does not invalidate the data),
+/// the solver at its production settings (tolerance 1e-3, 40 iterations).
 fn cns_golden_source() -> Defaults {
     use crate::variables::names::{cns, cns_mpc};
-    Defaults::new()
-        .with(mpc::SAMPLE_PERIOD, 0.01)
-        .with(mpc::HORIZON, 2.5)
-        .with(mpc::BLOCKS, 34.0)
-        .with(mpc::LIMIT_FRACTION, 0.75)
-        .with(mpc::reference::TIME_CONSTANT, 1.0)
-        .with(mpc::weight::PERCEIVED_SPECIFIC_FORCE, 1.0)
-        .with(mpc::weight::PERCEIVED_ANGULAR_VELOCITY, 1.0)
+    golden_source()
         .with(mpc::weight::SPECIFIC_FORCE, 40.0)
         .with(mpc::weight::ANGULAR_VELOCITY, 10_000.0)
         .with(mpc::weight::POSITION, 6.0)
         .with(mpc::weight::VELOCITY, 6.0)
-        .with(mpc::weight::ANGLE, 0.1)
-        .with(mpc::weight::ANGLE_RATE, 0.1)
-        .with(mpc::weight::YAW, 100.0)
-        .with(mpc::weight::ACCELERATION, 0.01)
-        .with(mpc::weight::ANGULAR_ACCELERATION, 0.01)
-        .with(mpc::weight::JERK, 1e-4)
-        .with(mpc::weight::ANGULAR_JERK, 1e-4)
-        .with(mpc::tilt::MAX_SPECIFIC_FORCE, 0.55)
-        .with(mpc::solver::RHO, 0.1)
         .with(mpc::solver::TOLERANCE, 1e-3)
         .with(mpc::solver::MAX_ITERATIONS, 40.0)
         .with(cns_mpc::weight::PERCEIVED_SPECIFIC_FORCE, 40.0)
