@@ -924,6 +924,81 @@ mod preview_tests {
         i
     }
 
+    /// A yawing S-bend (aerospace axes): 3 m/s² to the right with a yaw rate of 0.2 rad/s on
+    /// [1 s, 7 s), reversed into the mirror corner over 0.5 s, held to 10 s.
+    fn yawing_s_bend(t: f64) -> Inputs {
+        let side = if t < 1.0 {
+            0.0
+        } else if t < 7.0 {
+            1.0
+        } else {
+            (1.0 - 4.0 * (t - 7.0)).max(-1.0)
+        };
+        Inputs {
+            acceleration: Vector3::new(0.0, 3.0 * side, 0.0),
+            angular_velocity: Vector3::new(0.0, 0.0, 0.2 * side),
+            ..Default::default()
+        }
+    }
+
+    /// cnsMpc's translation along the cab's yawed axes (docs/algorithms.md §12.9, "Its
+    /// translation turns with the cab"): in a yawing S-bend the platform yaws by tens of
+    /// degrees, and the physical specific force at the seat, f = L_ISᵀ(β)(S̈ − g_I) computed
+    /// here from the platform's motion with nalgebra's rotation (independent of `cab.rs`),
+    /// keeps the sway's acceleration out of the surge: at the reversal the mpc (base-frame
+    /// translation) gives a surge cue of sin ψ·a_Y, cnsMpc only its tilt's and the yaw rate's
+    /// small terms; both stay inside the idle zone.
+    #[test]
+    fn in_a_yawed_cab_the_translation_is_planned_along_the_cabs_axes() {
+        use crate::variables::{enums, names};
+        let run = |algorithm: i32| {
+            let src = Defaults::new()
+                .with(names::ALGORITHM, f64::from(algorithm))
+                .with(names::FRAME, 2.0);
+            let mut p = Pipeline::new(&src).unwrap();
+            p.initialise(&yawing_s_bend(0.0));
+            let h = 0.01;
+            let (mut yaw, mut surge, mut limited) = (0.0f64, 0.0f64, false);
+            for k in 0..1000 {
+                let t = k as f64 * h;
+                p.advance_at(&yawing_s_bend(t), h, t, None);
+                let o = p.outputs();
+                let m = o.platform;
+                let r = nalgebra::Rotation3::from_euler_angles(
+                    m.attitude.x,
+                    m.attitude.y,
+                    m.attitude.z,
+                );
+                let f = r.transpose() * (m.acceleration - Vector3::new(0.0, 0.0, GRAVITY));
+                if t < 7.0 {
+                    yaw = yaw.max(m.attitude.z.abs());
+                }
+                if (7.0..8.5).contains(&t) {
+                    surge = surge.max(f.x.abs());
+                }
+                limited |= o.limited;
+            }
+            (yaw.to_degrees(), surge, limited)
+        };
+        let (yaw_m, surge_m, lim_m) = run(enums::algorithm::MPC);
+        let (yaw_c, surge_c, lim_c) = run(enums::algorithm::CNS_MPC);
+        println!(
+            "largest yaw before the reversal: mpc {yaw_m:.1}°, cnsMpc {yaw_c:.1}°; largest \
+             felt surge at the reversal: mpc {surge_m:.3} m/s², cnsMpc {surge_c:.3} m/s²; \
+             limited: {lim_m} {lim_c}"
+        );
+        assert!(
+            yaw_m > 15.0 && yaw_c > 15.0,
+            "the platform yaws: {yaw_m} {yaw_c}"
+        );
+        assert!(
+            surge_m > 0.3,
+            "the base-frame sway is felt in surge: {surge_m}"
+        );
+        assert!(surge_c < 0.15, "the cab-frame sway is not: {surge_c}");
+        assert!(!lim_c, "the turned plan stays in the idle zone");
+    }
+
     /// cnsMpc on the FD301 (a tilt alone) without preview: a 3 m/s² step held for 4 s. Its
     /// tilt's bound is F_t = cnsMpc.tilt.maxSpecificForce until the force has held its side
     /// for cnsMpc.tilt.holdTime, then F_t + k·3 on the step's side (k =

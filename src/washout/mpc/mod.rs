@@ -13,6 +13,7 @@
 //! - `models`: the continuous prediction models (tilt, heave, yaw; the canal without its
 //!   adaptation);
 //! - `problem`: a group, its condensed QP set up at initialisation and its plan played out;
+//! - `cab`: cnsMpc's translation along the cab's yawed axes;
 //! - `legs`: on a hexapod, the actuator rows' model and their bounds from every group's plan;
 //! - `rows`: the constraint rows (planned limits, the linear map, the bounds of every solve);
 //! - `solve`: a re-plan (linear term, warm start, the ADMM with and without the band);
@@ -20,6 +21,7 @@
 //!   the blocks;
 //! - `state`: the FMU-state serialisation.
 
+mod cab;
 #[cfg(test)]
 mod explore;
 mod horizon;
@@ -101,6 +103,13 @@ pub struct Planner<const TZ: usize, const TY: usize, const HY: usize> {
     legs: Option<Legs>,
     /// How the tilt is bounded (the mpc's rule, or the cnsMpc's).
     tilt: TiltRule,
+    /// The surge and sway groups plan along the cab's yawed axes (`cab.rs`; cnsMpc on a
+    /// box): each step's increments of their plan are turned by the yaw into the demand,
+    /// which holds the base-frame translation (in the FMU state).
+    cab_frame: bool,
+    /// With `cab_frame`: the base-frame room of the turned translation, (1 − z)·L of surge and
+    /// sway (m; z = `platform.softZone`), where the output stage stays idle.
+    cab_room: [f64; 2],
 }
 
 /// `algorithm = mpc`: the groups' models of docs/algorithms.md §12.1.
@@ -124,6 +133,22 @@ struct Models<const TZ: usize, const TY: usize, const HY: usize> {
     /// The parameter of the reference's time constant τ_r (§12.6).
     reference_time_constant: &'static str,
 }
+
+/// With the translation in the cab frame: [`CAB_ROOM`]·(1 − z)·L of surge and sway, m
+/// (`Planner::cab_room`).
+fn cab_room(src: &dyn ParamSource, cab_frame: bool) -> Result<[f64; 2], ParamError> {
+    if !cab_frame {
+        return Ok([f64::INFINITY; 2]);
+    }
+    let env = crate::limits::Envelope::from_source(src)?;
+    Ok([0, 1].map(|i| CAB_ROOM * (1.0 - env.soft_zone) * env.position[i]))
+}
+
+/// The share of the output stage's idle zone (1 − z)·L that cnsMpc's turned translation plans
+/// in: the rest is for the solver's tolerance and the yaw's change between solves (measured:
+/// with 1, the halved envelope's step steer held the sway at 0.400–0.401 m of a 0.4 m idle
+/// zone, 9 % of its steps shaped; docs/algorithms.md §12.9).
+const CAB_ROOM: f64 = 0.97;
 
 /// ℓ = `mpc.limitFraction`, in (0, 1].
 fn fraction(src: &dyn ParamSource) -> Result<f64, ParamError> {
@@ -497,6 +522,7 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
                 .with_legs(l.coefficients(AXES[3]), s, settings)
                 .map_err(err)?;
         }
+        let cab_frame = models.tilt.cab_frame && legs.is_none() && !fd301;
         Ok(Planner {
             surge_pitch,
             sway_roll,
@@ -511,6 +537,8 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
             stats: Stats::default(),
             demand: PlatformDemand::default(),
             lookahead: Lookahead::new(&tau, tau_r),
+            cab_frame,
+            cab_room: cab_room(src, cab_frame)?,
             legs,
             tilt: models.tilt,
         })
@@ -524,6 +552,7 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
         self.sway_roll.set_limits([lim[1], lim[3]]);
         self.heave.set_limits([lim[2], DofLimits::default()]);
         self.yaw.set_limits([lim[5], DofLimits::default()]);
+        self.cab_room = cab_room(src, self.cab_frame)?;
         Ok(())
     }
 
@@ -549,6 +578,8 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
         }
         let refs = References::of(input);
         let first = !self.started;
+        // cnsMpc on a box: the translation's states along the cab's axes now (cab.rs).
+        let cab = self.cab_frame.then(|| self.sync_cab());
         let outcomes = self.replan(&refs, t, preview);
         self.record_solves(&outcomes, first, dt);
         self.surge_pitch.advance(&refs.surge_pitch, dt);
@@ -564,6 +595,15 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
         let (ph, vph) = self.sway_roll.dof(1);
         let (z, vz) = self.heave.dof(0);
         let (ps, vps) = self.yaw.dof(0);
+        let ([x, y], [vx, vy]) = match cab {
+            // the step's cab-frame increments, turned into the base at the new yaw
+            Some((pc, vc)) => {
+                let (dp, dv) = cab::to_base(ps, [x - pc[0], y - pc[1]], [vx - vc[0], vy - vc[1]]);
+                let (p, v) = (self.demand.position, self.demand.velocity);
+                ([p.x + dp[0], p.y + dp[1]], [v.x + dv[0], v.y + dv[1]])
+            }
+            None => ([x, y], [vx, vy]),
+        };
         self.demand = PlatformDemand {
             position: Vector3::new(x, y, z),
             velocity: Vector3::new(vx, vy, vz),
@@ -571,6 +611,18 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
             attitude_rate: Vector3::new(vph, vth, vps),
         };
         self.demand
+    }
+
+    /// With the translation along the cab's axes: the surge and sway groups' platform states
+    /// set to the base-frame translation of the last demand turned into the cab at the yaw
+    /// now, p_c = R(ψ)ᵀ·P, ṗ_c = R(ψ)ᵀ·Ṗ (cab.rs); returns them.
+    fn sync_cab(&mut self) -> ([f64; 2], [f64; 2]) {
+        let psi = self.yaw.dof(0).0;
+        let (p, v) = (self.demand.position, self.demand.velocity);
+        let (pc, vc) = cab::to_cab(psi, [p.x, p.y], [v.x, v.y]);
+        self.surge_pitch.rebase_dof(0, pc[0], vc[0]);
+        self.sway_roll.rebase_dof(0, pc[1], vc[1]);
+        (pc, vc)
     }
 
     /// Staggered re-planning: every group solves at the first step (so that there is a
@@ -596,6 +648,12 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
             }
             _ => None,
         };
+        if self.cab_frame && (due(self.since_solve[0]) || due(self.since_solve[1])) {
+            let psi = self.yaw.dof(0).0;
+            let (x, y) = (self.surge_pitch.dof(0).0, self.sway_roll.dof(0).0);
+            self.surge_pitch.room = Some(cab::room(psi, 0, y, self.cab_room));
+            self.sway_roll.room = Some(cab::room(psi, 1, x, self.cab_room));
+        }
         if due(self.since_solve[0]) {
             groups!(self).leg_budget(0);
             outcomes[0] = Some(self.surge_pitch.solve(&refs.surge_pitch, ahead, it));
@@ -656,14 +714,18 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
     /// to (limits reduced during a run, a fallback).
     pub fn rebase(&mut self, to: &PlatformMotion, axes: [bool; 6], _dt: f64) {
         let (p, v, a, ar) = (to.position, to.velocity, to.attitude, to.attitude_rate);
-        if axes[0] {
-            self.surge_pitch.rebase_dof(0, p.x, v.x);
+        // With the translation along the cab's axes the demand below is its base-frame state;
+        // the next step turns it into the cab's (`sync_cab`).
+        if !self.cab_frame {
+            if axes[0] {
+                self.surge_pitch.rebase_dof(0, p.x, v.x);
+            }
+            if axes[1] {
+                self.sway_roll.rebase_dof(0, p.y, v.y);
+            }
         }
         if axes[4] {
             self.surge_pitch.rebase_dof(1, a.y, ar.y);
-        }
-        if axes[1] {
-            self.sway_roll.rebase_dof(0, p.y, v.y);
         }
         if axes[3] {
             self.sway_roll.rebase_dof(1, a.x, ar.x);

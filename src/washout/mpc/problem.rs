@@ -93,6 +93,10 @@ pub(super) struct Group<const NZ: usize, const NW: usize, const NY: usize> {
     /// [`HELD_FORCE`] on the side `held_side` (±1; 0: neither), s.
     pub(super) held: f64,
     pub(super) held_side: f64,
+    /// cnsMpc on a box, the surge and sway groups: the translation's room [lo, hi] (m) along
+    /// the cab's axis for the next solve, from the present yaw and the other axis's position
+    /// (`cab.rs`, [`super::cab::room`]); None: ±ℓL. Set before each solve (not state).
+    pub(super) room: Option<(f64, f64)>,
 }
 
 impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
@@ -187,6 +191,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             applied: [0.0; 2],
             held: 0.0,
             held_side: 0.0,
+            room: None,
         })
     }
 
@@ -340,6 +345,21 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                     (-position, position)
                 }
             };
+            // cnsMpc's translation along the cab's axes: inside its room as well, widened to
+            // what braking at ℓA from the state now gives (the room moves with the yaw).
+            let room = if d == 0 { self.room } else { None };
+            let bound = |qb: f64| match room {
+                Some((rl, rh)) => {
+                    let (lo, hi) = ((-position).max(rl), position.min(rh));
+                    let (lo, hi) = if lo <= hi {
+                        (lo, hi)
+                    } else {
+                        (0.5 * (lo + hi), 0.5 * (lo + hi))
+                    };
+                    (lo.min(qb), hi.max(qb))
+                }
+                None => widen(qb),
+            };
             // cnsMpc without preview: once the vehicle's force f has held its side for the
             // hold time, the tilt's bound F there grows to F + k·|f| (felt as c_g·angle; the
             // pitch only while accelerating), inside ℓL; F on the other side. Widened to the
@@ -409,7 +429,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                                 hi.max(reach(q0, v0, a, -v, t_end)),
                             )
                         }
-                        None => widen(qb),
+                        None => bound(qb),
                     },
                 };
                 self.lo[o + nb + k] = (plo - qf) / ps;
@@ -437,7 +457,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                     let qt_b = qb + self.map.terminal[d] * vb;
                     (lo.min(qt_b), hi.max(qt_b))
                 }
-                None => widen(qb + self.map.terminal[d] * vb),
+                None => bound(qb + self.map.terminal[d] * vb),
             };
             self.lo[o + 4 * nb] = (tlo - qt) / ps;
             self.hi[o + 4 * nb] = (thi - qt) / ps;

@@ -98,6 +98,11 @@ pub(super) struct TiltRule {
     /// `cnsMpc`: the parameter of the share of the vehicle's rate the tilt-rate band reaches
     /// on a hexapod without preview ([`DofLimits::rate_share`]).
     pub(super) hexapod_rate_share: Option<&'static str>,
+    /// `cnsMpc` on a box: the surge and sway groups plan the translation along the cab's
+    /// yawed axes (`cab.rs`), within the room [`super::cab::room`] that keeps the turned plan
+    /// inside the output stage's idle zone. Not on a hexapod (its actuator rows take the
+    /// groups' positions as the base's) nor the FD301 (no translation, no yaw).
+    pub(super) cab_frame: bool,
 }
 
 impl TiltRule {
@@ -109,6 +114,7 @@ impl TiltRule {
         force_share: None,
         hold_time: None,
         hexapod_rate_share: None,
+        cab_frame: false,
     };
 
     /// `cnsMpc`'s rule (docs/algorithms.md §12.9).
@@ -125,6 +131,7 @@ impl TiltRule {
         )),
         hold_time: Some(names::cns_mpc::tilt::HOLD_TIME),
         hexapod_rate_share: Some(names::cns_mpc::tilt::HEXAPOD_RATE_SHARE),
+        cab_frame: true,
     };
 }
 
@@ -207,19 +214,20 @@ pub(super) fn planned_limits(
         Some((m, mp)) if !hexapod => (non_negative(src, m)?, non_negative(src, mp)?),
         _ => (0.0, 0.0),
     };
+    let travel = env.position.map(|p| fraction * p);
     let mut out = [DofLimits::default(); 6];
     for (i, o) in out.iter_mut().enumerate() {
         *o = DofLimits {
-            position: fraction * env.position[i],
+            position: travel[i],
             velocity: fraction * env.velocity[i],
             acceleration: fraction * env.acceleration[i],
             tilt_rate: None,
             tilt_band: false,
-            position_preview: fraction * env.position[i],
+            position_preview: travel[i],
             // The stage's planned bound |q̇| ≤ √(2 A_p (L − |q|)) (crate::limits) holds on
             // [0, ℓL] if it holds at both ends of the row's line: c_s = ℓ √(L / (2 A_p)).
             stop: fraction * (env.position[i] / (2.0 * env.planning_acceleration[i / 3])).sqrt(),
-            stop_position: fraction * env.position[i],
+            stop_position: travel[i],
             follow: 0.0,
             hold_time: 0.0,
             follow_side: 0.0,
@@ -229,7 +237,7 @@ pub(super) fn planned_limits(
             o.tilt_rate = Some(tilt_rate.min(o.velocity));
             o.tilt_band = rule.band;
             // Roll goes with sway (1), pitch with surge (0); mpc: m = m_p = 0, F_t alone.
-            let e = masking(fraction * env.position[4 - i], o.tilt_rate.unwrap_or(0.0));
+            let e = masking(travel[4 - i], o.tilt_rate.unwrap_or(0.0));
             let (f, mut fp) = (tilt_force + m * e, tilt_force + m_preview * e);
             if alone_band && env.position[4 - i] == 0.0 {
                 // cnsMpc, a tilt alone with a preview: the band of its felt force holds it

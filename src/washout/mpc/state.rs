@@ -44,6 +44,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> VisitState for Group<NZ,
             applied,
             held,
             held_side,
+            room: _,
         } = self;
         z.visit_state(v);
         slice(plan, v);
@@ -82,6 +83,8 @@ impl<const TZ: usize, const TY: usize, const HY: usize> VisitState for Planner<T
             lookahead: _,
             legs: _,
             tilt: _,
+            cab_frame: _,
+            cab_room: _,
         } = self;
         surge_pitch.visit_state(v);
         sway_roll.visit_state(v);
