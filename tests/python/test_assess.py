@@ -166,3 +166,28 @@ def test_the_s_bends_reverse_a_held_corner_in_their_time(tmp_path):
         up, down = t[np.argmax((ay < 3.0) & (t > 7.5))], t[np.argmax((ay < -3.0) & (t > 7.5))]
         assert 0.4 * reversal < down - up < 1.5 * reversal + 0.3, (name, down - up)
         assert (tmp_path / f"{name}.csv").exists()
+
+
+def test_the_tradeoff_summary_and_table_mark_what_misses(fmu):
+    """tools/assess/tradeoff.py: a variant's row takes the mean of the library's errors, counts
+    its passing runs and the S-bend runs within the wrong-way target, and names where the
+    largest S-bend cue is; the table bolds what misses a target and names the variants meeting
+    all three. Its variants name real parameters."""
+    import tradeoff
+
+    names = {v.name for v in fmu.md.modelVariables}
+    for _, params in tradeoff.VARIANTS:
+        assert set(params) <= names
+    library = [{"perceivedForceRms": 1.2, "pass": True}, {"perceivedForceRms": 1.5, "pass": False}]
+    probes = [(("6-DOF", "sBend1s"), {"wrongWay": 0.3}), (("FD301", "sBend0.5s"), {"wrongWay": 0.7})]
+    row = tradeoff.summary(library, probes)
+    assert row == {"error": pytest.approx(1.35), "passing": 1, "runs": 2, "sbend": 0.7,
+                   "sbend_at": ("FD301", "sBend0.5s"), "sbend_within": 1, "sbend_runs": 2}
+    good = tradeoff.summary([{"perceivedForceRms": 1.3, "pass": True}], [(("user", "sBend2s"), {"wrongWay": 0.4})])
+    text = tradeoff.section({"a": row, "b": good}, "cmd", "figures/x.png")
+    assert "| a | 1.350 | 1/2 | **0.70** | FD301 sBend0.5s | 1/2 |" in text
+    assert "| b | 1.300 | 1/1 | 0.40 | user sBend2s | 1/1 |" in text
+    assert "wrong-way target: b." in text
+    slow = tradeoff.summary([{"perceivedForceRms": 1.45, "pass": True}], [(("user", "sBend2s"), {"wrongWay": 0.4})])
+    assert "| c | **1.450** |" in tradeoff.section({"c": slow}, "cmd", "x.png")
+    assert "wrong-way target: none." in tradeoff.section({"c": slow}, "cmd", "x.png")

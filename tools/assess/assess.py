@@ -2,7 +2,7 @@
 over the scenario library (scenarios/) and the OMCT, through the packed FMU.
 
     python tools/assess/assess.py --fmu target/fmu/MotionCueing.fmu --out target/assess \
-        [--docs docs] [--envelope key=value,...] [--workers N] [--no-omct] [--flight-only]
+        [--docs docs] [--envelope key=value,...] [--workers N] [--no-omct] [--flight-only] [--tradeoff]
 
 Writes OUT/report.md with OUT/figures/*.png (tables of the cue metrics of docs/metrics.md per
 scenario, the worst false cues as traces, the OMCT of docs/omct.md as tables and Bode plots,
@@ -20,7 +20,9 @@ it, docs/kinematics.md). Default: scale=0.5 (every limit halved). --preset FILE.
 presets/); --set NAME=VALUE (repeatable): one parameter value applied to every run, after the preset.
 
 Beyond the library (generate.PROBES, its own section): S-bends, a held corner reversed quickly,
-run for every algorithm and envelope, not counted in the ranking.
+run for every algorithm and envelope, not counted in the ranking. --tradeoff runs cnsMpc's
+trade-off study alone (tradeoff.py: the library's error against the S-bends' wrong-way cue for
+the parameters that buy a lower error) into OUT/tradeoff.md and, with --docs, DIR/tradeoff.md.
 """
 
 import argparse
@@ -52,6 +54,7 @@ import hexapods  # noqa: E402
 import metrics  # noqa: E402
 import omct  # noqa: E402
 import ssp  # noqa: E402
+import tradeoff  # noqa: E402
 from runner import Case, Fmu, RunError, resample  # noqa: E402
 
 DT = 0.001
@@ -745,6 +748,9 @@ def main(argv=None):
     ap.add_argument("--flight-only", action="store_true",
                     help="run the flight scenarios alone: write OUT/flight.md and, with --docs, rewrite only the "
                          "flight section of DOCS/assessment.md")
+    ap.add_argument("--tradeoff", action="store_true",
+                    help="run cnsMpc's trade-off study alone (tools/assess/tradeoff.py): write OUT/tradeoff.md "
+                         "and, with --docs, DOCS/tradeoff.md")
     args = ap.parse_args(argv)
     t0 = time.time()
     out = pathlib.Path(args.out)
@@ -766,15 +772,32 @@ def main(argv=None):
         base[name.strip()] = parse_value(fmu, name.strip(), text.strip(), "--set")
     user = parse_envelope(fmu, args.envelope)
     command = "cargo xtask assess" + ("" if args.envelope == DEFAULT_USER_ENVELOPE else f" --envelope {shlex.quote(args.envelope)}")
-    if hexapods.is_hexapod(fmu, user) and not args.flight_only:
+    if hexapods.is_hexapod(fmu, user) and not (args.flight_only or args.tradeoff):
         try:
             return hexapods.run(fmu, algorithms, user, args.envelope, library(), args.workers, base, out, args.docs,
                                 command, run_library)
         except RunError as e:
             raise SystemExit(f"assess: the FMU refused a run: {e}")
     envs = envelopes(fmu, args.envelope)
-    print(f"assess: {len(algorithms)} algorithms ({', '.join(algorithms)}) × {len(envs)} envelopes, "
-          f"{len(generate.SCENARIOS)} scenarios{'' if args.no_omct else ' and the OMCT'}, {args.workers} workers", flush=True)
+    if not args.tradeoff:
+        print(f"assess: {len(algorithms)} algorithms ({', '.join(algorithms)}) × {len(envs)} envelopes, "
+              f"{len(generate.SCENARIOS)} scenarios{'' if args.no_omct else ' and the OMCT'}, {args.workers} workers", flush=True)
+    if args.tradeoff:
+        try:
+            rows = tradeoff.run(fmu, envs, args.workers, base, out / "work", run_library, library, probe_library)
+        except RunError as e:
+            raise SystemExit(f"assess: the FMU refused a run: {e}")
+        targets = [(out, fig_dir)]
+        if args.docs:
+            targets.append((pathlib.Path(args.docs), pathlib.Path(args.docs) / "figures"))
+        for folder, figures in targets:
+            figures.mkdir(parents=True, exist_ok=True)
+            tradeoff.figure(figures / "tradeoff.png", rows)
+            (folder / "tradeoff.md").write_text(tradeoff.section(rows, command + " --tradeoff", "figures/tradeoff.png"),
+                                                encoding="utf-8")
+            print(f"assess: wrote {folder / 'tradeoff.md'}")
+        print(f"assess: {time.time() - t0:.1f} s of wall time, {cpu_seconds():.1f} s of CPU")
+        return 0
     if args.flight_only:
         try:
             sets = run_flight(fmu, algorithms, envs, args.workers, base)

@@ -8,7 +8,8 @@
 //!   6-DOF, FD301, the user envelope}, and apart the flight scenarios of `scenarios/flight/`
 //!   (with the defaults and with `presets/flight.ssv`; `--flight-only`: those alone, rewriting
 //!   only their section); writes `target/assess/report.md` and the committed
-//!   `docs/assessment.md` (docs/metrics.md, docs/omct.md define what is measured);
+//!   `docs/assessment.md` (docs/metrics.md, docs/omct.md define what is measured); `--tradeoff`
+//!   runs cnsMpc's trade-off study alone into `docs/tradeoff.md`;
 //! - `tune --algorithm A [--envelope ...] [--flight] [--out presets/x.ssv] [--budget SECONDS]`
 //!   runs `tools/assess/tune.py`: searches the algorithm's parameters for the envelope (over the
 //!   car library, or with `--flight` the flight scenarios) and writes an SSP parameter-value

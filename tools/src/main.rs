@@ -163,6 +163,12 @@ pub const TASKS: &[Task] = &[
                 metavar: Some("A,..."),
                 help: "only these columns (default: every algorithm, mpc+preview and cnsMpc+preview)",
             },
+            Opt {
+                name: "--tradeoff",
+                metavar: None,
+                help: "run cnsMpc's trade-off study alone (library error against the S-bends' wrong-way cue) \
+                       into docs/tradeoff.md",
+            },
         ],
         passthrough: None,
         run: assess::assess,
