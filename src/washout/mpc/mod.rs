@@ -134,6 +134,13 @@ struct Models<const TZ: usize, const TY: usize, const HY: usize> {
     reference_time_constant: &'static str,
 }
 
+/// Whether the surge and sway groups plan along the cab's axes: the rule asks for it
+/// (cnsMpc), on a box (not a hexapod, not the FD301) with both translations free — a locked
+/// surge or sway is locked along the base's axis, which a turned plan would move.
+fn turns_with_cab(rule: TiltRule, hexapod: bool, fd301: bool, lim: &[DofLimits; 6]) -> bool {
+    rule.cab_frame && !hexapod && !fd301 && lim[0].position > 0.0 && lim[1].position > 0.0
+}
+
 /// With the translation in the cab frame: [`CAB_ROOM`]·(1 − z)·L of surge and sway, m
 /// (`Planner::cab_room`).
 fn cab_room(src: &dyn ParamSource, cab_frame: bool) -> Result<[f64; 2], ParamError> {
@@ -522,7 +529,7 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
                 .with_legs(l.coefficients(AXES[3]), s, settings)
                 .map_err(err)?;
         }
-        let cab_frame = models.tilt.cab_frame && legs.is_none() && !fd301;
+        let cab_frame = turns_with_cab(models.tilt, legs.is_some(), fd301, &lim);
         Ok(Planner {
             surge_pitch,
             sway_roll,
@@ -552,7 +559,17 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
         self.sway_roll.set_limits([lim[1], lim[3]]);
         self.heave.set_limits([lim[2], DofLimits::default()]);
         self.yaw.set_limits([lim[5], DofLimits::default()]);
-        self.cab_room = cab_room(src, self.cab_frame)?;
+        let cab_frame = turns_with_cab(self.tilt, self.legs.is_some(), self.fd301, &lim);
+        if self.cab_frame && !cab_frame {
+            // back to the base's axes: the groups take the base-frame state of the demand
+            let (p, v) = (self.demand.position, self.demand.velocity);
+            self.surge_pitch.rebase_dof(0, p.x, v.x);
+            self.sway_roll.rebase_dof(0, p.y, v.y);
+            self.surge_pitch.room = None;
+            self.sway_roll.room = None;
+        }
+        self.cab_frame = cab_frame;
+        self.cab_room = cab_room(src, cab_frame)?;
         Ok(())
     }
 

@@ -316,6 +316,12 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
 }
 
 /// The bounds of the rows at every solve (the row families of `rows.rs`).
+/// cnsMpc's translation along the cab's axes, a state beyond its room or its planned travel (a
+/// yaw turned the box under it): the least return its position rows ask, accelerating at
+/// 0.1 m/s² (below the 0.17 m/s² threshold of docs/metrics.md) to 0.1 m/s (docs/algorithms.md
+/// §12.9; measured: without it the parked return test left the sway 6 cm off for 200 s).
+pub(super) const CAB_RETURN: (f64, f64) = (0.1, 0.1);
+
 impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
     /// The bounds of every degree of freedom's rows: the planned limits less the free motion
     /// from the current state, for the present references `r` and the preview if any.
@@ -345,10 +351,12 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                     (-position, position)
                 }
             };
-            // cnsMpc's translation along the cab's axes: inside its room as well, widened to
-            // what braking at ℓA from the state now gives (the room moves with the yaw).
+            // cnsMpc's translation along the cab's axes: inside its room as well (the room
+            // moves with the yaw), widened to what braking at ℓA from the state now gives; a
+            // state beyond it comes back at least as [`CAB_RETURN`] does (at `t` s, the block
+            // end; None: the terminal row), so that it is not parked where a yaw left it.
             let room = if d == 0 { self.room } else { None };
-            let bound = |qb: f64| match room {
+            let bound = |qb: f64, t: Option<f64>| match room {
                 Some((rl, rh)) => {
                     let (lo, hi) = ((-position).max(rl), position.min(rh));
                     let (lo, hi) = if lo <= hi {
@@ -356,7 +364,15 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                     } else {
                         (0.5 * (lo + hi), 0.5 * (lo + hi))
                     };
-                    (lo.min(qb), hi.max(qb))
+                    let (a, v) = CAB_RETURN;
+                    let (up, down) = match t {
+                        Some(t) => (
+                            qb.max(reach(q0, v0, a, v, t)),
+                            qb.min(reach(q0, v0, a, -v, t)),
+                        ),
+                        None => (qb, qb),
+                    };
+                    (lo.min(up), hi.max(down))
                 }
                 None => widen(qb),
             };
@@ -429,7 +445,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                                 hi.max(reach(q0, v0, a, -v, t_end)),
                             )
                         }
-                        None => bound(qb),
+                        None => bound(qb, Some(t_end)),
                     },
                 };
                 self.lo[o + nb + k] = (plo - qf) / ps;
@@ -457,7 +473,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                     let qt_b = qb + self.map.terminal[d] * vb;
                     (lo.min(qt_b), hi.max(qt_b))
                 }
-                None => bound(qb + self.map.terminal[d] * vb),
+                None => bound(qb + self.map.terminal[d] * vb, None),
             };
             self.lo[o + 4 * nb] = (tlo - qt) / ps;
             self.hi[o + 4 * nb] = (thi - qt) / ps;
