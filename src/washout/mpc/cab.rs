@@ -35,34 +35,22 @@ fn rotate(psi: f64, x: [f64; 2]) -> [f64; 2] {
     [c * x[0] - s * x[1], s * x[0] + c * x[1]]
 }
 
-/// The room [lo, hi] (m) of the cab-frame translation along `axis` (0 surge, 1 sway) for the
-/// next plan: the base-frame position P = R(ψ)·p_c within ±`room` (m per base axis; the output
-/// stage's idle zone (1 − z)·L) with the other cab axis where it is now (`other`, m):
-/// |cos ψ·x − sin ψ·y| ≤ room_X and |sin ψ·x + cos ψ·y| ≤ room_Y solved for the own
-/// coordinate. A row the own coordinate does not enter (its coefficient below 1e-12) leaves it
-/// free; no room at all (the other axis alone beyond a limit): the middle of the two rows'.
-pub(super) fn room(psi: f64, axis: usize, other: f64, room: [f64; 2]) -> (f64, f64) {
-    let (s, c) = (math::sin(psi), math::cos(psi));
-    // (coefficient of the own coordinate, the other's term) in base X and base Y
-    let rows = if axis == 0 {
-        [(c, -s * other), (s, c * other)]
-    } else {
-        [(-s, c * other), (c, s * other)]
-    };
-    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
-    for ((a, b), r) in rows.into_iter().zip(room) {
-        if a.abs() > 1e-12 {
-            let (u, v) = ((-r - b) / a, (r - b) / a);
-            lo = lo.max(u.min(v));
-            hi = hi.min(u.max(v));
+/// The factor k ≤ 1 on both planned travels ℓL_x, ℓL_y (m) that keeps the turned box
+/// k·[±ℓL_x] × k·[±ℓL_y] within `room` (m per base axis; the output stage's idle zone) at the
+/// yaw `psi` (rad): k(|cos ψ|·ℓL_x + |sin ψ|·ℓL_y) ≤ room_X and k(|sin ψ|·ℓL_x + |cos ψ|·ℓL_y)
+/// ≤ room_Y. Both travels shrink alike, each independent of where the other axis is (a room
+/// taken from the other axis's present position let a surge parked at its end block the sway:
+/// docs/algorithms.md §12.9).
+pub(super) fn travel_factor(travel: [f64; 2], psi: f64, room: [f64; 2]) -> f64 {
+    let (s, c) = (math::sin(psi).abs(), math::cos(psi).abs());
+    let [lx, ly] = travel;
+    let mut k = 1.0_f64;
+    for (reach, room) in [(c * lx + s * ly, room[0]), (s * lx + c * ly, room[1])] {
+        if reach > room {
+            k = k.min(room / reach);
         }
     }
-    if lo > hi {
-        let m = 0.5 * (lo + hi);
-        (m, m)
-    } else {
-        (lo, hi)
-    }
+    k
 }
 
 #[cfg(test)]
@@ -90,41 +78,37 @@ mod tests {
     }
 
     #[test]
-    fn the_room_keeps_the_turned_position_inside_the_base_box() {
-        // Independent check by sampling: every own coordinate in the room, with the other
-        // where it is, turns into the box; just outside it does not.
-        let room_xy = [0.8, 0.5];
-        for psi in [-2.5, -0.4, 0.0, 0.39, 1.2, std::f64::consts::FRAC_PI_2] {
-            for other in [-0.45, -0.2, 0.0, 0.3] {
-                for axis in 0..2 {
-                    let (lo, hi) = room(psi, axis, other, room_xy);
-                    let at = |own: f64| {
-                        let pc = if axis == 0 {
-                            [own, other]
-                        } else {
-                            [other, own]
-                        };
-                        let p = rotate(psi, pc);
-                        p[0].abs() <= room_xy[0] + 1e-12 && p[1].abs() <= room_xy[1] + 1e-12
-                    };
-                    if lo < hi {
-                        for i in 0..=50 {
-                            assert!(at(lo + (hi - lo) * i as f64 / 50.0), "{psi} {other} {axis}");
-                        }
-                        assert!(!at(lo - 1e-6) && !at(hi + 1e-6), "{psi} {other} {axis}");
-                    }
+    fn the_travel_factor_keeps_the_turned_box_inside_the_room() {
+        // The default 6-DOF at ψ = 22.5°: travels 0.75 m, room 0.8 m; the corner reaches
+        // 0.75·(cos + sin) = 0.980 m, so k = 0.8/0.980.
+        let psi = 22.5f64.to_radians();
+        let k = travel_factor([0.75, 0.75], psi, [0.8, 0.8]);
+        assert!(
+            (k - 0.8 / (0.75 * (math::cos(psi) + math::sin(psi)))).abs() < 1e-12,
+            "{k}"
+        );
+        assert_eq!(travel_factor([0.75, 0.75], 0.0, [0.8, 0.8]), 1.0);
+        assert_eq!(travel_factor([0.75, 0.75], psi, [1.0, 1.0]), 1.0);
+        // Independent check by sampling: every point of the scaled box, turned, is inside the
+        // room, a corner on its edge; at either sign of ψ and past 90°.
+        for psi in [-2.5, -0.4, 0.3, 1.2, 2.0] {
+            let (travel, room) = ([0.6, 0.2], [0.5, 0.3]);
+            let k = travel_factor(travel, psi, room);
+            let mut worst = 0.0_f64;
+            for i in 0..=20 {
+                for j in 0..=20 {
+                    let pc = [
+                        k * travel[0] * (2.0 * i as f64 / 20.0 - 1.0),
+                        k * travel[1] * (2.0 * j as f64 / 20.0 - 1.0),
+                    ];
+                    let p = rotate(psi, pc);
+                    worst = worst.max(p[0].abs() / room[0]).max(p[1].abs() / room[1]);
                 }
             }
+            assert!(
+                worst <= 1.0 + 1e-12 && (k == 1.0 || worst > 1.0 - 1e-9),
+                "{psi}: {worst}"
+            );
         }
-        // At ψ = 0 the room is the box's own side, whatever the other axis.
-        assert_eq!(room(0.0, 0, 0.4, room_xy), (-0.8, 0.8));
-        // The default corner: sway 0.75 m in the cab at ψ = 22°, room 0.8 m: the surge may go
-        // only to (0.8 − cos 22°·0.75)/sin 22° = 0.28 m towards the side that adds to Y.
-        let psi = 22f64.to_radians();
-        let (_, hi) = room(psi, 0, 0.75, [0.8, 0.8]);
-        assert!(
-            (hi - (0.8 - math::cos(psi) * 0.75) / math::sin(psi)).abs() < 1e-12,
-            "{hi}"
-        );
     }
 }

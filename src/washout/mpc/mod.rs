@@ -667,9 +667,13 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
         };
         if self.cab_frame && (due(self.since_solve[0]) || due(self.since_solve[1])) {
             let psi = self.yaw.dof(0).0;
-            let (x, y) = (self.surge_pitch.dof(0).0, self.sway_roll.dof(0).0);
-            self.surge_pitch.room = Some(cab::room(psi, 0, y, self.cab_room));
-            self.sway_roll.room = Some(cab::room(psi, 1, x, self.cab_room));
+            let (lx, ly) = (
+                self.surge_pitch.limits[0].position,
+                self.sway_roll.limits[0].position,
+            );
+            let k = cab::travel_factor([lx, ly], psi, self.cab_room);
+            self.surge_pitch.room = Some((-k * lx, k * lx));
+            self.sway_roll.room = Some((-k * ly, k * ly));
         }
         if due(self.since_solve[0]) {
             groups!(self).leg_budget(0);

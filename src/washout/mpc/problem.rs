@@ -94,8 +94,8 @@ pub(super) struct Group<const NZ: usize, const NW: usize, const NY: usize> {
     pub(super) held: f64,
     pub(super) held_side: f64,
     /// cnsMpc on a box, the surge and sway groups: the translation's room [lo, hi] (m) along
-    /// the cab's axis for the next solve, from the present yaw and the other axis's position
-    /// (`cab.rs`, [`super::cab::room`]); None: ±ℓL. Set before each solve (not state).
+    /// the cab's axis for the next solve, ±k·ℓL with k of the present yaw
+    /// ([`super::cab::travel_factor`]); None: ±ℓL. Set before each solve (not state).
     pub(super) room: Option<(f64, f64)>,
 }
 

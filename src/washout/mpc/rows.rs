@@ -99,9 +99,10 @@ pub(super) struct TiltRule {
     /// on a hexapod without preview ([`DofLimits::rate_share`]).
     pub(super) hexapod_rate_share: Option<&'static str>,
     /// `cnsMpc` on a box: the surge and sway groups plan the translation along the cab's
-    /// yawed axes (`cab.rs`), within the room [`super::cab::room`] that keeps the turned plan
-    /// inside the output stage's idle zone. Not on a hexapod (its actuator rows take the
-    /// groups' positions as the base's) nor the FD301 (no translation, no yaw).
+    /// yawed axes (`cab.rs`), their travels scaled by [`super::cab::travel_factor`] so that
+    /// the turned plan stays inside the output stage's idle zone. Not on a hexapod (its
+    /// actuator rows take the groups' positions as the base's) nor the FD301 (no translation,
+    /// no yaw).
     pub(super) cab_frame: bool,
 }
 
