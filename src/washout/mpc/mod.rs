@@ -107,8 +107,8 @@ pub struct Planner<const TZ: usize, const TY: usize, const HY: usize> {
     /// box): each step's increments of their plan are turned by the yaw into the demand,
     /// which holds the base-frame translation (in the FMU state).
     cab_frame: bool,
-    /// With `cab_frame`: the base-frame room of the turned translation, (1 − z)·L of surge and
-    /// sway (m; z = `platform.softZone`), where the output stage stays idle.
+    /// With `cab_frame`: the base-frame room of the turned translation, [`CAB_ROOM`] of the
+    /// output stage's idle zone (1 − z)·L of surge and sway (m; z = `platform.softZone`).
     cab_room: [f64; 2],
 }
 
@@ -672,8 +672,8 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
                 self.sway_roll.limits[0].position,
             );
             let k = cab::travel_factor([lx, ly], psi, self.cab_room);
-            self.surge_pitch.room = Some((-k * lx, k * lx));
-            self.sway_roll.room = Some((-k * ly, k * ly));
+            self.surge_pitch.room = Some(k * lx);
+            self.sway_roll.room = Some(k * ly);
         }
         if due(self.since_solve[0]) {
             groups!(self).leg_budget(0);

@@ -93,10 +93,10 @@ pub(super) struct Group<const NZ: usize, const NW: usize, const NY: usize> {
     /// [`HELD_FORCE`] on the side `held_side` (±1; 0: neither), s.
     pub(super) held: f64,
     pub(super) held_side: f64,
-    /// cnsMpc on a box, the surge and sway groups: the translation's room [lo, hi] (m) along
-    /// the cab's axis for the next solve, ±k·ℓL with k of the present yaw
-    /// ([`super::cab::travel_factor`]); None: ±ℓL. Set before each solve (not state).
-    pub(super) room: Option<(f64, f64)>,
+    /// cnsMpc on a box, the surge and sway groups: the translation's travel along the cab's
+    /// axis for the next solve, k·ℓL (m) with k of the present yaw
+    /// ([`super::cab::travel_factor`]); None: ℓL. Set before each solve (not state).
+    pub(super) room: Option<f64>,
 }
 
 impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
@@ -315,13 +315,13 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
     }
 }
 
-/// The bounds of the rows at every solve (the row families of `rows.rs`).
-/// cnsMpc's translation along the cab's axes, a state beyond its room or its planned travel (a
-/// yaw turned the box under it): the least return its position rows ask, accelerating at
-/// 0.1 m/s² (below the 0.17 m/s² threshold of docs/metrics.md) to 0.1 m/s (docs/algorithms.md
-/// §12.9; measured: without it the parked return test left the sway 6 cm off for 200 s).
+/// cnsMpc's translation along the cab's axes, a state beyond its travel (a yaw turned the box
+/// under it): the least return its position rows ask, accelerating at 0.1 m/s² (below the
+/// 0.17 m/s² threshold of docs/metrics.md) to 0.1 m/s (docs/algorithms.md §12.9; measured:
+/// without it the parked return test left the sway 6 cm off for 200 s).
 pub(super) const CAB_RETURN: (f64, f64) = (0.1, 0.1);
 
+/// The bounds of the rows at every solve (the row families of `rows.rs`).
 impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
     /// The bounds of every degree of freedom's rows: the planned limits less the free motion
     /// from the current state, for the present references `r` and the preview if any.
@@ -351,19 +351,14 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
                     (-position, position)
                 }
             };
-            // cnsMpc's translation along the cab's axes: inside its room as well (the room
-            // moves with the yaw), widened to what braking at ℓA from the state now gives; a
-            // state beyond it comes back at least as [`CAB_RETURN`] does (at `t` s, the block
-            // end; None: the terminal row), so that it is not parked where a yaw left it.
+            // cnsMpc's translation along the cab's axes: within its travel for the yaw now,
+            // widened to what braking at ℓA from the state now gives; a state beyond it comes
+            // back at least as [`CAB_RETURN`] does (at `t` s, the block end; None: the
+            // terminal row), so that it is not parked where a yaw left it.
             let room = if d == 0 { self.room } else { None };
             let bound = |qb: f64, t: Option<f64>| match room {
-                Some((rl, rh)) => {
-                    let (lo, hi) = ((-position).max(rl), position.min(rh));
-                    let (lo, hi) = if lo <= hi {
-                        (lo, hi)
-                    } else {
-                        (0.5 * (lo + hi), 0.5 * (lo + hi))
-                    };
+                Some(travel) => {
+                    let (lo, hi) = (-position.min(travel), position.min(travel));
                     let (a, v) = CAB_RETURN;
                     let (up, down) = match t {
                         Some(t) => (
