@@ -565,8 +565,8 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
             let (p, v) = (self.demand.position, self.demand.velocity);
             self.surge_pitch.rebase_dof(0, p.x, v.x);
             self.sway_roll.rebase_dof(0, p.y, v.y);
-            self.surge_pitch.room = None;
-            self.sway_roll.room = None;
+            self.surge_pitch.cab_travel = None;
+            self.sway_roll.cab_travel = None;
         }
         self.cab_frame = cab_frame;
         self.cab_room = cab_room(src, cab_frame)?;
@@ -672,8 +672,8 @@ impl<const TZ: usize, const TY: usize, const HY: usize> Planner<TZ, TY, HY> {
                 self.sway_roll.limits[0].position,
             );
             let k = cab::travel_factor([lx, ly], psi, self.cab_room);
-            self.surge_pitch.room = Some(k * lx);
-            self.sway_roll.room = Some(k * ly);
+            self.surge_pitch.cab_travel = Some(k * lx);
+            self.sway_roll.cab_travel = Some(k * ly);
         }
         if due(self.since_solve[0]) {
             groups!(self).leg_budget(0);

@@ -96,7 +96,7 @@ pub(super) struct Group<const NZ: usize, const NW: usize, const NY: usize> {
     /// cnsMpc on a box, the surge and sway groups: the translation's travel along the cab's
     /// axis for the next solve, k·ℓL (m) with k of the present yaw
     /// ([`super::cab::travel_factor`]); None: ℓL. Set before each solve (not state).
-    pub(super) room: Option<f64>,
+    pub(super) cab_travel: Option<f64>,
 }
 
 impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
@@ -191,7 +191,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             applied: [0.0; 2],
             held: 0.0,
             held_side: 0.0,
-            room: None,
+            cab_travel: None,
         })
     }
 
@@ -355,8 +355,8 @@ impl<const NZ: usize, const NW: usize, const NY: usize> Group<NZ, NW, NY> {
             // widened to what braking at ℓA from the state now gives; a state beyond it comes
             // back at least as [`CAB_RETURN`] does (at `t` s, the block end; None: the
             // terminal row), so that it is not parked where a yaw left it.
-            let room = if d == 0 { self.room } else { None };
-            let bound = |qb: f64, t: Option<f64>| match room {
+            let cab_travel = if d == 0 { self.cab_travel } else { None };
+            let bound = |qb: f64, t: Option<f64>| match cab_travel {
                 Some(travel) => {
                     let (lo, hi) = (-position.min(travel), position.min(travel));
                     let (a, v) = CAB_RETURN;

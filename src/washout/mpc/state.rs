@@ -44,7 +44,7 @@ impl<const NZ: usize, const NW: usize, const NY: usize> VisitState for Group<NZ,
             applied,
             held,
             held_side,
-            room: _,
+            cab_travel: _,
         } = self;
         z.visit_state(v);
         slice(plan, v);
